@@ -1,0 +1,12 @@
+# Each application folder holds one program of the same name.
+file(GLOB SPUME_APPS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(app ${SPUME_APPS})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${app})
+    file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/*.cpp)
+    if(app_sources)
+      add_executable(${app} ${app_sources})
+      target_link_libraries(${app} PRIVATE spumeCore)
+      install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    endif()
+  endif()
+endforeach()

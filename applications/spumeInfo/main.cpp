@@ -1,0 +1,95 @@
+// spumeInfo: what this Spume can do. Loads every plugin on the plugin path and
+// lists each model family, its models with library and description; with
+// -family F -model M, every keyword of M with default, unit and meaning.
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "registry/PluginLoader.hpp"
+#include "registry/Registry.hpp"
+
+using namespace Spume;
+
+static void usage() {
+  std::cout << "Usage: spumeInfo [-family F] [-model M] [-libs] [-help]\n"
+               "  (no option)     every family and model, with its library and description\n"
+               "  -family F       the models of family F\n"
+               "  -model M        the keywords model M reads (with -family F if the name is ambiguous)\n"
+               "  -libs           the plugin libraries found and the search path\n";
+}
+
+static void printModel(const FamilyInfo& f, const ModelInfo& m) {
+  std::cout << f.name << " '" << m.name << "' (" << m.library << ")\n  " << m.description << "\n";
+  if (m.keywords.empty()) {
+    std::cout << "  reads no keyword\n";
+    return;
+  }
+  std::cout << "  " << std::left << std::setw(18) << "keyword" << std::setw(12) << "default" << std::setw(12)
+            << "unit" << "meaning\n";
+  for (const auto& k : m.keywords)
+    std::cout << "  " << std::setw(18) << k.name << std::setw(12) << (k.defaultValue.empty() ? "(required)" : k.defaultValue)
+              << std::setw(12) << k.unit << k.meaning << "\n";
+}
+
+int main(int argc, char** argv) {
+  std::string family, model;
+  bool libs = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "-family") && i + 1 < argc) family = argv[++i];
+    else if (!std::strcmp(argv[i], "-model") && i + 1 < argc) model = argv[++i];
+    else if (!std::strcmp(argv[i], "-libs")) libs = true;
+    else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
+      usage();
+      return 0;
+    } else {
+      std::cerr << "spumeInfo: unknown argument '" << argv[i] << "'\n";
+      usage();
+      return 1;
+    }
+  }
+  try {
+    auto& loader = PluginLoader::global();
+    for (const auto& lib : loader.available()) loader.load(lib.string());
+    const auto& reg = Registry::global();
+    if (libs) {
+      std::cout << "Plugin search path:\n";
+      for (const auto& d : loader.searchPath()) std::cout << "  " << d.string() << "\n";
+      std::cout << "Plugins loaded:\n";
+      for (const auto& l : loader.loaded()) std::cout << "  " << l << "\n";
+      return 0;
+    }
+    if (!model.empty()) {
+      int shown = 0;
+      for (const auto& fname : reg.familyNames()) {
+        if (!family.empty() && fname != family) continue;
+        const FamilyInfo& f = *reg.findFamily(fname);
+        auto it = f.models.find(model);
+        if (it == f.models.end()) continue;
+        printModel(f, it->second);
+        ++shown;
+      }
+      if (!shown) throw FatalError("no model '" + model + "'" + (family.empty() ? "" : " in family '" + family + "'"));
+      return 0;
+    }
+    if (!family.empty() && !reg.findFamily(family)) {
+      std::string known;
+      for (const auto& f : reg.familyNames()) known += " " + f;
+      auto close = closestMatches(family, reg.familyNames());
+      throw FatalError("unknown family '" + family + "'" + (close.empty() ? "" : "; did you mean '" + close[0] + "'?") +
+                       "  families:" + known);
+    }
+    for (const auto& fname : reg.familyNames()) {
+      if (!family.empty() && fname != family) continue;
+      const FamilyInfo& f = *reg.findFamily(fname);
+      std::cout << fname << " (" << f.models.size() << ")\n";
+      for (const auto& [name, m] : f.models)
+        std::cout << "  " << std::left << std::setw(20) << name << std::setw(28) << m.library << m.description << "\n";
+      std::cout << "\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    return reportFatal(e, "spumeInfo");
+  }
+}

@@ -1,0 +1,42 @@
+// spumeRun: runs the case in the current directory (or -case DIR) with the
+// solver its system/controlDict names.
+#include <csignal>
+#include <cstring>
+#include <iostream>
+
+#include "core/buildConfig.hpp"
+#include "core/error.hpp"
+#include "solver/Runner.hpp"
+
+static void usage() {
+  std::cout << "Usage: spumeRun [-case DIR] [-help]\n"
+               "  Runs the case (default: the current directory): loads the solver named by\n"
+               "  system/controlDict, starts from its startTime or latestTime directory and\n"
+               "  writes VTK time directories and <case>.pvd. Threads: OMP_NUM_THREADS.\n";
+}
+
+int main(int argc, char** argv) {
+  std::string caseDir = ".";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "-case") && i + 1 < argc) {
+      caseDir = argv[++i];
+    } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
+      usage();
+      return 0;
+    } else {
+      std::cerr << "spumeRun: unknown argument '" << argv[i] << "'\n";
+      usage();
+      return 1;
+    }
+  }
+  std::cout << "spumeRun (Spume " << SPUME_VERSION << ")\nCase: " << caseDir << "\n\n";
+  std::signal(SIGINT, Spume::Runner::requestStop);
+  std::signal(SIGTERM, Spume::Runner::requestStop);
+  try {
+    Spume::Runner runner(caseDir);
+    auto summary = runner.run();
+    return summary.interrupted ? 130 : 0;
+  } catch (const std::exception& e) {
+    return Spume::reportFatal(e, "spumeRun");
+  }
+}

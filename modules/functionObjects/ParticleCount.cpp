@@ -1,0 +1,44 @@
+#include "ParticleCount.hpp"
+
+namespace Spume {
+
+ParticleCount::ParticleCount(const std::string& name, const Dictionary& dict, Case& c)
+    : FunctionObject(name, dict, c), type_(dict.getOrDefault<word>("particleType", "fluid")) {
+  const auto box = dict.get<std::vector<Vec3>>("box");
+  if (box.size() != 2) {
+    const Entry& e = dict.lookupEntry("box");
+    throw FatalIOError("particleCount: box takes two corners ((xmin ymin zmin) (xmax ymax zmax))", e.file(), e.line());
+  }
+  min_ = box[0].cwiseMin(box[1]);
+  max_ = box[0].cwiseMax(box[1]);
+  out_.open(outputDir() / "particleCount.dat");
+  out_ << "# particleCount of type " << type_ << " in box (" << min_.transpose() << ") (" << max_.transpose()
+       << ")\n# Time count\n";
+}
+
+std::vector<KeywordInfo> ParticleCount::keywords() {
+  return {{"box", "", "m", "two opposite corners ((xmin ymin zmin) (xmax ymax zmax))"},
+          {"particleType", "fluid", "-", "which particles to count"}};
+}
+
+void ParticleCount::execute() {
+  const auto& p = case_.particles();
+  const label type = p.findType(type_);
+  const auto& x = p.positions();
+  const auto& t = p.types();
+  std::size_t n = 0;
+  const int dim = p.dimension();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (t[i] != type) continue;
+    bool inside = true;
+    for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= min_[d] && x[i][d] <= max_[d];
+    n += inside;
+  }
+  count_ = n;
+  out_ << Time::timeName(case_.time().value()) << ' ' << n << '\n';
+  out_.flush();
+}
+
+SPUME_REGISTER(FunctionObject, ParticleCount, "particleCount", "number of particles of a type inside a box")
+
+}  // namespace Spume

@@ -1,0 +1,4 @@
+// libfunctionObjects.so: measurements selected in controlDict's `functions`.
+#include "registry/PluginLoader.hpp"
+
+SPUME_PLUGIN()

@@ -1,0 +1,32 @@
+#pragma once
+// Wendland C2 kernel (Wendland 1995, Adv. Comput. Math. 4), q = r/h, support 2h:
+//   w = sigma (1 - q/2)^4 (2q + 1),
+// sigma = 7 / (4 pi h^2) in 2D, 21 / (16 pi h^3) in 3D. No pairing
+// instability; recommended for water (DualSPHysics' default).
+#include "numerics/Kernel.hpp"
+
+namespace Spume {
+
+class WendlandC2 final : public KernelBase<WendlandC2> {
+ public:
+  WendlandC2(const Dictionary& dict, int dimension, scalar l0);
+  static std::vector<KeywordInfo> keywords();
+
+  scalar wImpl(scalar r) const {
+    const scalar q = r * invH_;
+    if (q >= 2) return 0;
+    const scalar a = 1 - 0.5 * q;
+    return sigma_ * a * a * a * a * (2 * q + 1);
+  }
+  scalar dwdrImpl(scalar r) const {
+    const scalar q = r * invH_;
+    if (q >= 2) return 0;
+    const scalar a = 1 - 0.5 * q;
+    return -5 * sigma_ * invH_ * q * a * a * a;
+  }
+
+ private:
+  scalar invH_, sigma_;
+};
+
+}  // namespace Spume

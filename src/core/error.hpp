@@ -1,0 +1,33 @@
+#pragma once
+// Fatal errors. Thrown, caught once in each application's main(), printed in
+// OpenFOAM's style and turned into a non-zero exit.
+#include <stdexcept>
+#include <string>
+
+namespace Spume {
+
+class FatalError : public std::runtime_error {
+ public:
+  explicit FatalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// An error located in an input file: "file: F, line N" is appended when printed.
+class FatalIOError : public FatalError {
+ public:
+  FatalIOError(const std::string& message, std::string file, int line)
+      : FatalError(message), file_(std::move(file)), line_(line) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+
+ private:
+  std::string file_;
+  int line_;
+};
+
+// Print an error caught in main() the way OpenFOAM does and return the exit code.
+int reportFatal(const std::exception& e, const char* application);
+
+// Non-fatal messages ("--> WARNING ..."), to stderr.
+void warning(const std::string& message, const std::string& file = "", int line = 0);
+
+}  // namespace Spume

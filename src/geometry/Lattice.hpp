@@ -1,0 +1,24 @@
+#pragma once
+// Lattice generators for the initial particles. Particles sit at cell
+// centres of a square (2D) or cubic (3D) lattice of spacing l0 anchored at
+// the region's min corner, so regions that share a face meet at exactly l0.
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace Spume {
+
+// Points min + (i + 1/2) l0 inside [min, max] (z ignored in 2D).
+std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim);
+
+// Walls of an open-top tank whose inner (fluid) space is [min, max]: the
+// lattice continued outside the floor and the side walls, up to max.y. Each
+// point carries its layer: 1 for the layer touching the inner space, 2 for the
+// next, ... up to `layers`.
+struct LayeredPoint {
+  Vec3 x;
+  int layer;
+};
+std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers);
+
+}  // namespace Spume

@@ -1,0 +1,326 @@
+#include "io/TimeDirectory.hpp"
+
+#include <fcntl.h>
+
+#include <algorithm>
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+
+namespace Spume {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A path in quotes for messages (built by appending: GCC 12 warns falsely
+// about "'" + std::string).
+std::string quoted(const fs::path& file) {
+  std::string text(1, '\'');
+  text += file.string();
+  text += '\'';
+  return text;
+}
+
+std::string listText(const std::vector<std::string>& words) {
+  std::string text = "(";
+  for (std::size_t i = 0; i < words.size(); ++i) text += (i ? " " : "") + words[i];
+  return text + ")";
+}
+
+void writeTextFile(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw FatalError("cannot write '" + file.string() + "': " + std::strerror(errno));
+}
+
+// Time and type names become file names: one plain path component each.
+void checkFileName(const std::string& name, const std::string& what) {
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || name.front() == '.')
+    throw FatalError("writeTimeDirectory: " + what + " '" + name + "' cannot be used as a file name");
+}
+
+// Put the complete directory `fresh` in place of `target`. RENAME_EXCHANGE
+// swaps the two names in one step, so `target` is a complete directory at
+// every moment (the old one, then the new one) and a crash leaves at worst a
+// stale `fresh`, which listTimeDirectories ignores and the next write removes.
+// A filesystem without the exchange (EINVAL) gets the old one renamed aside
+// first: a crash between those two renames leaves both complete copies under
+// hidden names, never a half-written `target`.
+void replaceDirectory(const fs::path& fresh, const fs::path& target, const fs::path& aside) {
+  if (!fs::exists(fs::symlink_status(target))) {
+    fs::rename(fresh, target);
+    return;
+  }
+  if (::renameat2(AT_FDCWD, fresh.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+    fs::remove_all(fresh);
+    return;
+  }
+  if (errno != EINVAL && errno != ENOSYS)
+    throw FatalError("cannot replace '" + target.string() + "': " + std::strerror(errno));
+  fs::remove_all(aside);
+  fs::rename(target, aside);
+  fs::rename(fresh, target);
+  fs::remove_all(aside);
+}
+
+// The fields written besides position: "id" and "type" first (a restart
+// needs them), then the selection, or every field if there is none.
+std::vector<std::string> writtenFields(const ParticleSet& particles, const std::vector<std::string>& selection) {
+  std::vector<std::string> names{"id", "type"};
+  const std::vector<std::string> wanted = selection.empty() ? particles.fieldNames() : selection;
+  for (const auto& name : wanted) {
+    if (name == "position" || std::find(names.begin(), names.end(), name) != names.end()) continue;
+    if (!particles.hasField(name)) {
+      std::string available;
+      for (const auto& f : particles.fieldNames()) available += " " + f;
+      throw FatalError("writeTimeDirectory: no field '" + name + "' to write; fields:" + available);
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
+template <class T>
+T zero() {
+  if constexpr (std::is_same_v<T, Vec3>)
+    return Vec3::Zero();
+  else
+    return T{};
+}
+
+template <class T>
+void appendValues(std::vector<T>& field, std::vector<T>& values) {
+  if (field.empty())
+    field = std::move(values);
+  else
+    field.insert(field.end(), values.begin(), values.end());
+}
+
+std::string xmlAttribute(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      default:
+        escaped += c;
+    }
+  }
+  return escaped;
+}
+
+}  // namespace
+
+std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::string& timeName, scalar time,
+                                            const ParticleSet& particles, const Dictionary& state,
+                                            const std::vector<std::string>& fields, VtkCompression compression) {
+  checkFileName(timeName, "time name");
+  const auto& typeNames = particles.typeNames();
+  std::set<std::string> distinct;
+  for (const auto& name : typeNames) {
+    checkFileName(name, "particle type name");
+    if (!distinct.insert(name).second)
+      throw FatalError("writeTimeDirectory: particle type '" + name + "' listed twice");
+  }
+
+  const auto& types = particles.types();
+  const auto nTypes = static_cast<label>(typeNames.size());
+  std::vector<std::size_t> counts(typeNames.size(), 0);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (types[i] < 0 || types[i] >= nTypes)
+      throw FatalError("writeTimeDirectory: particle " + std::to_string(i) + " (id " +
+                       std::to_string(particles.ids()[i]) + ") has type " + std::to_string(types[i]) + ", but " +
+                       std::to_string(nTypes) + " type names are defined");
+    ++counts[types[i]];
+  }
+  std::vector<std::vector<std::size_t>> rows(typeNames.size());
+  for (std::size_t t = 0; t < rows.size(); ++t) rows[t].reserve(counts[t]);
+  for (std::size_t i = 0; i < particles.size(); ++i) rows[types[i]].push_back(i);
+
+  const auto names = writtenFields(particles, fields);
+  const fs::path tmp = caseDir / ("." + timeName + ".tmp");
+  try {
+    fs::create_directories(caseDir);
+    fs::remove_all(tmp);
+    fs::create_directory(tmp);
+
+    std::vector<std::string> sets;
+    for (std::size_t t = 0; t < rows.size(); ++t) {
+      if (rows[t].empty()) continue;
+      writeVtpFile(tmp / (typeNames[t] + ".vtp"), particles, rows[t], names, time, compression);
+      sets.push_back(typeNames[t]);
+    }
+
+    Dictionary written(state);
+    written.add("dimensions", std::to_string(particles.dimension()));
+    written.add("typeNames", listText(typeNames));
+    written.add("sets", listText(sets));
+    writeTextFile(tmp / "state", written.toString());
+
+    replaceDirectory(tmp, caseDir / timeName, caseDir / ("." + timeName + ".old"));
+    return sets;
+  } catch (const fs::filesystem_error& e) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw FatalError(std::string("writeTimeDirectory: ") + e.what());
+  } catch (const FatalError&) {
+    // A half-written directory is harmless (hidden, ignored, replaced by the
+    // next write of this time) but should not outlive a failed run.
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
+  const fs::path stateFile = dir / "state";
+  std::error_code ec;
+  if (!fs::is_regular_file(stateFile, ec)) throw FatalError("cannot read '" + stateFile.string() + "': no such file");
+  Dictionary state = Dictionary::fromFile(stateFile);
+  for (const char* keyword : {"dimensions", "typeNames", "sets"})
+    if (!state.found(keyword))
+      throw FatalIOError(std::string("keyword '") + keyword + "' missing in the state of a time directory",
+                         stateFile.string(), 0);
+  const auto dimension = state.get<label>("dimensions");
+  if (dimension != 2 && dimension != 3)
+    throw FatalIOError("dimensions must be 2 or 3, got " + std::to_string(dimension), stateFile.string(),
+                       state.lookupEntry("dimensions").line());
+  const auto typeNames = state.get<std::vector<word>>("typeNames");
+  const auto sets = state.get<std::vector<word>>("sets");
+
+  ParticleSet particles(dimension);
+  particles.setTypeNames(typeNames);
+  // Every set carries the same arrays: the first one defines the fields (name
+  // -> index of the field type in FieldData), the others must match it.
+  std::map<std::string, std::size_t> layout;
+  fs::path firstFile;
+  std::size_t total = 0;
+  for (const auto& set : sets) {
+    const auto type = particles.findType(set);
+    if (type < 0)
+      throw FatalIOError("set '" + set + "' is not one of the typeNames", stateFile.string(),
+                         state.lookupEntry("sets").line());
+    const fs::path file = dir / (set + ".vtp");
+    const std::string where = quoted(file);
+    VtpData data = readVtpFile(file);
+
+    auto ids = data.arrays.find("id");
+    auto types = data.arrays.find("type");
+    if (ids == data.arrays.end() || !std::holds_alternative<std::vector<globalId>>(ids->second))
+      throw FatalError("cannot read " + where + ": no Int64 array 'id'");
+    if (types == data.arrays.end() || !std::holds_alternative<std::vector<label>>(types->second))
+      throw FatalError("cannot read " + where + ": no Int32 array 'type'");
+    for (const auto t : std::get<std::vector<label>>(types->second))
+      if (t != type)
+        throw FatalError("cannot read " + where + ": a particle has type " + std::to_string(t) + ", set '" + set +
+                         "' is type " + std::to_string(type));
+    if (layout.empty()) {
+      firstFile = file;
+      for (const auto& [name, values] : data.arrays) {
+        layout[name] = values.index();
+        std::visit(
+            [&](const auto& v) {
+              using T = typename std::decay_t<decltype(v)>::value_type;
+              particles.addField<T>(name, zero<T>());
+            },
+            values);
+      }
+    }
+    for (const auto& [name, index] : layout) {
+      auto found = data.arrays.find(name);
+      if (found == data.arrays.end()) throw FatalError("cannot read " + where + ": no array '" + name + "'");
+      if (found->second.index() != index)
+        throw FatalError("cannot read " + where + ": array '" + name + "' has another type than in " +
+                         quoted(firstFile));
+    }
+    for (const auto& [name, values] : data.arrays)
+      if (!layout.count(name))
+        throw FatalError("cannot read " + where + ": array '" + name + "' is not in " + quoted(firstFile));
+
+    total += data.points.size();
+    // The first set's arrays become the fields and the others are appended:
+    // at 1 M particles one more copy costs as much as the rest of the read.
+    appendValues(particles.positions(), data.points);
+    for (auto& [name, values] : data.arrays)
+      std::visit(
+          [&](auto& v) { appendValues(particles.field<typename std::decay_t<decltype(v)>::value_type>(name), v); },
+          values);
+  }
+  // Every field now has `total` values; this only records the size.
+  particles.resize(total);
+  if (stateOut) *stateOut = std::move(state);
+  return particles;
+}
+
+std::vector<TimeDirectoryInfo> listTimeDirectories(const fs::path& caseDir) {
+  std::vector<TimeDirectoryInfo> times;
+  std::error_code ec;
+  if (!fs::is_directory(caseDir, ec)) return times;
+  try {
+    for (const auto& entry : fs::directory_iterator(caseDir)) {
+      const std::string name = entry.path().filename().string();
+      // Hidden names are writes in progress or interrupted (".0.1.tmp").
+      if (name.empty() || name.front() == '.') continue;
+      scalar value = 0;
+      const char* end = name.data() + name.size();
+      const auto result = std::from_chars(name.data(), end, value);
+      if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) continue;
+      if (!entry.is_directory() || !fs::is_regular_file(entry.path() / "state")) continue;
+      times.push_back({value, name});
+    }
+  } catch (const fs::filesystem_error& e) {
+    throw FatalError(std::string("listTimeDirectories: ") + e.what());
+  }
+  std::sort(times.begin(), times.end(),
+            [](const auto& a, const auto& b) { return a.time != b.time ? a.time < b.time : a.name < b.name; });
+  return times;
+}
+
+void writePvdIndex(const fs::path& caseDir) {
+  fs::path dir = fs::absolute(caseDir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();
+  const std::string caseName = dir.filename().string();
+  if (caseName.empty()) throw FatalError("writePvdIndex: '" + caseDir.string() + "' has no name to call the index");
+
+  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"";
+  xml += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+  xml += "\">\n  <Collection>\n";
+  // ParaView matches the pieces of successive times by part number, so a set
+  // keeps the number it got when it first appeared.
+  std::map<std::string, std::size_t> parts;
+  for (const auto& time : listTimeDirectories(caseDir)) {
+    const auto sets = Dictionary::fromFile(caseDir / time.name / "state").get<std::vector<word>>("sets");
+    for (const auto& set : sets) {
+      const auto part = parts.emplace(set, parts.size()).first->second;
+      xml += "    <DataSet timestep=\"" + xmlAttribute(time.name) + "\" group=\"\" part=\"" + std::to_string(part) +
+             "\" file=\"" + xmlAttribute(time.name + "/" + set + ".vtp") + "\"/>\n";
+    }
+  }
+  xml += "  </Collection>\n</VTKFile>\n";
+
+  const fs::path tmp = caseDir / ("." + caseName + ".pvd.tmp");
+  writeTextFile(tmp, xml);
+  std::error_code ec;
+  fs::rename(tmp, caseDir / (caseName + ".pvd"), ec);
+  if (ec) throw FatalError("writePvdIndex: cannot rename '" + tmp.string() + "': " + ec.message());
+}
+
+}  // namespace Spume

@@ -1,0 +1,92 @@
+#pragma once
+// Kernel interface. A kernel is a radial function w(r) with compact support
+// radius(). Plugins fill the weights (and gradients, where the kernel has one)
+// of a whole neighbour list in one call: no virtual call per pair.
+//
+// Sign convention: gradients() stores grad_i W(|x_i - x_j|)
+//   = w'(r) (x_i - x_j) / r = -w'(r) r_ij / r,  with r_ij = x_j - x_i.
+#include <memory>
+#include <vector>
+
+#include "particles/NeighbourList.hpp"
+#include "registry/RunTimeSelectionTable.hpp"
+
+namespace Spume {
+
+class Kernel {
+ public:
+  static constexpr const char* familyName = "kernel";
+  static constexpr const char* pluginName = "kernels";
+  // (coefficients dictionary, dimension, particle spacing l0)
+  using Table = RunTimeSelectionTable<Kernel, const Dictionary&, int, scalar>;
+
+  // Select by the `type` entry of `dict`; the kernel reads its other entries.
+  static std::unique_ptr<Kernel> New(const Dictionary& dict, int dimension, scalar l0);
+
+  Kernel(int dimension, scalar l0) : dim_(dimension), l0_(l0) {}
+  virtual ~Kernel() = default;
+
+  int dimension() const { return dim_; }
+  scalar spacing() const { return l0_; }
+  // Support radius (absolute length): w(r) = 0 for r >= radius().
+  scalar radius() const { return radius_; }
+
+  // Single evaluations, for set-up and tests; hot loops use the list calls.
+  virtual scalar w(scalar r) const = 0;
+  virtual scalar dwdr(scalar r) const = 0;
+  // False for kernels (like MPS's re/r - 1) used without a gradient.
+  virtual bool hasGradient() const { return true; }
+
+  virtual void weights(const NeighbourList& list, std::vector<scalar>& w) const = 0;
+  virtual void gradients(const NeighbourList& list, std::vector<Vec3>& gradW) const = 0;
+
+ protected:
+  int dim_;
+  scalar l0_;
+  scalar radius_ = 0;
+};
+
+// Fills the list calls from an inline wImpl/dwdrImpl of the concrete kernel,
+// so the pair loop is compiled once per kernel, with OpenMP.
+template <class Derived>
+class KernelBase : public Kernel {
+ public:
+  using Kernel::Kernel;
+  scalar w(scalar r) const override { return self().wImpl(r); }
+  scalar dwdr(scalar r) const override { return self().dwdrImpl(r); }
+  void weights(const NeighbourList& list, std::vector<scalar>& out) const override {
+    const std::size_t n = list.pairs();
+    out.resize(n);
+    const scalar* d = list.dist.data();
+    scalar* o = out.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) o[k] = self().wImpl(d[k]);
+  }
+  void gradients(const NeighbourList& list, std::vector<Vec3>& out) const override {
+    const std::size_t n = list.pairs();
+    out.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      const scalar r = list.dist[k];
+      out[k] = r > 0 ? Vec3(-self().dwdrImpl(r) / r * list.rij[k]) : Vec3::Zero();
+    }
+  }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
+
+// Sums of a kernel over a perfect square (2D) or cubic (3D) lattice of the
+// kernel's spacing around one lattice point (excluding it unless includeSelf):
+// the MPS constants n0 = sum w, lambda = sum w r^2 / sum w, and the number of
+// lattice points with 0 < r < radius.
+struct LatticeSums {
+  scalar n0 = 0;
+  scalar lambda = 0;
+  long neighbours = 0;
+  scalar volumeSum = 0;  // sum of l0^d w over the lattice, self included (1 for an SPH kernel)
+  Vec3 firstMoment = Vec3::Zero();  // sum of l0^d w r_ij, self included (0 by symmetry)
+};
+LatticeSums latticeSums(const Kernel& kernel);
+
+}  // namespace Spume

@@ -1,0 +1,130 @@
+#include "particles/ParticleSet.hpp"
+
+#include <algorithm>
+
+namespace Spume {
+
+ParticleSet::ParticleSet(int dimension) : dimension_(dimension) {
+  if (dimension != 2 && dimension != 3)
+    throw FatalError("ParticleSet: dimension must be 2 or 3, got " + std::to_string(dimension));
+  addField<Vec3>("position", Vec3::Zero());
+  addField<globalId>("id", 0);
+  addField<label>("type", 0);
+}
+
+void ParticleSet::resize(std::size_t n) {
+  for (auto& [name, data] : fields_) {
+    const auto& def = defaults_.at(name);
+    std::visit(
+        [&](auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          v.resize(n, std::get<V>(def)[0]);
+        },
+        data);
+  }
+  size_ = n;
+}
+
+template <class T>
+std::vector<T>& ParticleSet::addField(const std::string& name, const T& init) {
+  auto it = fields_.find(name);
+  if (it != fields_.end()) {
+    if (!std::holds_alternative<std::vector<T>>(it->second))
+      throw FatalError("ParticleSet: field '" + name + "' exists with another type");
+    return std::get<std::vector<T>>(it->second);
+  }
+  defaults_[name] = std::vector<T>{init};
+  auto& data = fields_[name];
+  data = std::vector<T>(size_, init);
+  return std::get<std::vector<T>>(data);
+}
+
+template <class T>
+std::vector<T>& ParticleSet::field(const std::string& name) {
+  auto it = fields_.find(name);
+  if (it == fields_.end()) throw FatalError("ParticleSet: no field '" + name + "'");
+  if (!std::holds_alternative<std::vector<T>>(it->second))
+    throw FatalError("ParticleSet: field '" + name + "' has another type");
+  return std::get<std::vector<T>>(it->second);
+}
+
+template <class T>
+const std::vector<T>& ParticleSet::field(const std::string& name) const {
+  return const_cast<ParticleSet*>(this)->field<T>(name);
+}
+
+#define SPUME_PARTICLESET_INSTANTIATE(T)                                               \
+  template std::vector<T>& ParticleSet::addField<T>(const std::string&, const T&);     \
+  template std::vector<T>& ParticleSet::field<T>(const std::string&);                  \
+  template const std::vector<T>& ParticleSet::field<T>(const std::string&) const;
+SPUME_PARTICLESET_INSTANTIATE(scalar)
+SPUME_PARTICLESET_INSTANTIATE(Vec3)
+SPUME_PARTICLESET_INSTANTIATE(label)
+SPUME_PARTICLESET_INSTANTIATE(globalId)
+#undef SPUME_PARTICLESET_INSTANTIATE
+
+void ParticleSet::removeField(const std::string& name) {
+  if (name == "position" || name == "id" || name == "type")
+    throw FatalError("ParticleSet: field '" + name + "' cannot be removed");
+  fields_.erase(name);
+  defaults_.erase(name);
+}
+
+std::vector<std::string> ParticleSet::fieldNames() const {
+  std::vector<std::string> names;
+  for (const auto& [name, data] : fields_) names.push_back(name);
+  return names;
+}
+
+label ParticleSet::typeIndex(const std::string& name) {
+  label i = findType(name);
+  if (i >= 0) return i;
+  typeNames_.push_back(name);
+  return static_cast<label>(typeNames_.size() - 1);
+}
+
+label ParticleSet::findType(const std::string& name) const {
+  auto it = std::find(typeNames_.begin(), typeNames_.end(), name);
+  return it == typeNames_.end() ? -1 : static_cast<label>(it - typeNames_.begin());
+}
+
+void ParticleSet::reorder(const std::vector<label>& perm) {
+  if (perm.size() != size_) throw FatalError("ParticleSet::reorder: permutation of wrong size");
+  for (auto& [name, data] : fields_) {
+    std::visit(
+        [&](auto& v) {
+          std::decay_t<decltype(v)> tmp(v.size());
+          for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = v[perm[i]];
+          v.swap(tmp);
+        },
+        data);
+  }
+}
+
+void ParticleSet::compact(const std::vector<char>& keep) {
+  std::size_t n = 0;
+  for (auto& [name, data] : fields_) {
+    std::visit(
+        [&](auto& v) {
+          n = 0;
+          for (std::size_t i = 0; i < v.size(); ++i)
+            if (keep[i]) v[n++] = v[i];
+          v.resize(n);
+        },
+        data);
+  }
+  size_ = n;
+}
+
+std::size_t ParticleSet::append(std::size_t n) {
+  std::size_t first = size_;
+  resize(size_ + n);
+  return first;
+}
+
+globalId ParticleSet::nextId() const {
+  const auto& id = ids();
+  return id.empty() ? 0 : *std::max_element(id.begin(), id.end()) + 1;
+}
+
+}  // namespace Spume

@@ -1,0 +1,50 @@
+#include "solver/Case.hpp"
+
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace Spume {
+
+Case::Case(const fs::path& dir) : dir_(fs::absolute(dir).lexically_normal()) {
+  if (dir_.filename().empty()) dir_ = dir_.parent_path();
+  if (!fs::is_directory(dir_)) throw FatalError("case directory '" + dir.string() + "' does not exist");
+  const Dictionary& cd = dict("system/controlDict");
+  dimension_ = cd.getOrDefault<label>("dimensions", 2);
+  if (dimension_ != 2 && dimension_ != 3) {
+    const Entry& e = cd.lookupEntry("dimensions");
+    throw FatalIOError("dimensions must be 2 or 3", e.file(), e.line());
+  }
+  time_ = std::make_unique<Time>(cd);
+  particles_ = ParticleSet(dimension_);
+}
+
+std::string Case::name() const { return dir_.filename().string(); }
+
+bool Case::hasDict(const std::string& relPath) const {
+  return dicts_.count(relPath) || fs::is_regular_file(dir_ / relPath);
+}
+
+const Dictionary& Case::dict(const std::string& relPath) const {
+  auto it = dicts_.find(relPath);
+  if (it != dicts_.end()) return *it->second;
+  const fs::path file = dir_ / relPath;
+  if (!fs::is_regular_file(file))
+    throw FatalError("cannot open " + relPath + " in case " + dir_.string() + " (" + file.string() + ")");
+  auto d = std::make_unique<Dictionary>(Dictionary::fromFile(file));
+  return *dicts_.emplace(relPath, std::move(d)).first->second;
+}
+
+const Dictionary& Case::optionalDict(const std::string& relPath) const {
+  if (hasDict(relPath)) return dict(relPath);
+  auto d = std::make_unique<Dictionary>();
+  return *dicts_.emplace(relPath, std::move(d)).first->second;
+}
+
+std::ostream& Case::log() const { return std::cout; }
+
+void Case::reportUnused() const {
+  for (const auto& [path, d] : dicts_) d->reportUnused();
+}
+
+}  // namespace Spume

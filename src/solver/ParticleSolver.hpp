@@ -1,0 +1,56 @@
+#pragma once
+// Base class of the solver plugins. spumeRun calls the hooks once per step in
+// this order (DESIGN.md section 5): preSolve, updateNeighbours, explicitStep,
+// pressureStep, correct, postSolve; then the function objects and, when due,
+// the writer. The solver owns the physics; the driver owns time, I/O and
+// error handling.
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "registry/RunTimeSelectionTable.hpp"
+#include "solver/Case.hpp"
+
+namespace Spume {
+
+class ParticleSolver {
+ public:
+  static constexpr const char* familyName = "solver";
+  static constexpr const char* pluginName = "{name}Solver";  // solver mps; -> libmpsSolver.so
+  using Table = RunTimeSelectionTable<ParticleSolver, Case&>;
+
+  explicit ParticleSolver(Case& c) : case_(c) {}
+  virtual ~ParticleSolver() = default;
+
+  // Called once the initial or restart particles are in case().particles().
+  virtual void initialise() {}
+
+  virtual void preSolve() {}
+  virtual void updateNeighbours() {}
+  virtual void explicitStep() {}
+  virtual void pressureStep() {}
+  virtual void correct() {}
+  virtual void postSolve() {}
+
+  // Largest stable step for the present state (method's limits with the
+  // controlDict's maxCourant); used when adjustTimeStep is on.
+  virtual scalar stableDeltaT() const { return std::numeric_limits<scalar>::max(); }
+  // For the log: the Courant number of the last step (u_max dt / l0).
+  virtual scalar courantNumber() const { return 0; }
+  // Particle pairs evaluated in the last step (for interactions per second).
+  virtual std::size_t interactions() const { return 0; }
+
+  // Fields written besides position, id and type; empty: every field.
+  virtual std::vector<std::string> writeFields() const { return {}; }
+  // Non-particle state (rigid bodies, counters) saved with each write.
+  virtual void writeState(Dictionary&) const {}
+  virtual void readState(const Dictionary&) {}
+
+  Case& simulationCase() { return case_; }
+
+ protected:
+  Case& case_;
+};
+
+}  // namespace Spume

@@ -1,0 +1,206 @@
+#include "solver/Runner.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "io/TimeDirectory.hpp"
+#include "registry/PluginLoader.hpp"
+#include "solver/Progress.hpp"
+
+namespace fs = std::filesystem;
+
+namespace Spume {
+
+namespace {
+std::atomic<int> stopSignal{0};
+
+std::string exact(double v) {
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+}  // namespace
+
+void Runner::requestStop(int signal) { stopSignal = signal; }
+
+Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
+  loadLibraries();
+  solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
+  readInitialState();
+  solver_->initialise();
+  if (const Dictionary* fns = case_.controlDict().findDict("functions")) {
+    for (const auto& e : fns->entries()) {
+      if (!e->isDict()) continue;
+      const Dictionary& d = e->dict();
+      functions_.push_back(FunctionObject::Table::New(d, "type", e->keyword(), d, case_));
+    }
+  }
+}
+
+Runner::~Runner() = default;
+
+void Runner::loadLibraries() {
+  const Dictionary& cd = case_.controlDict();
+  if (const Entry* libs = cd.findEntry("libs")) {
+    for (const auto& lib : Dictionary::convert<std::vector<word>>(*libs))
+      PluginLoader::global().load(lib, libs->file(), libs->line());
+  }
+}
+
+void Runner::readInitialState() {
+  Time& time = case_.time();
+  fs::path dir;
+  if (time.startFromLatest()) {
+    auto dirs = listTimeDirectories(case_.path());
+    if (dirs.empty())
+      throw FatalError("startFrom latestTime: no complete time directory in " + case_.path().string() +
+                       " (run spumeGen first)");
+    dir = case_.path() / dirs.back().name;
+  } else {
+    dir = case_.path() / Time::timeName(time.startTime());
+    if (!fs::is_directory(dir))
+      throw FatalError("no initial time directory " + dir.string() + " (run spumeGen first)");
+  }
+  Dictionary state;
+  case_.particles() = readTimeDirectory(dir, &state);
+  if (case_.particles().dimension() != case_.dimension())
+    throw FatalError(dir.string() + " holds " + std::to_string(case_.particles().dimension()) +
+                     "D particles but controlDict says dimensions " + std::to_string(case_.dimension()));
+  time.restart(state.getOrDefault<scalar>("time", time.startTime()), state.getOrDefault<globalId>("timeIndex", 0),
+               state.getOrDefault<scalar>("deltaT", time.deltaT()), state.getOrDefault<scalar>("adjustedDeltaT", 0));
+  case_.setParticleSpacing(state.get<scalar>("particleSpacing"));
+  if (const Dictionary* s = state.findDict("solver")) solver_->readState(*s);
+  state.markAllUsed();
+  case_.log() << "Starting from time " << Time::timeName(time.value()) << " (" << dir.filename().string() << "), "
+              << case_.particles().size() << " particles\n";
+}
+
+void Runner::write() {
+  const Time& time = case_.time();
+  Dictionary state;
+  state.add("dimensions", std::to_string(case_.dimension()));
+  state.add("time", exact(time.value()));
+  state.add("timeIndex", std::to_string(time.timeIndex()));
+  state.add("deltaT", exact(time.deltaT()));
+  state.add("adjustedDeltaT", exact(time.adjustedDeltaT()));
+  state.add("particleSpacing", exact(case_.particleSpacing()));
+  solver_->writeState(state.addDict("solver"));
+  const std::string name = time.timeName();
+  writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields());
+  writePvdIndex(case_.path());
+  for (auto& f : functions_) f->write();
+  if (written_.empty() || written_.back() != name) written_.push_back(name);
+  purge();
+  case_.log() << "Writing " << name << "/\n";
+}
+
+void Runner::purge() {
+  const int keep = case_.time().purgeWrite();
+  if (keep <= 0) return;
+  bool removed = false;
+  while (written_.size() > static_cast<std::size_t>(keep)) {
+    fs::remove_all(case_.path() / written_.front());
+    written_.erase(written_.begin());
+    removed = true;
+  }
+  if (removed) writePvdIndex(case_.path());
+}
+
+void Runner::checkState() const {
+  const ParticleSet& p = case_.particles();
+  for (const auto& [name, data] : p.fields()) {
+    std::size_t bad = p.size();
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          if constexpr (std::is_same_v<T, scalar>) {
+            for (std::size_t i = 0; i < v.size() && bad == p.size(); ++i)
+              if (!std::isfinite(v[i])) bad = i;
+          } else if constexpr (std::is_same_v<T, Vec3>) {
+            for (std::size_t i = 0; i < v.size() && bad == p.size(); ++i)
+              if (!v[i].allFinite()) bad = i;
+          }
+        },
+        data);
+    if (bad < p.size()) {
+      const Vec3& x = p.positions()[bad];
+      std::ostringstream msg;
+      msg << "the solution diverged at step " << case_.time().timeIndex() << ", time " << case_.time().value()
+          << ": field '" << name << "' of particle " << p.ids()[bad] << " (" << p.typeNames()[p.types()[bad]]
+          << ", at (" << x.x() << ' ' << x.y() << ' ' << x.z() << ")) is not finite";
+      throw FatalError(msg.str());
+    }
+  }
+}
+
+RunSummary Runner::run() {
+  Time& time = case_.time();
+  RunSummary summary;
+  Progress progress(time.value(), time.endTime());
+  auto& log = case_.log();
+  log << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\nStarting time loop\n\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  lastGood_ = case_.particles();
+  lastGoodTime_ = time.value();
+  lastGoodIndex_ = time.timeIndex();
+  while (time.running()) {
+    if (stopSignal) {
+      log << "\nSignal " << stopSignal.load() << " received: writing the current state and stopping\n";
+      write();
+      summary.interrupted = true;
+      break;
+    }
+    time.adjustDeltaT(solver_->stableDeltaT());
+    time.advance();
+    progress.clear();
+    log << "Time = " << time.timeName() << "\n";
+    try {
+      solver_->preSolve();
+      solver_->updateNeighbours();
+      solver_->explicitStep();
+      solver_->pressureStep();
+      solver_->correct();
+      solver_->postSolve();
+      checkState();
+    } catch (const FatalError&) {
+      case_.particles() = lastGood_;
+      time.restart(lastGoodTime_, lastGoodIndex_, time.deltaT(), time.adjustedDeltaT());
+      log << "Writing the last good state\n";
+      write();
+      throw;
+    }
+    for (auto& f : functions_) f->execute();
+    ++summary.steps;
+    summary.interactions += static_cast<double>(solver_->interactions());
+    log << "deltaT = " << time.deltaT() << "  Courant Number max: " << solver_->courantNumber() << "\n";
+    if (time.writeTime()) write();
+    log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
+    lastGood_ = case_.particles();
+    lastGoodTime_ = time.value();
+    lastGoodIndex_ = time.timeIndex();
+    progress.update(time.value(), seconds());
+  }
+  progress.clear();
+  for (auto& f : functions_) f->end();
+  summary.wallSeconds = seconds();
+  case_.reportUnused();
+  log << "End\n\n"
+      << "Steps: " << summary.steps << "\nWall time: " << summary.wallSeconds << " s\n";
+  if (summary.steps > 0) {
+    log << "Time per step: " << summary.wallSeconds / summary.steps * 1e3 << " ms\n";
+    if (summary.wallSeconds > 0)
+      log << "Particle interactions per second: " << summary.interactions / summary.wallSeconds << "\n";
+  }
+  return summary;
+}
+
+}  // namespace Spume

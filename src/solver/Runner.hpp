@@ -1,0 +1,47 @@
+#pragma once
+// The time loop of spumeRun: loads the solver and the libraries a case names,
+// starts from the initial or latest time directory, runs the hooks every
+// step, checks the state, writes when due, and stops cleanly on SIGINT or
+// SIGTERM (writing the current state) or on divergence (writing the last good
+// state, then a fatal error naming the step, the particle and the quantity).
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "solver/Case.hpp"
+#include "solver/FunctionObject.hpp"
+#include "solver/ParticleSolver.hpp"
+
+namespace Spume {
+
+struct RunSummary {
+  std::int64_t steps = 0;
+  double wallSeconds = 0;
+  double interactions = 0;
+  bool interrupted = false;
+};
+
+class Runner {
+ public:
+  explicit Runner(const std::filesystem::path& caseDir);
+  ~Runner();
+  RunSummary run();
+  // Set by the signal handler; checked once per step.
+  static void requestStop(int signal);
+
+ private:
+  void loadLibraries();
+  void readInitialState();
+  void write();
+  void purge();
+  void checkState() const;
+  Case case_;
+  std::unique_ptr<ParticleSolver> solver_;
+  std::vector<std::unique_ptr<FunctionObject>> functions_;
+  std::vector<std::string> written_;  // time names written by this run (purgeWrite)
+  ParticleSet lastGood_;
+  scalar lastGoodTime_ = 0;
+  std::int64_t lastGoodIndex_ = 0;
+};
+
+}  // namespace Spume

@@ -1,0 +1,151 @@
+// Kernels: SPH normalisation and symmetry on a lattice, compact support,
+// gradient against a finite difference, and the MPS lattice constants against
+// tests/data/latticeConstants.csv (computed here from the lattice, compared
+// with the table).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "numerics/Kernel.hpp"
+#include "particles/NeighbourSearch.hpp"
+
+using namespace Spume;
+
+namespace {
+
+std::unique_ptr<Kernel> makeKernel(const std::string& type, int dim, scalar l0, const std::string& extra = "") {
+  Dictionary d = Dictionary::fromString("type " + type + "; " + extra);
+  return Kernel::New(d, dim, l0);
+}
+
+const char* sphKernels[] = {"cubicSpline", "wendlandC2", "quinticSpline"};
+
+}  // namespace
+
+TEST(Kernels, SphKernelsSumToOneOnALattice) {
+  for (int dim : {2, 3})
+    for (const char* type : sphKernels)
+      for (const char* h : {"", "h 1.5;", "h 2.0;"}) {  // the default, then wider
+        auto k = makeKernel(type, dim, 0.01, h);
+        const LatticeSums s = latticeSums(*k);
+        EXPECT_NEAR(s.volumeSum, 1.0, 0.01) << type << " " << dim << "D " << h;
+        EXPECT_NEAR(s.firstMoment.norm(), 0.0, 1e-12) << type << " " << dim << "D";
+      }
+}
+
+TEST(Kernels, CompactSupportAndPositivity) {
+  for (int dim : {2, 3})
+    for (const char* type : {"cubicSpline", "wendlandC2", "quinticSpline", "mps"}) {
+      auto k = makeKernel(type, dim, 0.1);
+      const scalar R = k->radius();
+      EXPECT_GT(R, 0.1) << type;
+      EXPECT_EQ(k->w(R), 0.0) << type;
+      EXPECT_EQ(k->w(1.5 * R), 0.0) << type;
+      EXPECT_GT(k->w(0.99 * R), 0.0) << type;
+      for (int i = 1; i < 100; ++i) EXPECT_GE(k->w(R * i / 100.0), 0.0) << type;
+    }
+}
+
+TEST(Kernels, DerivativeMatchesFiniteDifference) {
+  for (int dim : {2, 3})
+    for (const char* type : sphKernels) {
+      auto k = makeKernel(type, dim, 0.1);
+      for (int i = 1; i < 50; ++i) {
+        const scalar r = k->radius() * i / 50.0, e = 1e-7;
+        const scalar fd = (k->w(r + e) - k->w(r - e)) / (2 * e);
+        EXPECT_NEAR(k->dwdr(r), fd, 1e-5 * (1 + std::abs(fd))) << type << " r=" << r;
+      }
+    }
+}
+
+TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
+  // A jittered lattice; weights symmetric in i,j, gradients antisymmetric.
+  std::vector<Vec3> x;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) x.emplace_back(0.1 * i + 0.013 * std::sin(7.0 * i + j), 0.1 * j + 0.01 * std::cos(3.0 * j - i), 0);
+  for (const char* type : sphKernels) {
+    auto k = makeKernel(type, 2, 0.1);
+    NeighbourSearch search(2, k->radius());
+    NeighbourList list;
+    search.build(x, list);
+    std::vector<scalar> w;
+    std::vector<Vec3> gw;
+    k->weights(list, w);
+    k->gradients(list, gw);
+    ASSERT_EQ(w.size(), list.pairs());
+    for (std::size_t i = 0; i < list.particles(); ++i)
+      for (std::size_t a = list.begin(i); a < list.end(i); ++a) {
+        EXPECT_DOUBLE_EQ(w[a], k->w(list.dist[a]));
+        const std::size_t j = list.j[a];
+        for (std::size_t b = list.begin(j); b < list.end(j); ++b)
+          if (static_cast<std::size_t>(list.j[b]) == i) {
+            EXPECT_DOUBLE_EQ(w[a], w[b]);
+            EXPECT_NEAR((gw[a] + gw[b]).norm(), 0.0, 1e-9 * gw[a].norm() + 1e-12);
+          }
+        // grad_i W points from i towards j: W falls as x_i moves away from x_j.
+        if (list.dist[a] > 0) {
+          EXPECT_GE(gw[a].dot(list.rij[a]), 0.0);
+        }
+      }
+  }
+}
+
+TEST(Kernels, MpsKernelIsFiniteAtZeroDistance) {
+  auto k = makeKernel("mps", 2, 0.1);
+  EXPECT_TRUE(std::isfinite(k->w(0.0)));
+  EXPECT_GT(k->w(0.0), k->w(0.05));
+  EXPECT_FALSE(k->hasGradient());
+  NeighbourList list;
+  list.offsets = {0, 1, 2};
+  list.j = {1, 0};
+  list.rij = {Vec3::Zero(), Vec3::Zero()};
+  list.dist = {0.0, 0.0};
+  std::vector<scalar> w;
+  k->weights(list, w);
+  EXPECT_TRUE(std::isfinite(w[0]));
+}
+
+TEST(Kernels, MpsLatticeConstantsMatchTheTable) {
+  std::ifstream in(SPUME_TEST_DATA_DIR "/latticeConstants.csv");
+  ASSERT_TRUE(in) << "latticeConstants.csv missing";
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("dimensions", 0) == 0) continue;
+    std::stringstream ss(line);
+    std::string f[5];
+    for (auto& s : f) std::getline(ss, s, ',');
+    const int dim = std::stoi(f[0]);
+    const double re = std::stod(f[1]), n0 = std::stod(f[2]), lambda = std::stod(f[3]);
+    const long nb = std::stol(f[4]);
+    const scalar l0 = 0.025;
+    auto k = makeKernel("mps", dim, l0, "re " + f[1] + ";");
+    const LatticeSums s = latticeSums(*k);
+    EXPECT_NEAR(s.n0, n0, 1e-5) << dim << "D re=" << re;
+    EXPECT_NEAR(s.lambda / (l0 * l0), lambda, 1e-5) << dim << "D re=" << re;
+    EXPECT_EQ(s.neighbours, nb) << dim << "D re=" << re;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
+}
+
+TEST(Kernels, UnknownKernelNamesTheClosestAndTheLine) {
+  Dictionary d = Dictionary::fromString("\n\ntype  wendlandC3;\n", "system/schemes");
+  try {
+    Kernel::New(d, 2, 0.1);
+    FAIL() << "no error";
+  } catch (const FatalIOError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("unknown kernel 'wendlandC3'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("did you mean 'wendlandC2'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("registered: cubicSpline mps quinticSpline wendlandC2"), std::string::npos) << msg;
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+TEST(Kernels, BadParametersAreLocatedErrors) {
+  EXPECT_THROW(makeKernel("mps", 2, 0.1, "re 0.5;"), FatalIOError);
+  EXPECT_THROW(makeKernel("wendlandC2", 2, 0.1, "h -1;"), FatalIOError);
+}

@@ -1,0 +1,77 @@
+// Time control: write times hit exactly, names round-trip, limits respected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "time/Time.hpp"
+
+using namespace Spume;
+
+namespace {
+Time makeTime(const std::string& text) { return Time(Dictionary::fromString(text, "system/controlDict")); }
+}  // namespace
+
+TEST(Time, NamesRoundTripWithoutRoundOff) {
+  EXPECT_EQ(Time::timeName(0.1 + 0.2), "0.3");
+  EXPECT_EQ(Time::timeName(0), "0");
+  EXPECT_EQ(Time::timeName(1), "1");
+  EXPECT_EQ(Time::timeName(0.025), "0.025");
+  EXPECT_EQ(Time::timeName(1e-5), "1e-05");
+  EXPECT_EQ(Time::timeName(12.5), "12.5");
+  const double t = 0.123456789012345;
+  EXPECT_NEAR(std::stod(Time::timeName(t)), t, 1e-12 * t);
+}
+
+TEST(Time, RunTimeWritesLandExactlyOnWriteTimes) {
+  Time time = makeTime("endTime 0.5; deltaT 0.03; adjustTimeStep yes; writeControl runTime; writeInterval 0.1;");
+  std::vector<std::string> written;
+  int steps = 0;
+  while (time.running()) {
+    time.adjustDeltaT(0.03);
+    time.advance();
+    ++steps;
+    ASSERT_LT(steps, 1000);
+    if (time.writeTime()) written.push_back(time.timeName());
+    EXPECT_LE(time.deltaT(), 0.03 * (1 + 1e-12));
+  }
+  EXPECT_EQ(written, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5"}));
+  EXPECT_EQ(time.value(), 0.5);
+}
+
+TEST(Time, AdjustedStepGrowsAtMostTwentyPercent) {
+  Time time = makeTime("endTime 10; deltaT 1e-3; adjustTimeStep yes; writeInterval 5; maxDeltaT 0.5;");
+  time.adjustDeltaT(1e-3);
+  time.advance();
+  time.adjustDeltaT(1.0);
+  EXPECT_NEAR(time.deltaT(), 1.2e-3, 1e-15);
+  for (int i = 0; i < 100; ++i) {
+    time.adjustDeltaT(1.0);
+    time.advance();
+  }
+  EXPECT_LE(time.deltaT(), 0.5);
+}
+
+TEST(Time, TimeStepWriteControlCountsSteps) {
+  Time time = makeTime("endTime 1; deltaT 0.1; writeControl timeStep; writeInterval 3;");
+  std::vector<std::int64_t> at;
+  while (time.running()) {
+    time.adjustDeltaT(1);
+    time.advance();
+    if (time.writeTime()) at.push_back(time.timeIndex());
+  }
+  EXPECT_EQ(at, (std::vector<std::int64_t>{3, 6, 9, 10}));  // 10: the end is always written
+}
+
+TEST(Time, BadEntriesAreLocatedErrors) {
+  EXPECT_THROW(makeTime("endTime 1; deltaT -1; writeInterval 1;"), FatalIOError);
+  EXPECT_THROW(makeTime("endTime 1; deltaT 0.1; writeInterval 1; writeControl sometimes;"), FatalIOError);
+  EXPECT_THROW(makeTime("endTime 1; deltaT 0.1; writeInterval 1; startFrom middle;"), FatalIOError);
+  EXPECT_THROW(makeTime("deltaT 0.1; writeInterval 1;"), FatalIOError);
+  try {
+    makeTime("endTime 1;\ndeltaT 0.1;\nwriteInterval 0;\n");
+    FAIL();
+  } catch (const FatalIOError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}
