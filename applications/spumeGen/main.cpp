@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
     std::vector<const Entry*> regionEntries;
     for (const auto& e : regions.entries()) {
       if (!e->isDict()) throw FatalIOError("regions: '" + e->keyword() + "' is not a dictionary", e->file(), e->line());
+      e->markUsed();
       const Dictionary& d = e->dict();
       const int idx = static_cast<int>(regionEntries.size());
       regionEntries.push_back(e.get());
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
     const std::string name = Time::timeName(c.time().startTime());
     auto sets = writeTimeDirectory(c.path(), name, c.time().startTime(), p, state);
     writePvdIndex(c.path());
-    c.reportUnused();
+    pd.reportUnused();
     std::cout << "spumeGen: " << p.size() << " particles (l0 = " << l0 << ") written to " << name << "/:";
     for (const auto& s : sets) std::cout << ' ' << s;
     std::cout << "\n";

@@ -39,9 +39,12 @@ std::string quoted(const std::string& text) {
 
 std::string tokenText(const Token& t) {
   switch (t.kind) {
-    case Token::Kind::String: return quoted(t.text);
-    case Token::Kind::Verbatim: return "#{" + t.text + "#}";
-    default: return t.text;
+    case Token::Kind::String:
+      return quoted(t.text);
+    case Token::Kind::Verbatim:
+      return "#{" + t.text + "#}";
+    default:
+      return t.text;
   }
 }
 
@@ -89,9 +92,9 @@ bool toInt64(const Token& t, long long& out) {
     found.append(1, '\'').append(value).append(1, '\'');
   }
   const std::string dictName = e.owner() ? e.owner()->name() : std::string("?");
-  throw FatalIOError("keyword '" + e.keyword() + "' in dictionary '" + dictName + "': expected " + expected +
-                         ", found " + found,
-                     e.file(), e.line());
+  throw FatalIOError(
+      "keyword '" + e.keyword() + "' in dictionary '" + dictName + "': expected " + expected + ", found " + found,
+      e.file(), e.line());
 }
 
 const std::vector<Token>& valueTokens(const Entry& e, const char* expected) {
@@ -175,8 +178,7 @@ bool Token::isInteger() const {
   if (kind != Kind::Number || text.empty()) return false;
   const std::size_t i = (text[0] == '+' || text[0] == '-') ? 1 : 0;
   if (isHexInteger(text, i)) return true;
-  return text.size() > i &&
-         std::all_of(text.begin() + i, text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return text.size() > i && std::all_of(text.begin() + i, text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
 double Token::number() const { return std::strtod(text.c_str(), nullptr); }

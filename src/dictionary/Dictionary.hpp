@@ -4,7 +4,6 @@
 // Every entry remembers its file and line; every lookup marks the entry used,
 // so keys that no model read can be reported.
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -23,7 +22,7 @@ struct PatternMatcher;
 struct Token {
   enum class Kind { Word, String, Number, Punctuation, Verbatim };  // Verbatim: a #{ ... #} block
   Kind kind = Kind::Word;
-  std::string text;    // as written (a String without its quotes)
+  std::string text;  // as written (a String without its quotes)
   std::string file;
   int line = 0;
   bool isInteger() const;  // a Number with no '.', exponent, inf or nan
@@ -38,7 +37,7 @@ class Entry {
   int line() const { return line_; }
   bool isDict() const { return dict_ != nullptr; }
   bool isPattern() const { return pattern_; }  // a quoted regex key
-  const Dictionary& dict() const;               // throws if not a dictionary
+  const Dictionary& dict() const;              // throws if not a dictionary
   const std::vector<Token>& tokens() const { return tokens_; }
   std::string valueString() const;  // the value tokens joined as OpenFOAM prints them
   bool used() const { return used_; }
@@ -92,10 +91,11 @@ class Dictionary {
   const Dictionary& topDict() const;
 
   // Lookup: a plain keyword, then pattern keys (last first). A key may be a
-  // scoped path "a/b/c" into sub-dictionaries.
+  // scoped path "a/b/c" into sub-dictionaries. found() and isDict() do not
+  // count as a use of the entry; the other lookups do.
   bool found(const std::string& key) const;
   const Entry* findEntry(const std::string& key) const;
-  const Entry& lookupEntry(const std::string& key) const;  // FatalIOError if absent
+  const Entry& lookupEntry(const std::string& key) const;   // FatalIOError if absent
   const Dictionary& subDict(const std::string& key) const;  // FatalIOError if absent/not a dict
   const Dictionary* findDict(const std::string& key) const;
   bool isDict(const std::string& key) const;
@@ -161,16 +161,26 @@ class Dictionary {
 };
 
 // The conversions get<T> supports, defined in Dictionary.cpp.
-template <> scalar Dictionary::convert<scalar>(const Entry&);
-template <> label Dictionary::convert<label>(const Entry&);
-template <> globalId Dictionary::convert<globalId>(const Entry&);
-template <> bool Dictionary::convert<bool>(const Entry&);
-template <> word Dictionary::convert<word>(const Entry&);
-template <> Vec3 Dictionary::convert<Vec3>(const Entry&);
-template <> std::vector<scalar> Dictionary::convert<std::vector<scalar>>(const Entry&);
-template <> std::vector<label> Dictionary::convert<std::vector<label>>(const Entry&);
-template <> std::vector<word> Dictionary::convert<std::vector<word>>(const Entry&);
-template <> std::vector<Vec3> Dictionary::convert<std::vector<Vec3>>(const Entry&);
+template <>
+scalar Dictionary::convert<scalar>(const Entry&);
+template <>
+label Dictionary::convert<label>(const Entry&);
+template <>
+globalId Dictionary::convert<globalId>(const Entry&);
+template <>
+bool Dictionary::convert<bool>(const Entry&);
+template <>
+word Dictionary::convert<word>(const Entry&);
+template <>
+Vec3 Dictionary::convert<Vec3>(const Entry&);
+template <>
+std::vector<scalar> Dictionary::convert<std::vector<scalar>>(const Entry&);
+template <>
+std::vector<label> Dictionary::convert<std::vector<label>>(const Entry&);
+template <>
+std::vector<word> Dictionary::convert<std::vector<word>>(const Entry&);
+template <>
+std::vector<Vec3> Dictionary::convert<std::vector<Vec3>>(const Entry&);
 
 // Closest candidates for a misspelt name (edit distance), for "did you mean".
 std::vector<std::string> closestMatches(const std::string& name, const std::vector<std::string>& candidates,

@@ -11,10 +11,17 @@ namespace Spume {
 
 namespace {
 
-constexpr const char* unsupportedDirectives[] = {
-    "includeEtc", "includeEtcIfPresent", "includeFunc", "includeFuncIfPresent", "includeModel", "calc",
-    "codeStream", "eval", "if", "ifeq", "else", "elif", "endif", "message", "warn", "error",
-    "default", "overwrite", "merge", "word", "dynamicCode"};
+constexpr const char* unsupportedDirectives[] = {"includeEtc",   "includeEtcIfPresent",
+                                                 "includeFunc",  "includeFuncIfPresent",
+                                                 "includeModel", "calc",
+                                                 "codeStream",   "eval",
+                                                 "if",           "ifeq",
+                                                 "else",         "elif",
+                                                 "endif",        "message",
+                                                 "warn",         "error",
+                                                 "default",      "overwrite",
+                                                 "merge",        "word",
+                                                 "dynamicCode"};
 
 bool isUnsupportedDirective(const std::string& name) {
   return std::find(std::begin(unsupportedDirectives), std::end(unsupportedDirectives), name) !=
@@ -23,12 +30,18 @@ bool isUnsupportedDirective(const std::string& name) {
 
 std::string describe(const RawToken& t) {
   switch (t.kind) {
-    case RawToken::Kind::String: return "\"" + t.text + "\"";
-    case RawToken::Kind::Variable: return "$" + t.text;
-    case RawToken::Kind::Directive: return "#" + t.text;
-    case RawToken::Kind::Verbatim: return "#{...#}";
-    case RawToken::Kind::End: return "end of file";
-    default: return t.text;
+    case RawToken::Kind::String:
+      return "\"" + t.text + "\"";
+    case RawToken::Kind::Variable:
+      return "$" + t.text;
+    case RawToken::Kind::Directive:
+      return "#" + t.text;
+    case RawToken::Kind::Verbatim:
+      return "#{...#}";
+    case RawToken::Kind::End:
+      return "end of file";
+    default:
+      return t.text;
   }
 }
 
@@ -78,11 +91,21 @@ void appendDictTokens(std::vector<Token>& out, const Dictionary& d, const std::s
 Token DictionaryParser::makeToken(const RawToken& t, const std::string& file) {
   Token out;
   switch (t.kind) {
-    case RawToken::Kind::String: out.kind = Token::Kind::String; break;
-    case RawToken::Kind::Number: out.kind = Token::Kind::Number; break;
-    case RawToken::Kind::Punctuation: out.kind = Token::Kind::Punctuation; break;
-    case RawToken::Kind::Verbatim: out.kind = Token::Kind::Verbatim; break;
-    default: out.kind = Token::Kind::Word; break;
+    case RawToken::Kind::String:
+      out.kind = Token::Kind::String;
+      break;
+    case RawToken::Kind::Number:
+      out.kind = Token::Kind::Number;
+      break;
+    case RawToken::Kind::Punctuation:
+      out.kind = Token::Kind::Punctuation;
+      break;
+    case RawToken::Kind::Verbatim:
+      out.kind = Token::Kind::Verbatim;
+      break;
+    default:
+      out.kind = Token::Kind::Word;
+      break;
   }
   out.text = t.text;
   out.file = file;
@@ -94,8 +117,7 @@ std::string DictionaryParser::readFileText(const std::filesystem::path& file, co
                                            const std::string& fromFile, int fromLine) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
-    throw FatalIOError("cannot open file '" + displayName + "'", fromFile.empty() ? displayName : fromFile,
-                       fromLine);
+    throw FatalIOError("cannot open file '" + displayName + "'", fromFile.empty() ? displayName : fromFile, fromLine);
   }
   std::ostringstream ss;
   ss << in.rdbuf();
@@ -126,8 +148,7 @@ std::vector<Token> DictionaryParser::parseValue(const std::string& text, const D
   Tokenizer tok(text, scope.file());
   ValueResult v = p.readValue(scope, tok, "<value>", 1, true);
   if (tok.peek().kind != RawToken::Kind::End) {
-    throw FatalIOError("a value may not contain ';' outside brackets: '" + text + "'", scope.file(),
-                       tok.peek().line);
+    throw FatalIOError("a value may not contain ';' outside brackets: '" + text + "'", scope.file(), tok.peek().line);
   }
   return std::move(v.tokens);
 }
@@ -160,17 +181,23 @@ void DictionaryParser::parseEntries(Dictionary& dict, Tokenizer& tok, bool inBra
         }
         if (t.text[0] == ';') break;  // a stray ';', e.g. after '}'
         throw FatalIOError("expected a keyword, found '" + t.text + "'", tok.file(), t.line);
-      case RawToken::Kind::Directive: directive(dict, tok, t, depth); break;
-      case RawToken::Kind::Variable: mergeMacroDict(dict, tok, t); break;
+      case RawToken::Kind::Directive:
+        directive(dict, tok, t, depth);
+        break;
+      case RawToken::Kind::Variable:
+        mergeMacroDict(dict, tok, t);
+        break;
       case RawToken::Kind::Word:
-      case RawToken::Kind::String: parseKeywordEntry(dict, tok, std::move(t), depth, skipHeader); break;
-      default: throw FatalIOError("expected a keyword, found '" + describe(t) + "'", tok.file(), t.line);
+      case RawToken::Kind::String:
+        parseKeywordEntry(dict, tok, std::move(t), depth, skipHeader);
+        break;
+      default:
+        throw FatalIOError("expected a keyword, found '" + describe(t) + "'", tok.file(), t.line);
     }
   }
 }
 
-void DictionaryParser::parseKeywordEntry(Dictionary& dict, Tokenizer& tok, RawToken key, int depth,
-                                         bool skipHeader) {
+void DictionaryParser::parseKeywordEntry(Dictionary& dict, Tokenizer& tok, RawToken key, int depth, bool skipHeader) {
   auto e = std::make_unique<Entry>();
   e->keyword_ = std::move(key.text);
   e->file_ = tok.file();
@@ -212,9 +239,10 @@ void DictionaryParser::parseKeywordEntry(Dictionary& dict, Tokenizer& tok, RawTo
 }
 
 DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scope, Tokenizer& tok,
-                                                          const std::string& keyword, int keywordLine,
-                                                          bool untilEnd) {
+                                                          const std::string& keyword, int keywordLine, bool untilEnd) {
   ValueResult r;
+  std::vector<Token>& out = scratch_;
+  out.clear();
   struct Open {
     char c;
     int line;
@@ -276,14 +304,13 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
       if (c == '(' || c == '[' || c == '{') {
         open.push_back({c, t.line, cur->file()});
         if (open.size() > static_cast<std::size_t>(maxNesting)) {
-          throw FatalIOError("brackets nested deeper than " + std::to_string(maxNesting) + " levels",
-                             cur->file(), t.line);
+          throw FatalIOError("brackets nested deeper than " + std::to_string(maxNesting) + " levels", cur->file(),
+                             t.line);
         }
       } else if (c == ')' || c == ']' || c == '}') {
         if (open.empty()) {
           if (c == '}' && inMain && !untilEnd) throw missingSemicolon();
-          throw FatalIOError(std::string("unbalanced '") + c + "': no matching opening bracket", cur->file(),
-                             t.line);
+          throw FatalIOError(std::string("unbalanced '") + c + "': no matching opening bracket", cur->file(), t.line);
         }
         if (closing(open.back().c) != c) {
           throw FatalIOError(std::string("unbalanced brackets: '") + c + "' closes the '" + open.back().c +
@@ -292,7 +319,7 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
         }
         open.pop_back();
       }
-      r.tokens.push_back(makeToken(t, cur->file()));
+      out.push_back(makeToken(t, cur->file()));
       count(1, cur->file(), t.line);
     } else if (t.kind == RawToken::Kind::Variable) {
       const Entry* m = findMacro(scope, t.text, cur->file(), t.line);
@@ -302,8 +329,7 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
                            cur->file(), t.line);
       }
       m->markUsed();
-      if (m->isDict() && inMain && open.empty() && r.tokens.empty() && !untilEnd &&
-          tok.peek().isPunctuation(';')) {
+      if (m->isDict() && inMain && open.empty() && out.empty() && !untilEnd && tok.peek().isPunctuation(';')) {
         // `key $dict;` makes key a copy of the dictionary.
         r.dict = std::make_shared<Dictionary>(m->dict());
         clearRanges(*r.dict);
@@ -314,15 +340,15 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
         tok.next();
         break;
       }
-      const std::size_t before = r.tokens.size();
+      const std::size_t before = out.size();
       if (m->isDict()) {
-        r.tokens.push_back(Token{Token::Kind::Punctuation, "{", cur->file(), t.line});
-        appendDictTokens(r.tokens, m->dict(), cur->file(), t.line);
-        r.tokens.push_back(Token{Token::Kind::Punctuation, "}", cur->file(), t.line});
+        out.push_back(Token{Token::Kind::Punctuation, "{", cur->file(), t.line});
+        appendDictTokens(out, m->dict(), cur->file(), t.line);
+        out.push_back(Token{Token::Kind::Punctuation, "}", cur->file(), t.line});
       } else {
-        for (const auto& mt : m->tokens()) r.tokens.push_back(Token{mt.kind, mt.text, cur->file(), t.line});
+        for (const auto& mt : m->tokens()) out.push_back(Token{mt.kind, mt.text, cur->file(), t.line});
       }
-      count(r.tokens.size() - before, cur->file(), t.line);
+      count(out.size() - before, cur->file(), t.line);
     } else if (t.kind == RawToken::Kind::Directive) {
       if (t.text == "include" || t.text == "includeIfPresent" || t.text == "sinclude") {
         const RawToken fileTok = cur->next();
@@ -339,13 +365,13 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
         }
         const std::string canon = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).string();
         if (std::find(includeStack_.begin(), includeStack_.end(), canon) != includeStack_.end()) {
-          throw FatalIOError("include cycle: '" + cur->file() + "' includes '" + path.string() +
-                                 "', which is already being read",
-                             cur->file(), t.line);
+          throw FatalIOError(
+              "include cycle: '" + cur->file() + "' includes '" + path.string() + "', which is already being read",
+              cur->file(), t.line);
         }
         if (includeStack_.size() > static_cast<std::size_t>(maxIncludeDepth)) {
-          throw FatalIOError("includes nested deeper than " + std::to_string(maxIncludeDepth) + " levels",
-                             cur->file(), t.line);
+          throw FatalIOError("includes nested deeper than " + std::to_string(maxIncludeDepth) + " levels", cur->file(),
+                             t.line);
         }
         texts.push_back(readFileText(path, path.string(), cur->file(), t.line));
         includeStack_.push_back(canon);
@@ -357,7 +383,7 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
                                                          : "unknown directive '#" + t.text + "'"),
                          cur->file(), t.line);
     } else {
-      r.tokens.push_back(makeToken(t, cur->file()));
+      out.push_back(makeToken(t, cur->file()));
       count(1, cur->file(), t.line);
     }
     if (inMain) {
@@ -366,6 +392,7 @@ DictionaryParser::ValueResult DictionaryParser::readValue(const Dictionary& scop
       r.hasRange = true;
     }
   }
+  r.tokens.assign(std::make_move_iterator(out.begin()), std::make_move_iterator(out.end()));
   return r;
 }
 
@@ -394,8 +421,8 @@ void DictionaryParser::directive(Dictionary& dict, Tokenizer& tok, const RawToke
   if (name == "include" || name == "includeIfPresent" || name == "sinclude") {
     const RawToken fileTok = tok.next();
     if (fileTok.kind != RawToken::Kind::String && fileTok.kind != RawToken::Kind::Word) {
-      throw FatalIOError("expected a file name after '#" + name + "', found '" + describe(fileTok) + "'",
-                         tok.file(), t.line);
+      throw FatalIOError("expected a file name after '#" + name + "', found '" + describe(fileTok) + "'", tok.file(),
+                         t.line);
     }
     include(dict, tok, t, fileTok, name != "include", depth);
   } else if (name == "remove") {
@@ -470,8 +497,7 @@ std::filesystem::path DictionaryParser::includePath(const Dictionary& scope, con
     } else if (const char* env = var.empty() ? nullptr : std::getenv(var.c_str())) {
       expanded += env;
     } else {
-      throw FatalIOError("cannot expand '$" + var + "' in include file name '" + s + "'", tok.file(),
-                         fileToken.line);
+      throw FatalIOError("cannot expand '$" + var + "' in include file name '" + s + "'", tok.file(), fileToken.line);
     }
   }
   std::filesystem::path p(expanded);
@@ -490,9 +516,9 @@ void DictionaryParser::include(Dictionary& dict, Tokenizer& tok, const RawToken&
   }
   const std::string canon = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).string();
   if (std::find(includeStack_.begin(), includeStack_.end(), canon) != includeStack_.end()) {
-    throw FatalIOError("include cycle: '" + tok.file() + "' includes '" + path.string() +
-                           "', which is already being read",
-                       tok.file(), t.line);
+    throw FatalIOError(
+        "include cycle: '" + tok.file() + "' includes '" + path.string() + "', which is already being read", tok.file(),
+        t.line);
   }
   if (includeStack_.size() > static_cast<std::size_t>(maxIncludeDepth)) {
     throw FatalIOError("includes nested deeper than " + std::to_string(maxIncludeDepth) + " levels", tok.file(),

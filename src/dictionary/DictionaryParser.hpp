@@ -27,8 +27,7 @@ class DictionaryParser {
   // The tokens of a value written as text, macros resolved in `scope`.
   static std::vector<Token> parseValue(const std::string& text, const Dictionary& scope);
   // The entry a macro name refers to, by OpenFOAM's scoping rules, or null.
-  static const Entry* findMacro(const Dictionary& scope, const std::string& name, const std::string& file,
-                                int line);
+  static const Entry* findMacro(const Dictionary& scope, const std::string& name, const std::string& file, int line);
 
  private:
   struct ValueResult {
@@ -40,9 +39,10 @@ class DictionaryParser {
 
   std::vector<std::string> includeStack_;  // canonical paths of the files being read
   std::size_t tokenCount_ = 0;
+  // Reused for every value, so that each entry's tokens take one exact allocation.
+  std::vector<Token> scratch_;
 
-  void parseEntries(Dictionary& dict, Tokenizer& tok, bool inBraces, int depth, bool skipHeader,
-                    std::size_t* closeEnd);
+  void parseEntries(Dictionary& dict, Tokenizer& tok, bool inBraces, int depth, bool skipHeader, std::size_t* closeEnd);
   void parseKeywordEntry(Dictionary& dict, Tokenizer& tok, RawToken key, int depth, bool skipHeader);
   ValueResult readValue(const Dictionary& scope, Tokenizer& tok, const std::string& keyword, int keywordLine,
                         bool untilEnd);
@@ -59,8 +59,8 @@ class DictionaryParser {
   // Entries copied by a macro are not where their bytes are: they cannot be edited in place.
   static void clearRanges(Dictionary& d);
   static const Entry* searchIn(const Dictionary& d, const std::string& key, bool recursive);
-  static const Entry* dotScoped(const Dictionary& d, const std::string& key, bool recursive,
-                                const std::string& macro, const std::string& file, int line);
+  static const Entry* dotScoped(const Dictionary& d, const std::string& key, bool recursive, const std::string& macro,
+                                const std::string& file, int line);
 };
 
 }  // namespace Spume

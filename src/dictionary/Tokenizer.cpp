@@ -10,9 +10,7 @@ namespace Spume {
 namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-bool isPunct(char c) {
-  return c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']';
-}
+bool isPunct(char c) { return c == ';' || c == '{' || c == '}' || c == '(' || c == ')' || c == '[' || c == ']'; }
 bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
 }  // namespace
@@ -202,8 +200,8 @@ void Tokenizer::scanWord(RawToken& t) {
   const std::size_t start = pos_;
   const char c = text_[pos_];
   // A number ends at any delimiter, including '(' so that sized lists 3(1 2 3) split.
-  const bool maybeNumber = (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'i' || c == 'I' ||
-                           c == 'n' || c == 'N';
+  const bool maybeNumber =
+      (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'i' || c == 'I' || c == 'n' || c == 'N';
   if (maybeNumber) {
     std::size_t e = pos_;
     while (!atDelimiter(e)) ++e;

@@ -1,6 +1,8 @@
 #include "numerics/LinearSolver.hpp"
 
+#include <cmath>
 #include <ostream>
+#include <sstream>
 
 namespace Spume {
 
@@ -12,16 +14,76 @@ std::ostream& operator<<(std::ostream& os, const SolverPerformance& p) {
 
 std::unique_ptr<LinearSolver> LinearSolver::New(const Dictionary& dict) { return Table::New(dict, "solver", dict); }
 
-LinearSolver::LinearSolver(const Dictionary& dict)
+namespace {
+
+LinearSolver::OnFailure readOnFailure(const Dictionary& dict) {
+  const Entry* e = dict.findEntry("onFailure");
+  if (!e) return LinearSolver::OnFailure::warn;
+  const auto value = Dictionary::convert<word>(*e);
+  if (value == "warn") return LinearSolver::OnFailure::warn;
+  if (value == "fatal") return LinearSolver::OnFailure::fatal;
+  throw FatalIOError("linear solver: onFailure must be warn or fatal, not '" + value + "'", e->file(), e->line());
+}
+
+// The keyword of a sub-dictionary is the field it solves for.
+std::string fieldOf(const Dictionary& dict) {
+  if (!dict.parent()) return "";
+  const auto& name = dict.name();
+  return name.substr(name.find_last_of('/') + 1);
+}
+
+}  // namespace
+
+LinearSolver::LinearSolver(const Dictionary& dict, std::string type)
     : tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-8)),
-      maxIter_(dict.getOrDefault<label>("maxIter", 1000)) {
+      maxIter_(dict.getOrDefault<label>("maxIter", 1000)),
+      onFailure_(readOnFailure(dict)),
+      type_(std::move(type)),
+      field_(fieldOf(dict)) {
   if (!(tolerance_ > 0)) throw FatalIOError("linear solver: tolerance must be positive", dict.file(), dict.line());
   if (maxIter_ < 1) throw FatalIOError("linear solver: maxIter must be at least 1", dict.file(), dict.line());
 }
 
 std::vector<KeywordInfo> LinearSolver::keywords() {
   return {{"tolerance", "1e-8", "-", "relative residual |b - Ax| / |b| to reach"},
-          {"maxIter", "1000", "-", "iteration limit"}};
+          {"maxIter", "1000", "-", "iteration limit"},
+          {"onFailure", "warn", "-", "warn | fatal: what a solve that does not converge does"}};
+}
+
+SolverPerformance LinearSolver::solve(const Matrix& A, const Vector& b, Vector& x) {
+  SolverPerformance perf;
+  perf.solver = type_;
+  perf.field = field_;
+  const std::string what = type_ + " solving for " + (field_.empty() ? "x" : field_);
+  if (A.rows() != A.cols() || A.rows() != b.size()) {
+    std::ostringstream msg;
+    msg << what << ": the matrix is " << A.rows() << " x " << A.cols() << ", the right-hand side has " << b.size()
+        << " rows";
+    throw FatalError(msg.str());
+  }
+  if (x.size() != b.size()) x = Vector::Zero(b.size());
+  const scalar bnorm = b.norm();
+  if (!std::isfinite(bnorm)) throw FatalError(what + ": the right-hand side is not finite (NaN or Inf)");
+  if (bnorm == 0) {
+    x.setZero();
+    perf.converged = true;
+    return perf;
+  }
+  perf.initialResidual = (b - A * x).norm() / bnorm;
+  solveSystem(A, b, x, perf);
+  if (!std::isfinite(perf.finalResidual)) perf.converged = false;
+  return perf;
+}
+
+void LinearSolver::check(const SolverPerformance& perf, std::int64_t step) const {
+  if (perf.converged) return;
+  std::ostringstream msg;
+  msg << "linear solver " << perf.solver << " did not converge solving for " << (perf.field.empty() ? "x" : perf.field)
+      << " at step " << step << ": residual " << perf.finalResidual << " after " << perf.iterations
+      << (perf.iterations == 1 ? " iteration" : " iterations") << " (tolerance " << tolerance_ << ", maxIter "
+      << maxIter_ << ")";
+  if (onFailure_ == OnFailure::fatal || !std::isfinite(perf.finalResidual)) throw FatalError(msg.str());
+  warning(msg.str());
 }
 
 }  // namespace Spume

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -256,8 +256,7 @@ void NeighbourSearch::bin(const std::vector<Vec3>& x) {
     bool finite = true;
     for (int d = 0; d < D; ++d) finite = finite && std::isfinite(p[d]);
     if (!finite)
-      throw FatalError("NeighbourSearch: particle " + std::to_string(bad) + " has a non-finite position " +
-                       str(p));
+      throw FatalError("NeighbourSearch: particle " + std::to_string(bad) + " has a non-finite position " + str(p));
     throw FatalError("NeighbourSearch: particle " + std::to_string(bad) + " at " + str(p) +
                      " is outside the domain box " + str(box_.min) + " " + str(box_.max));
   }
@@ -581,8 +580,8 @@ template <int D, bool MinImage>
 void NeighbourSearch::fillPass(NeighbourList& list) {
   const long nChunks = static_cast<long>(chunkCell_.size()) - 1;
   const PairGeometry g = geometry(px_, py_, pz_, radius_, period_, minImage_);
-  const RowOutput out{list.offsets.data(), list.j.data(), list.rij.empty() ? nullptr : list.rij[0].data(),
-                      list.dist.data(), sorted_.data(), identity_};
+  const RowOutput out{list.offsets.data(), list.j.data(),  list.rij.empty() ? nullptr : list.rij[0].data(),
+                      list.dist.data(),    sorted_.data(), identity_};
 #pragma omp parallel
   {
     Scratch& s = scratch_[omp_get_thread_num()];
@@ -602,8 +601,8 @@ void NeighbourSearch::fillPass(NeighbourList& list) {
           s.rij.resize(3 * candidates);
           s.dist.resize(candidates);
         }
-        found += writeRows<D, MinImage>(g, b, e, rg, found, out, s.order.data(), s.j.data(), s.rij.data(),
-                                        s.dist.data());
+        found +=
+            writeRows<D, MinImage>(g, b, e, rg, found, out, s.order.data(), s.j.data(), s.rij.data(), s.dist.data());
       }
     }
   }

@@ -86,9 +86,9 @@ class NeighbourSearch {
   std::vector<label> histogram_;      // per thread and cell
   std::vector<Scratch> scratch_;      // per thread
   // Pairs are found once, into a buffer per chunk of cells, then written out.
-  std::vector<long> chunkCell_;                  // first cell of each chunk
+  std::vector<long> chunkCell_;                 // first cell of each chunk
   std::vector<std::vector<label>> chunkFound_;  // neighbours (sorted numbering)
-  bool identity_ = false;             // sorted_[k] == k for all particles
+  bool identity_ = false;                       // sorted_[k] == k for all particles
 
   template <int D>
   void buildDim(const std::vector<Vec3>& x, NeighbourList& list);

@@ -32,6 +32,14 @@ std::string exact(double v) {
 void Runner::requestStop(int signal) { stopSignal = signal; }
 
 Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
+  const Dictionary& cd = case_.controlDict();
+  if (const Entry* e = cd.findEntry("writeCompression")) {
+    const word c = Dictionary::convert<word>(*e);
+    if (c == "none" || c == "off") compression_ = VtkCompression::none;
+    else if (c == "lz4") compression_ = VtkCompression::lz4;
+    else if (c == "zlib" || c == "on") compression_ = VtkCompression::zlib;
+    else throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
+  }
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
@@ -39,6 +47,7 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   if (const Dictionary* fns = case_.controlDict().findDict("functions")) {
     for (const auto& e : fns->entries()) {
       if (!e->isDict()) continue;
+      e->markUsed();
       const Dictionary& d = e->dict();
       functions_.push_back(FunctionObject::Table::New(d, "type", e->keyword(), d, case_));
     }
@@ -94,7 +103,8 @@ void Runner::write() {
   state.add("particleSpacing", exact(case_.particleSpacing()));
   solver_->writeState(state.addDict("solver"));
   const std::string name = time.timeName();
-  writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields());
+  writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields(),
+                     compression_);
   writePvdIndex(case_.path());
   for (auto& f : functions_) f->write();
   if (written_.empty() || written_.back() != name) written_.push_back(name);

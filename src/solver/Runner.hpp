@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "io/VtpFile.hpp"
 #include "solver/Case.hpp"
 #include "solver/FunctionObject.hpp"
 #include "solver/ParticleSolver.hpp"
@@ -39,6 +40,7 @@ class Runner {
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::string> written_;  // time names written by this run (purgeWrite)
+  VtkCompression compression_ = VtkCompression::none;
   ParticleSet lastGood_;
   scalar lastGoodTime_ = 0;
   std::int64_t lastGoodIndex_ = 0;

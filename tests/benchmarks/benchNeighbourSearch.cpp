@@ -74,8 +74,7 @@ void buildRate(benchmark::State& state, int dim, int r10, Order order) {
   const double pairs = double(list.pairs());
   state.counters["pairs/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["pairs/particle"] = pairs / double(x.size());
-  state.SetLabel(std::to_string(x.size()) + " particles, " + std::to_string(omp_get_max_threads()) +
-                 " threads");
+  state.SetLabel(std::to_string(x.size()) + " particles, " + std::to_string(omp_get_max_threads()) + " threads");
 }
 
 }  // namespace
@@ -91,8 +90,8 @@ int main(int argc, char** argv) {
   for (int dim : {2, 3})
     for (int r10 : {21, 31})
       for (Order order : {sortedOrder, latticeOrder, shuffledOrder}) {
-        const std::string name = "NeighbourSearch/" + std::to_string(dim) + "D/r" + std::to_string(r10 / 10) +
-                                 "." + std::to_string(r10 % 10) + "l0/" + orderName[order];
+        const std::string name = "NeighbourSearch/" + std::to_string(dim) + "D/r" + std::to_string(r10 / 10) + "." +
+                                 std::to_string(r10 % 10) + "l0/" + orderName[order];
         const int iterations = dim == 2 ? 20 : r10 == 21 ? 10 : 4;
         benchmark::RegisterBenchmark(name.c_str(), buildRate, dim, r10, order)
             ->Iterations(iterations)

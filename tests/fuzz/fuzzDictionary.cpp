@@ -204,8 +204,8 @@ TEST(FuzzDictionary, HostileNestingAndSizes) {
   DictionaryParser::maxTokens = 200'000;
   std::string doubling = "l0 { x 1; }\n";
   for (int i = 1; i < 40; ++i) {
-    doubling += "l" + std::to_string(i) + " { a $l" + std::to_string(i - 1) + "; b $l" + std::to_string(i - 1) +
-                "; }\n";
+    doubling +=
+        "l" + std::to_string(i) + " { a $l" + std::to_string(i - 1) + "; b $l" + std::to_string(i - 1) + "; }\n";
   }
   feed(doubling, "doubling", out);
   DictionaryParser::maxTokens = limit;

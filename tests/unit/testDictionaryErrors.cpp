@@ -85,8 +85,7 @@ TEST(DictionaryErrors, Directives) {
 
 TEST(DictionaryErrors, MacroNotFound) {
   const Caught c = parseError("value 1;\nsub\n{\n  x $valeu;\n}\n");
-  EXPECT_NE(c.message.find("macro '$valeu' is undefined in dictionary 'errors/sub'"), std::string::npos)
-      << c.message;
+  EXPECT_NE(c.message.find("macro '$valeu' is undefined in dictionary 'errors/sub'"), std::string::npos) << c.message;
   EXPECT_NE(c.message.find("did you mean 'value'?"), std::string::npos) << c.message;
   EXPECT_EQ(c.line, 4);
   expectError("a 1;\nb { $a; }\n", "macro '$a' names a value, not a dictionary", 2);
@@ -101,7 +100,7 @@ TEST(DictionaryErrors, BadPatternAndNumberKeyword) {
 
 TEST(DictionaryErrors, NestingDepthIsLimited) {
   std::string deep;
-  for (int i = 0; i < 300; ++i) deep += "d" + std::to_string(i) + " { ";
+  for (int i = 0; i < 300; ++i) deep.append("d").append(std::to_string(i)).append(" { ");
   expectError(deep, "nested deeper than 256", 1);
   std::string brackets = "a ";
   brackets.append(300, '(').append(";");
@@ -111,15 +110,13 @@ TEST(DictionaryErrors, NestingDepthIsLimited) {
 TEST(DictionaryErrors, MissingKeywordWithDidYouMean) {
   const Dictionary d = Dictionary::fromString("\n\nsolvers\n{\n  tolerance 1e-6;\n  relTol 0;\n}\n", "fvSolution");
   const Caught c = lookupError([&] { d.subDict("solvers").get<scalar>("tolerence"); });
-  EXPECT_NE(c.message.find("keyword 'tolerence' is undefined in dictionary 'fvSolution/solvers'"),
-            std::string::npos)
+  EXPECT_NE(c.message.find("keyword 'tolerence' is undefined in dictionary 'fvSolution/solvers'"), std::string::npos)
       << c.message;
   EXPECT_NE(c.message.find("did you mean 'tolerance'?"), std::string::npos) << c.message;
   EXPECT_EQ(c.file, "fvSolution");
   EXPECT_EQ(c.line, 3);
   const Caught scoped = lookupError([&] { d.get<scalar>("solvers/relTl"); });
-  EXPECT_NE(scoped.message.find("keyword 'relTl' is undefined in dictionary 'fvSolution/solvers'"),
-            std::string::npos)
+  EXPECT_NE(scoped.message.find("keyword 'relTl' is undefined in dictionary 'fvSolution/solvers'"), std::string::npos)
       << scoped.message;
   const Caught none = lookupError([&] { d.get<scalar>("zzzzzzzz"); });
   EXPECT_EQ(none.message, "keyword 'zzzzzzzz' is undefined in dictionary 'fvSolution'");

@@ -118,9 +118,9 @@ TEST(DictionaryMacros, EveryScopedForm) {
       "a\n{\n"
       "  x 2;\n"
       "  b\n  {\n"
-      "    plain $top;\n"      // searched up through the parents
+      "    plain $top;\n"  // searched up through the parents
       "    braces ${top};\n"
-      "    slashUp $../x;\n"   // parent, no further search
+      "    slashUp $../x;\n"  // parent, no further search
       "    slashTop $/top;\n"
       "    slashTwoUp $../../top;\n"
       "    slashDown $/q/deep/y;\n"

@@ -281,9 +281,8 @@ TEST_P(Dimensions, OutsideTheBox) {
   x[23] = Vec3(-0.5, 0.5, 0);
   NeighbourSearch search(dim, 0.3);
   search.setBox(box);
-  const std::string expected = dim == 2
-      ? "particle 17 at (1.2 3.4 0) is outside the domain box (0 0 0) (1 1 0)"
-      : "particle 17 at (1.2 3.4 0) is outside the domain box (0 0 0) (1 1 1)";
+  const std::string expected = dim == 2 ? "particle 17 at (1.2 3.4 0) is outside the domain box (0 0 0) (1 1 0)"
+                                        : "particle 17 at (1.2 3.4 0) is outside the domain box (0 0 0) (1 1 1)";
   EXPECT_NE(errorOf(search, x).find(expected), std::string::npos) << errorOf(search, x);
 
   // Ignore: no neighbours for them, and no one sees them.

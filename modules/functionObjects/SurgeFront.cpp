@@ -1,0 +1,188 @@
+#include "SurgeFront.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace Spume {
+
+namespace {
+
+constexpr scalar nan = std::numeric_limits<scalar>::quiet_NaN();
+
+Vec3 unitVector(const Dictionary& dict, const std::string& key, const Vec3& deflt) {
+  const Vec3 v = dict.getOrDefault<Vec3>(key, deflt);
+  if (v.norm() == 0) {
+    const Entry& e = dict.lookupEntry(key);
+    throw FatalIOError("surgeFront: " + key + " must not be the zero vector", e.file(), e.line());
+  }
+  return v.normalized();
+}
+
+scalar positive(const Dictionary& dict, const std::string& key, scalar deflt) {
+  const scalar v = dict.getOrDefault<scalar>(key, deflt);
+  if (!(v > 0)) {
+    const Entry& e = dict.lookupEntry(key);
+    throw FatalIOError("surgeFront: " + key + " must be positive, not " + e.valueString(), e.file(), e.line());
+  }
+  return v;
+}
+
+// |g| from `g 9.81;` or from a vector `g (0 -9.81 0);` as physicalProperties holds it.
+scalar gravityMagnitude(const Entry& e) {
+  const auto& t = e.tokens();
+  const scalar g = !t.empty() && t[0].isPunctuation('(') ? Dictionary::convert<Vec3>(e).norm()
+                                                         : std::abs(Dictionary::convert<scalar>(e));
+  if (!(g > 0)) throw FatalIOError("surgeFront: g must not be zero", e.file(), e.line());
+  return g;
+}
+
+// Row values: "nan" spelt the same on every platform (never "-nan").
+void writeValue(std::ostream& os, scalar v) {
+  if (std::isnan(v))
+    os << " nan";
+  else
+    os << ' ' << v;
+}
+
+std::string vectorText(const Vec3& v) {
+  std::ostringstream os;
+  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
+  return os.str();
+}
+
+}  // namespace
+
+SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
+    : FunctionObject(name, dict, c),
+      direction_(unitVector(dict, "direction", Vec3(1, 0, 0))),
+      origin_(dict.getOrDefault<Vec3>("origin", Vec3::Zero())),
+      floorNormal_(unitVector(dict, "floorNormal", Vec3(0, 1, 0))),
+      floorLevel_(dict.getOrDefault<scalar>("floorLevel", 0)),
+      l0_(c.particleSpacing()),
+      bandHeight_(positive(dict, "bandHeight", 2)),
+      minNeighbours_(dict.getOrDefault<label>("minNeighbours", 2)),
+      writeEvery_(dict.getOrDefault<label>("writeEvery", 1)),
+      front_(nan) {
+  if (std::abs(direction_.dot(floorNormal_)) > 1e-6) {
+    const Entry& e = dict.lookupEntry(dict.found("direction") ? "direction" : "floorNormal");
+    throw FatalIOError("surgeFront: direction must lie in the floor (perpendicular to floorNormal)", e.file(),
+                       e.line());
+  }
+  if (minNeighbours_ < 0) {
+    const Entry& e = dict.lookupEntry("minNeighbours");
+    throw FatalIOError("surgeFront: minNeighbours must be 0 or more", e.file(), e.line());
+  }
+  if (writeEvery_ < 1) {
+    const Entry& e = dict.lookupEntry("writeEvery");
+    throw FatalIOError("surgeFront: writeEvery must be 1 or more (steps)", e.file(), e.line());
+  }
+  if (!(l0_ > 0))
+    throw FatalIOError("surgeFront '" + name + "': the particle spacing l0 is unknown (not in the initial state)",
+                       dict.file(), dict.line());
+  if (dict.found("columnWidth")) {
+    columnWidth_ = positive(dict, "columnWidth", 0);
+    if (const Entry* e = dict.findEntry("g")) {
+      g_ = gravityMagnitude(*e);
+    } else if (const Entry* e = c.hasDict("constant/physicalProperties")
+                                    ? c.dict("constant/physicalProperties").findEntry("g")
+                                    : nullptr) {
+      g_ = gravityMagnitude(*e);
+    } else {
+      const Entry& w = dict.lookupEntry("columnWidth");
+      throw FatalIOError(
+          "surgeFront: columnWidth needs g for T = t sqrt(2 g/a): give g here or in "
+          "constant/physicalProperties",
+          w.file(), w.line());
+    }
+  }
+
+  out_.open(outputDir() / "surgeFront.dat");
+  out_ << std::setprecision(10);
+  out_ << "# surgeFront: leading edge of the fluid on the floor (Martin & Moyce 1952)\n"
+       << "# front = max (x - origin).direction + l0/2 over fluid particles less than " << bandHeight_
+       << " l0 above the floor with at least " << minNeighbours_ << " fluid neighbours within 1.5 l0\n"
+       << "# direction " << vectorText(direction_) << " origin " << vectorText(origin_) << " floorNormal "
+       << vectorText(floorNormal_) << " floorLevel " << floorLevel_ << " l0 " << l0_ << "\n";
+  if (columnWidth_ > 0) out_ << "# Z = front/a, T = t sqrt(2 g/a) with a " << columnWidth_ << " g " << g_ << "\n";
+  out_ << "# nan: no fluid particle on the floor\n";
+  out_ << (columnWidth_ > 0 ? "# Time front Z T\n" : "# Time front\n");
+  out_.flush();
+}
+
+std::vector<KeywordInfo> SurgeFront::keywords() {
+  return {{"direction", "(1 0 0)", "-", "direction in which the front advances (normalised)"},
+          {"origin", "(0 0 0)", "m", "point the front is measured from along direction (the wall behind the column)"},
+          {"floorNormal", "(0 1 0)", "-", "upward normal of the floor (normalised)"},
+          {"floorLevel", "0", "m", "floor position along floorNormal"},
+          {"bandHeight", "2", "l0", "height above the floor within which fluid particles count"},
+          {"minNeighbours", "2", "-", "other fluid particles within 1.5 l0 a particle needs to count (0: all)"},
+          {"columnWidth", "none", "m", "initial column width a; if given, adds Z = front/a and T = t sqrt(2 g/a)"},
+          {"g", "physicalProperties g", "m/s^2", "gravity magnitude (or vector) for T"},
+          {"writeEvery", "1", "steps", "write a row every this many time steps"}};
+}
+
+scalar SurgeFront::measure() {
+  const auto& p = case_.particles();
+  const label fluid = p.findType("fluid");
+  if (fluid < 0) return nan;
+  const auto& x = p.positions();
+  const auto& type = p.types();
+  const scalar band = bandHeight_ * l0_, reach = 1.5 * l0_;
+
+  // Neighbours of a particle in the band lie below band + reach: only those
+  // particles are gathered, so the cost beyond one pass is a sort of a few
+  // layers along the floor.
+  near_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (type[i] != fluid) continue;
+    const scalar h = floorNormal_.dot(x[i]) - floorLevel_;
+    if (h >= band + reach) continue;
+    near_.push_back({direction_.dot(x[i] - origin_), static_cast<label>(i), h < band});
+  }
+
+  if (minNeighbours_ == 0) {
+    scalar s = -std::numeric_limits<scalar>::infinity();
+    for (const Near& n : near_)
+      if (n.inBand) s = std::max(s, n.s);
+    return std::isinf(s) ? nan : s + 0.5 * l0_;
+  }
+
+  // Ties in s broken by index so the result never depends on the sort.
+  std::sort(near_.begin(), near_.end(),
+            [](const Near& a, const Near& b) { return a.s > b.s || (a.s == b.s && a.i < b.i); });
+  const scalar reach2 = reach * reach;
+  const std::size_t m = near_.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    if (!near_[k].inBand) continue;
+    const Vec3& xk = x[near_[k].i];
+    label count = 0;
+    // Any neighbour is within reach along direction: scan that window only.
+    for (std::size_t j = k; j-- > 0 && near_[j].s - near_[k].s < reach && count < minNeighbours_;)
+      count += (x[near_[j].i] - xk).squaredNorm() < reach2;
+    for (std::size_t j = k + 1; j < m && near_[k].s - near_[j].s < reach && count < minNeighbours_; ++j)
+      count += (x[near_[j].i] - xk).squaredNorm() < reach2;
+    if (count >= minNeighbours_) return near_[k].s + 0.5 * l0_;
+  }
+  return nan;
+}
+
+void SurgeFront::execute() {
+  const Time& time = case_.time();
+  if (time.timeIndex() % writeEvery_ != 0) return;
+  front_ = measure();
+  out_ << time.timeName();
+  writeValue(out_, front_);
+  if (columnWidth_ > 0) {
+    writeValue(out_, front_ / columnWidth_);
+    writeValue(out_, time.value() * std::sqrt(2 * g_ / columnWidth_));
+  }
+  out_ << '\n';
+  out_.flush();
+}
+
+SPUME_REGISTER(FunctionObject, SurgeFront, "surgeFront", "leading edge of the fluid on the floor (dam break)")
+
+}  // namespace Spume

@@ -1,0 +1,5 @@
+# libmpsSolver.so: semi-implicit MPS (`mps`) and explicit MPS (`explicitMps`),
+# with the MPS option families (source term, free surface, gradient,
+# Laplacian) registered by name.
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+spume_add_plugin(mpsSolver SOURCES ${sources})

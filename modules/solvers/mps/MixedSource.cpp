@@ -1,0 +1,48 @@
+// sourceTerm mixed (Tanaka & Masunaga 2010, J. Comput. Phys. 229):
+//   b_i = -(rho/dt) <div u*>_i + gamma (rho/dt^2) (n^k_i - n0) / n0,
+// the velocity divergence (eq. 7b with the gradient radius) keeps the
+// pressure smooth; the number-density term, weighted by gamma (0.01 to 0.05
+// in the paper), keeps the density from drifting. n^k is the number density at
+// the start of the step.
+#include "MpsOptions.hpp"
+
+namespace Spume {
+
+class MixedSource final : public MpsSourceTerm {
+ public:
+  explicit MixedSource(const Dictionary& d) : gamma_(d.getOrDefault<scalar>("gamma", 0.01)) {
+    if (gamma_ < 0 || gamma_ > 1) throw FatalIOError("mixed source: gamma must lie in [0, 1]", d.file(), d.line());
+  }
+  static std::vector<KeywordInfo> keywords() {
+    return {{"gamma", "0.01", "-", "weight of the number-density term (Tanaka & Masunaga 2010)"}};
+  }
+  void rhs(const MpsContext& c, const std::vector<label>& row, Eigen::VectorXd& b) const override {
+    const auto& L = *c.list;
+    const auto& w = *c.wG;
+    const auto& U = *c.U;
+    const auto& type = *c.type;
+    const auto& n0k = *c.nStart;
+    const scalar divScale = c.dim / c.n0G;
+    const std::size_t np = row.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (row[i] < 0) continue;
+      scalar div = 0;
+      for (std::size_t k = L.begin(i); k < L.end(i); ++k) {
+        const label j = L.j[k];
+        const scalar r = L.dist[k];
+        if (w[k] == 0 || r <= 0 || type[j] == c.dummy) continue;
+        div += (U[j] - U[i]).dot(L.rij[k]) / (r * r) * w[k];
+      }
+      b[row[i]] = -c.rho / c.dt * divScale * div + gamma_ * c.rho / (c.dt * c.dt) * (n0k[i] - c.n0N) / c.n0N;
+    }
+  }
+
+ private:
+  scalar gamma_;
+};
+
+SPUME_REGISTER(MpsSourceTerm, MixedSource, "mixed",
+               "-(rho/dt) div u* + gamma (rho/dt^2)(n - n0)/n0 (Tanaka & Masunaga 2010)")
+
+}  // namespace Spume

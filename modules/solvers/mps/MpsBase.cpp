@@ -1,0 +1,240 @@
+#include "MpsBase.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace Spume {
+
+namespace {
+
+std::unique_ptr<Kernel> kernelWithRadius(const Dictionary& kernelDict, scalar re, int dim, scalar l0) {
+  Dictionary d = kernelDict;
+  d.remove("re");
+  d.add("re", std::to_string(re));
+  kernelDict.lookupEntry("type");  // the copy is what is read; the original counts as used
+  return Kernel::New(d, dim, l0);
+}
+
+scalar radiusOf(const Case& c, const char* name, scalar deflt) {
+  const Dictionary* radii = c.dict("system/schemes").findDict("radii");
+  return radii ? radii->getOrDefault<scalar>(name, deflt) : deflt;
+}
+
+}  // namespace
+
+scalar MpsBase::maxRadius(const Case& c) {
+  return std::max({radiusOf(c, "numberDensity", 2.1), radiusOf(c, "gradient", 2.1), radiusOf(c, "laplacian", 3.1)});
+}
+
+MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.dimension(), 1.0) {
+  const Dictionary& props = c.dict("constant/physicalProperties");
+  rho_ = props.get<scalar>("rho");
+  nu_ = props.getOrDefault<scalar>("nu", 0);
+  g_ = props.getOrDefault<Vec3>("g", Vec3::Zero());
+  if (!(rho_ > 0)) {
+    const Entry& e = props.lookupEntry("rho");
+    throw FatalIOError("rho must be positive", e.file(), e.line());
+  }
+  if (nu_ < 0) {
+    const Entry& e = props.lookupEntry("nu");
+    throw FatalIOError("nu must not be negative", e.file(), e.line());
+  }
+  const Dictionary& schemes = c.dict("system/schemes");
+  const Dictionary* gd = schemes.findDict("gradient");
+  const Dictionary* ld = schemes.findDict("laplacian");
+  const Dictionary empty;
+  gradient_ = gd ? MpsGradient::Table::New(*gd, "type", *gd) : MpsGradient::Table::New("standard", "", 0, empty);
+  laplacian_ = ld ? MpsLaplacian::Table::New(*ld, "type", *ld) : MpsLaplacian::Table::New("standard", "", 0, empty);
+  if (const Dictionary* col = schemes.findDict("collision")) {
+    collisionCoeff_ = col->getOrDefault<scalar>("coefficient", 0.2);
+    collisionDistance_ = col->getOrDefault<scalar>("distance", 0.85);
+  }
+}
+
+std::vector<KeywordInfo> MpsBase::keywords() {
+  return {{"rho", "", "kg/m^3", "density (constant/physicalProperties)"},
+          {"nu", "0", "m^2/s", "kinematic viscosity (constant/physicalProperties)"},
+          {"g", "(0 0 0)", "m/s^2", "gravity (constant/physicalProperties)"},
+          {"kernel", "", "-", "system/schemes: kernel { type mps; } used for every radius"},
+          {"radii/numberDensity", "2.1", "l0", "radius of the number density (eq. 6) and the source term"},
+          {"radii/gradient", "2.1", "l0", "radius of the gradient (eq. 7a, 11) and divergence (eq. 7b)"},
+          {"radii/laplacian", "3.1", "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE"},
+          {"gradient/type", "standard", "-", "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"},
+          {"laplacian/type", "standard", "-", "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2D)"},
+          {"collision", "off", "-", "collision { coefficient 0.2; distance 0.85; }: pairs closer than distance l0"}};
+}
+
+void MpsBase::initialise() {
+  Case& c = case_;
+  l0_ = c.particleSpacing();
+  if (!(l0_ > 0)) throw FatalError("mps: the particle spacing (state entry particleSpacing) must be positive");
+  const Dictionary& kd = c.dict("system/schemes").subDict("kernel");
+  kN_ = kernelWithRadius(kd, radiusOf(c, "numberDensity", 2.1), dim_, l0_);
+  kG_ = kernelWithRadius(kd, radiusOf(c, "gradient", 2.1), dim_, l0_);
+  kL_ = kernelWithRadius(kd, radiusOf(c, "laplacian", 3.1), dim_, l0_);
+  search_ = NeighbourSearch(dim_, maxRadius(c) * l0_);
+  const LatticeSums sN = latticeSums(*kN_), sG = latticeSums(*kG_), sL = latticeSums(*kL_);
+  ParticleSet& p = c.particles();
+  ctx_.dim = dim_;
+  ctx_.l0 = l0_;
+  ctx_.rho = rho_;
+  ctx_.reN = kN_->radius();
+  ctx_.reG = kG_->radius();
+  ctx_.reL = kL_->radius();
+  ctx_.n0N = sN.n0;
+  ctx_.n0G = sG.n0;
+  ctx_.n0L = sL.n0;
+  ctx_.lambdaL = sL.lambda;
+  ctx_.neighbours0 = sN.neighbours;
+  ctx_.fluid = p.typeIndex("fluid");
+  ctx_.wall = p.typeIndex("wall");
+  ctx_.dummy = p.typeIndex("dummy");
+  p.addField<Vec3>("U", Vec3::Zero());
+  p.addField<scalar>("p", 0);
+  p.addField<scalar>("n", 0);
+  p.addField<label>("freeSurface", 0);
+  c.log() << "MPS lattice constants (" << dim_ << "D, l0 = " << l0_ << "): n0 = " << sN.n0 << " (re " << ctx_.reN / l0_
+          << "), n0 = " << sG.n0 << " (re " << ctx_.reG / l0_ << "), n0 = " << sL.n0 << ", lambda = " << sL.lambda
+          << " (re " << ctx_.reL / l0_ << ")\n";
+}
+
+void MpsBase::searchAndWeigh() {
+  ParticleSet& p = case_.particles();
+  search_.build(p.positions(), list_);
+  kN_->weights(list_, wN_);
+  kG_->weights(list_, wG_);
+  kL_->weights(list_, wL_);
+  auto& n = p.field<scalar>("n");
+  const std::size_t np = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    scalar s = 0;
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) s += wN_[k];
+    n[i] = s;
+  }
+  ctx_.list = &list_;
+  ctx_.wN = &wN_;
+  ctx_.wG = &wG_;
+  ctx_.wL = &wL_;
+  ctx_.type = &p.types();
+  ctx_.n = &n;
+  interactions_ += list_.pairs();
+}
+
+void MpsBase::updateNeighbours() {
+  interactions_ = 0;
+  ctx_.dt = case_.time().deltaT();
+  searchAndWeigh();
+  nStart_ = case_.particles().field<scalar>("n");
+  ctx_.nStart = &nStart_;
+}
+
+void MpsBase::explicitStep() {
+  ParticleSet& p = case_.particles();
+  auto& x = p.positions();
+  auto& U = p.field<Vec3>("U");
+  const auto& type = p.types();
+  const scalar dt = ctx_.dt;
+  const label fluid = ctx_.fluid, dummy = ctx_.dummy;
+  const std::size_t np = p.size();
+  // Viscosity with the Laplacian model of eq. 7c (walls carry their own U,
+  // zero for fixed walls: no slip); dummies do not take part.
+  const scalar lapScale = 2.0 * dim_ / (ctx_.lambdaL * ctx_.n0L);
+  Ustar_.resize(np);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (type[i] != fluid) {
+      Ustar_[i] = U[i];
+      continue;
+    }
+    Vec3 lap = Vec3::Zero();
+    if (nu_ > 0)
+      for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+        const label j = list_.j[k];
+        if (type[j] != dummy) lap += wL_[k] * (U[j] - U[i]);
+      }
+    Ustar_[i] = U[i] + dt * (nu_ * lapScale * lap + g_);
+  }
+  if (collisionCoeff_ > 0) collide();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i)
+    if (type[i] == fluid) x[i] += dt * Ustar_[i];
+  ctx_.U = &Ustar_;
+}
+
+// Koshizuka et al. (1998) collision model: approaching pairs closer than
+// distance*l0 exchange the approaching part of their relative velocity,
+// scaled by (1 + coefficient)/2, conserving momentum.
+void MpsBase::collide() {
+  const auto& type = case_.particles().types();
+  const label fluid = ctx_.fluid;
+  const scalar dmin = collisionDistance_ * l0_;
+  const std::size_t np = Ustar_.size();
+  std::vector<Vec3> dU(np, Vec3::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (type[i] != fluid) continue;
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+      const scalar r = list_.dist[k];
+      if (r >= dmin || r <= 0) continue;
+      const label j = list_.j[k];
+      const Vec3 e = list_.rij[k] / r;
+      const scalar approach = (Ustar_[i] - Ustar_[j]).dot(e);
+      if (approach <= 0) continue;
+      // Half to each of two equal masses; a wall takes none (fixed).
+      const scalar share = type[j] == fluid ? 0.5 : 1.0;
+      dU[i] -= share * (1 + collisionCoeff_) * approach * e;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) Ustar_[i] += dU[i];
+}
+
+void MpsBase::correct() {
+  ParticleSet& p = case_.particles();
+  auto& x = p.positions();
+  auto& U = p.field<Vec3>("U");
+  const auto& pr = p.field<scalar>("p");
+  const auto& type = p.types();
+  gradient_->gradient(ctx_, pr, gradP_);
+  const scalar dt = ctx_.dt;
+  const label fluid = ctx_.fluid;
+  const std::size_t np = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (type[i] != fluid) continue;
+    const Vec3 du = -dt / rho_ * gradP_[i];
+    U[i] = Ustar_[i] + du;
+    x[i] += dt * du;
+  }
+}
+
+void MpsBase::postSolve() {}
+
+scalar MpsBase::maxFluidSpeed() const {
+  const auto& p = case_.particles();
+  const auto& U = p.field<Vec3>("U");
+  const auto& type = p.types();
+  scalar umax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (type[i] == ctx_.fluid) umax = std::max(umax, U[i].norm());
+  return umax;
+}
+
+scalar MpsBase::stableDeltaT() const {
+  const scalar C = case_.time().maxCourant();
+  const scalar umax = maxFluidSpeed();
+  scalar dt = std::numeric_limits<scalar>::max();
+  if (umax > 0) dt = C * l0_ / umax;
+  // Body-force limit: a particle starting at rest moves at most C l0.
+  const scalar a = g_.norm();
+  if (a > 0) dt = std::min(dt, C * std::sqrt(l0_ / a));
+  // Explicit viscosity: diffusion number below 0.2 (Koshizuka & Oka 1996).
+  if (nu_ > 0) dt = std::min(dt, 0.2 * l0_ * l0_ / nu_);
+  return std::min(dt, extraDeltaTLimit());
+}
+
+scalar MpsBase::courantNumber() const { return maxFluidSpeed() * case_.time().deltaT() / l0_; }
+
+}  // namespace Spume

@@ -1,0 +1,71 @@
+#pragma once
+// What the two MPS solvers share (Koshizuka & Oka 1996, Nucl. Sci. Eng. 123;
+// Tokura eq. 3-7, 11): the three operator radii with their kernels and lattice
+// constants, the explicit prediction (viscosity eq. 7c, gravity), the
+// neighbour lists, the pressure-gradient correction, the time-step limits.
+// The pressure step is what differs: a Poisson equation (MpsSolver) or an
+// equation of state (ExplicitMpsSolver).
+//
+// Particle types: fluid (moves), wall (in the pressure equation, fixed),
+// dummy (number density only, fixed), as spumeGen lays them.
+//
+// system/schemes:
+//   kernel      { type mps; }              the weight function of every radius
+//   radii       { numberDensity 2.1; gradient 2.1; laplacian 3.1; }   in l0
+//   gradient    { type standard; }         standard | corrected
+//   collision   { coefficient 0.2; distance 0.85; }   optional, l0 units
+// constant/physicalProperties: rho, nu, g.
+#include <memory>
+
+#include "MpsContext.hpp"
+#include "MpsOptions.hpp"
+#include "numerics/Kernel.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "solver/ParticleSolver.hpp"
+
+namespace Spume {
+
+class MpsBase : public ParticleSolver {
+ public:
+  explicit MpsBase(Case& c);
+  static std::vector<KeywordInfo> keywords();
+
+  void initialise() override;
+  void updateNeighbours() override;
+  void explicitStep() override;
+  void correct() override;
+  void postSolve() override;
+
+  scalar stableDeltaT() const override;
+  scalar courantNumber() const override;
+  std::size_t interactions() const override { return interactions_; }
+  std::vector<std::string> writeFields() const override { return {"U", "p", "n", "freeSurface"}; }
+
+ protected:
+  // Neighbours and weights at the present positions; fills n.
+  void searchAndWeigh();
+  // Sound speed or other limits of a derived solver (dt <= C l0 / c).
+  virtual scalar extraDeltaTLimit() const { return std::numeric_limits<scalar>::max(); }
+  scalar maxFluidSpeed() const;
+
+  int dim_;
+  scalar l0_, rho_, nu_;
+  Vec3 g_;
+  std::unique_ptr<Kernel> kN_, kG_, kL_;
+  std::unique_ptr<MpsGradient> gradient_;
+  std::unique_ptr<MpsLaplacian> laplacian_;
+  NeighbourSearch search_;
+  NeighbourList list_;
+  std::vector<scalar> wN_, wG_, wL_, lapCoeff_;
+  std::vector<scalar> nStart_;
+  std::vector<Vec3> Ustar_, gradP_;
+  MpsContext ctx_;
+  scalar collisionCoeff_ = 0, collisionDistance_ = 0;
+  std::size_t interactions_ = 0;
+
+ private:
+  void collide();
+  static scalar maxRadius(const Case& c);
+};
+
+}  // namespace Spume

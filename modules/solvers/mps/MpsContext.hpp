@@ -1,0 +1,34 @@
+#pragma once
+// What the MPS option classes see of the solver at one instant: the
+// neighbour list with the weights of each operator radius, the lattice
+// constants, the particle types and fields. Plain data, filled by MpsBase.
+#include <vector>
+
+#include "particles/NeighbourList.hpp"
+
+namespace Spume {
+
+struct MpsContext {
+  int dim = 2;
+  scalar l0 = 0, rho = 0, dt = 0;
+  const NeighbourList* list = nullptr;
+  // Weights per pair of the number-density, gradient and Laplacian radii
+  // (zero beyond each radius) and their radii.
+  const std::vector<scalar>* wN = nullptr;
+  const std::vector<scalar>* wG = nullptr;
+  const std::vector<scalar>* wL = nullptr;
+  scalar reN = 0, reG = 0, reL = 0;
+  // Lattice constants of the initial arrangement (eq. 6 and 7c).
+  scalar n0N = 0, n0G = 0, n0L = 0, lambdaL = 0;
+  long neighbours0 = 0;  // lattice neighbours within reN
+  // Per particle.
+  const std::vector<label>* type = nullptr;
+  label fluid = 0, wall = 1, dummy = 2;
+  const std::vector<scalar>* n = nullptr;      // number density at the predicted positions
+  const std::vector<scalar>* nStart = nullptr; // number density at the start of the step
+  const std::vector<Vec3>* U = nullptr;        // predicted velocity u*
+
+  bool inPressureEquation(std::size_t i) const { return (*type)[i] != dummy; }
+};
+
+}  // namespace Spume

@@ -1,0 +1,114 @@
+#include "MpsSolver.hpp"
+
+#include <iostream>
+
+namespace Spume {
+
+MpsSolver::MpsSolver(Case& c) : MpsBase(c) {
+  const Dictionary& schemes = c.dict("system/schemes");
+  const Dictionary empty;
+  const Dictionary* sd = schemes.findDict("sourceTerm");
+  source_ = sd ? MpsSourceTerm::Table::New(*sd, "type", *sd) : MpsSourceTerm::Table::New("numberDensity", "", 0, empty);
+  const Dictionary* fd = schemes.findDict("freeSurface");
+  surface_ = fd ? MpsFreeSurface::Table::New(*fd, "type", *fd) : MpsFreeSurface::Table::New("numberDensity", "", 0, empty);
+  alpha_ = schemes.getOrDefault<scalar>("compressibility", 0);
+  clamp_ = schemes.getOrDefault<bool>("clampNegativePressure", true);
+  linearSolver_ = LinearSolver::New(c.dict("system/solution").subDict("p"));
+}
+
+std::vector<KeywordInfo> MpsSolver::keywords() {
+  auto k = MpsBase::keywords();
+  k.push_back({"sourceTerm/type", "numberDensity", "-", "numberDensity | mixed | higherOrder"});
+  k.push_back({"freeSurface/type", "numberDensity", "-", "numberDensity (beta 0.97) | neighbourDistribution"});
+  k.push_back({"compressibility", "0", "1/Pa", "artificial compressibility alpha on the PPE diagonal"});
+  k.push_back({"clampNegativePressure", "yes", "-", "set negative pressures to zero after the solve"});
+  k.push_back({"p", "", "-", "system/solution: linear solver of the PPE (solver, tolerance, maxIter)"});
+  return k;
+}
+
+void MpsSolver::assemble() {
+  const auto& type = case_.particles().types();
+  const std::size_t np = type.size();
+  const label dummy = ctx_.dummy;
+  row_.assign(np, -1);
+  label nRows = 0;
+  for (std::size_t i = 0; i < np; ++i)
+    if (type[i] != dummy && !surfaceFlag_[i]) row_[i] = nRows++;
+  laplacian_->coefficients(ctx_, lapCoeff_);
+
+  // Row sizes, then the CSR arrays of a row-major Eigen matrix, written in
+  // place (neighbours are sorted by index, and rows follow particle order, so
+  // columns come out sorted; the diagonal is inserted where it belongs).
+  std::vector<std::int64_t> start(static_cast<std::size_t>(nRows) + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    if (row_[i] < 0) continue;
+    std::int64_t cnt = 1;
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+      if (lapCoeff_[k] != 0 && row_[list_.j[k]] >= 0) ++cnt;
+    start[row_[i] + 1] = cnt;
+  }
+  for (label r = 0; r < nRows; ++r) start[r + 1] += start[r];
+  A_.resize(nRows, nRows);
+  A_.resizeNonZeros(start[nRows]);
+  auto* outer = A_.outerIndexPtr();
+  auto* inner = A_.innerIndexPtr();
+  auto* val = A_.valuePtr();
+  for (label r = 0; r <= nRows; ++r) outer[r] = static_cast<int>(start[r]);
+  // Diagonal regularisation: the user's compressibility, and at least 1e-9 of
+  // the diagonal so that no cluster without a free surface is singular.
+  const scalar dt2 = ctx_.dt * ctx_.dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    const label r = row_[i];
+    if (r < 0) continue;
+    scalar diag = 0;
+    std::int64_t pos = start[r];
+    std::int64_t diagPos = -1;
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+      const scalar a = lapCoeff_[k];
+      if (a == 0 || type[list_.j[k]] == dummy) continue;
+      diag += a;
+      const label c = row_[list_.j[k]];
+      if (c < 0) continue;
+      if (diagPos < 0 && c > r) diagPos = pos++;
+      inner[pos] = c;
+      val[pos] = -a;
+      ++pos;
+    }
+    if (diagPos < 0) diagPos = pos;
+    inner[diagPos] = r;
+    val[diagPos] = diag * (1 + 1e-9) + rho_ * alpha_ / dt2 + (diag == 0 ? 1.0 : 0.0);
+  }
+  b_.resize(nRows);
+  source_->rhs(ctx_, row_, b_);
+}
+
+void MpsSolver::pressureStep() {
+  // Number density and neighbours at the predicted positions.
+  searchAndWeigh();
+  surface_->detect(ctx_, surfaceFlag_);
+  assemble();
+  ParticleSet& p = case_.particles();
+  auto& pr = p.field<scalar>("p");
+  // Warm start from the last pressure.
+  x_.resize(b_.size());
+  for (std::size_t i = 0; i < row_.size(); ++i)
+    if (row_[i] >= 0) x_[row_[i]] = pr[i];
+  SolverPerformance perf = linearSolver_->solve(A_, b_, x_);
+  perf.field = "p";
+  case_.log() << perf << "\n";
+  linearSolver_->check(perf, case_.time().timeIndex());
+  auto& fs = p.field<label>("freeSurface");
+  const std::size_t np = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    fs[i] = surfaceFlag_[i];
+    const scalar v = row_[i] >= 0 ? x_[row_[i]] : 0;
+    pr[i] = clamp_ && v < 0 ? 0 : v;
+  }
+}
+
+SPUME_REGISTER(ParticleSolver, MpsSolver, "mps", "semi-implicit MPS (Koshizuka & Oka 1996), dt <= C l0/u_max")
+
+}  // namespace Spume

@@ -1,0 +1,51 @@
+#pragma once
+// mps: the semi-implicit MPS method of Koshizuka & Oka (1996, Nucl. Sci. Eng.
+// 123): explicit prediction (viscosity, gravity), number density at the
+// predicted positions, free-surface detection, a pressure Poisson equation
+//   <lap p>_i - (rho alpha / dt^2) p_i = source_i            (Tokura eq. 7c)
+// solved implicitly for fluid and wall particles (p = 0 on the free surface),
+// then the pressure-gradient correction (eq. 11). The time step is limited by
+// the flow speed, dt <= C l0 / u_max (Tokura eq. 2), not the sound speed.
+//
+// system/schemes (besides MpsBase's):
+//   sourceTerm   { type numberDensity; relaxation 1; }
+//                  numberDensity (Koshizuka & Oka 1996) | mixed (Tanaka &
+//                  Masunaga 2010) | higherOrder (Khayyer & Gotoh 2009)
+//   freeSurface  { type numberDensity; beta 0.97; }  | neighbourDistribution
+//   compressibility 0;        alpha [1/Pa] on the diagonal (Ikeda et al. 2001)
+//   clampNegativePressure yes;
+// system/solution: p { solver iccg; tolerance 1e-8; maxIter 1000; }
+//
+// Defaults and why: numberDensity source with relaxation 1 is the original
+// method; mixed is smoother and recommended for impact pressure. A tiny
+// compressibility (1e-9 of the diagonal scale, see below) is always added so
+// that a fluid cluster with no free-surface particle (a closed box, a
+// detached drop) never makes the matrix singular.
+#include "MpsBase.hpp"
+#include "numerics/LinearSolver.hpp"
+
+namespace Spume {
+
+class MpsSolver : public MpsBase {
+ public:
+  explicit MpsSolver(Case& c);
+  static std::vector<KeywordInfo> keywords();
+  void pressureStep() override;
+
+  // The last PPE (for tests): matrix and right-hand side over the unknowns.
+  const LinearSolver::Matrix& matrix() const { return A_; }
+
+ private:
+  void assemble();
+  std::unique_ptr<MpsSourceTerm> source_;
+  std::unique_ptr<MpsFreeSurface> surface_;
+  std::unique_ptr<LinearSolver> linearSolver_;
+  scalar alpha_;
+  bool clamp_;
+  std::vector<label> row_;       // unknown index of each particle, -1 if none
+  std::vector<label> surfaceFlag_;
+  LinearSolver::Matrix A_;
+  LinearSolver::Vector b_, x_;
+};
+
+}  // namespace Spume
