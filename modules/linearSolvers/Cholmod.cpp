@@ -56,7 +56,8 @@ Cholmod::~Cholmod() {
 
 bool Cholmod::samePattern(const Matrix& A) const {
   const auto n = static_cast<std::size_t>(A.rows()) + 1, nnz = static_cast<std::size_t>(A.nonZeros());
-  return factor_ && outer_.size() == n && inner_.size() == nnz && std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
+  return factor_ && outer_.size() == n && inner_.size() == nnz &&
+         std::equal(outer_.begin(), outer_.end(), A.outerIndexPtr()) &&
          std::equal(inner_.begin(), inner_.end(), A.innerIndexPtr());
 }
 
@@ -91,7 +92,8 @@ void Cholmod::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverPer
         << " is not positive); a pressure equation needs at least one Dirichlet row";
     fail(msg.str());
   }
-  if (common_.status < CHOLMOD_OK) fail("the factorisation failed (CHOLMOD status " + std::to_string(common_.status) + ")");
+  if (common_.status < CHOLMOD_OK)
+    fail("the factorisation failed (CHOLMOD status " + std::to_string(common_.status) + ")");
   // The smallest over the largest pivot bounds 1/cond(A) from above. Below
   // n eps no digit of x is sure: a pivot that only rounding kept positive,
   // as the null space of a matrix without a Dirichlet row leaves.

@@ -5,7 +5,7 @@
 namespace Spume {
 
 IncompleteCholeskyCG::IncompleteCholeskyCG(const Dictionary& dict)
-    : LinearSolver(dict, "iccg"), initialShift_(dict.getOrDefault<scalar>("initialShift", 1e-3)), amd_(true) {
+    : LinearSolver(dict, "iccg"), initialShift_(dict.getOrDefault<scalar>("initialShift", 1e-3)), amd_(false) {
   if (!(initialShift_ > 0)) throw FatalIOError("iccg: initialShift must be positive", dict.file(), dict.line());
   if (const Entry* e = dict.findEntry("ordering")) {
     const auto ordering = Dictionary::convert<word>(*e);
@@ -18,7 +18,7 @@ IncompleteCholeskyCG::IncompleteCholeskyCG(const Dictionary& dict)
 std::vector<KeywordInfo> IncompleteCholeskyCG::keywords() {
   auto k = LinearSolver::keywords();
   k.push_back({"initialShift", "1e-3", "-", "first diagonal shift tried when a pivot is not positive"});
-  k.push_back({"ordering", "amd", "-", "amd | natural: the order in which the factor is built"});
+  k.push_back({"ordering", "natural", "-", "natural | amd: the order in which the factor is built"});
   return k;
 }
 

@@ -8,6 +8,11 @@
 // solve (particles move, so the matrix does). Warm starts from the x it is
 // given.
 //
+// ordering natural (the default) factors in the particles' own order, which
+// for particles kept in cell order is a local one: on lattice-like MPS
+// matrices it took about half the iterations of a fill-reducing AMD order
+// and saves computing it. amd is for particles numbered at random.
+//
 // The product with A is threaded as in cg; the two triangular solves of the
 // preconditioner are sequential, so iccg gains less from threads than cg.
 #include "numerics/LinearSolver.hpp"

@@ -40,6 +40,7 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
     else if (c == "zlib" || c == "on") compression_ = VtkCompression::zlib;
     else throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
   }
+  minDeltaT_ = cd.getOrDefault<scalar>("minDeltaT", 1e-6 * case_.time().deltaT());
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
@@ -159,6 +160,10 @@ RunSummary Runner::run() {
   log << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\nStarting time loop\n\n";
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // Function objects see the initial state too (a fresh start only: a
+  // restart would repeat the row of its start time).
+  if (time.timeIndex() == 0)
+    for (auto& f : functions_) f->execute();
   lastGood_ = case_.particles();
   lastGoodTime_ = time.value();
   lastGoodIndex_ = time.timeIndex();
@@ -169,7 +174,18 @@ RunSummary Runner::run() {
       summary.interrupted = true;
       break;
     }
-    time.adjustDeltaT(solver_->stableDeltaT());
+    const scalar stable = solver_->stableDeltaT();
+    if (time.adjustTimeStep() && stable < minDeltaT_) {
+      // A collapsing stable step means the velocities are blowing up.
+      std::ostringstream msg;
+      msg << "the solution is diverging at step " << time.timeIndex() << ", time " << time.value()
+          << ": the stable time step fell to " << stable << " s, below minDeltaT = " << minDeltaT_
+          << " s (Courant number " << solver_->courantNumber() << ")";
+      log << "Writing the last good state\n";
+      write();
+      throw FatalError(msg.str());
+    }
+    time.adjustDeltaT(stable);
     time.advance();
     progress.clear();
     log << "Time = " << time.timeName() << "\n";

@@ -40,6 +40,7 @@ class Runner {
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::string> written_;  // time names written by this run (purgeWrite)
+  scalar minDeltaT_ = 0;
   VtkCompression compression_ = VtkCompression::none;
   ParticleSet lastGood_;
   scalar lastGoodTime_ = 0;

@@ -4,22 +4,28 @@
 //   mps3D      MPS weights re/r - 1, re = 2.1 l0, jittered 30^3 lattice = 27,000
 //              particles, about 32 neighbours each (what the MPS solver assembles)
 // Walls (Neumann) on every side but the top, whose layer is Dirichlet (the
-// free surface). For cg and iccg at tolerance 1e-6 and 1e-8, cold (x = 0) and
-// warm (x = the solution for b (1 + 1e-3 noise), as the last step's pressure
-// is); cholmod with a new solver per solve (analysis + factorisation +
-// solve, as when particles have moved) and with one solver reused on the same
-// matrix (the analysis reused). 1 and 2 threads. The incomplete Cholesky
-// factorisation alone, from the row-major matrix and from a column-major copy,
-// shows what the storage order costs. Run with
+// free surface); b = 1 (a body force) off the Dirichlet rows.
+//   cg, iccg (natural order), iccgAmd: tolerance 1e-6 and 1e-8, cold (x = 0)
+//     and warm (x = the solution for b (1 + 1e-3 noise), as the last step's
+//     pressure is);
+//   cholmod/newPattern: a new solver per solve (analysis + factorisation +
+//     solve, as after particles have moved); cholmod/samePattern: one solver
+//     on the same matrix (analysis reused);
+//   1 and 2 threads;
+//   icFactor: Eigen's incomplete Cholesky alone (AMD order), from the
+//     row-major matrix and from a column-major copy, and the copy alone: what
+//     the storage order costs.
+// Run from the build directory (the plugin is found in lib/spume) with
 //   OMP_WAIT_POLICY=PASSIVE bin/benchLinearSolvers [--benchmark_filter=mps3D]
-// from the build directory (the plugin is found in the build tree's lib/spume).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <Eigen/IterativeLinearSolvers>
+#include <array>
 #include <cstdlib>
 #include <map>
 #include <random>
+#include <sstream>
 
 #include "numerics/LinearSolver.hpp"
 #include "particles/NeighbourSearch.hpp"
@@ -91,9 +97,10 @@ Matrix mpsMatrix3D(int m) {
   return assemble(n, c, dirichlet);
 }
 
-std::unique_ptr<LinearSolver> makeSolver(const std::string& name, scalar tol) {
-  const Dictionary d = Dictionary::fromString("p { solver " + name + "; tolerance " + std::to_string(tol) +
-                                              "; maxIter 100000; }");
+std::unique_ptr<LinearSolver> makeSolver(const std::string& name, scalar tol, const std::string& extra = "") {
+  std::ostringstream text;
+  text << "p { solver " << name << "; tolerance " << tol << "; maxIter 100000; " << extra << " }";
+  const Dictionary d = Dictionary::fromString(text.str());
   return LinearSolver::New(d.subDict("p"));
 }
 
@@ -129,11 +136,11 @@ void setCounters(benchmark::State& state, const Problem& p, const SolverPerforma
   state.counters["finalRes"] = perf.finalResidual;
 }
 
-void iterative(benchmark::State& state, std::string problemName, std::string solverName, scalar tol, bool warm,
-               int threads) {
+void iterative(benchmark::State& state, std::string problemName, std::string solverName, std::string extra, scalar tol,
+               bool warm, int threads) {
   const Problem& p = problem(problemName);
   omp_set_num_threads(threads);
-  auto solver = makeSolver(solverName, tol);
+  auto solver = makeSolver(solverName, tol, extra);
   SolverPerformance perf;
   for (auto _ : state) {
     Vector x = warm ? p.warm : Vector::Zero(p.A.rows());
@@ -194,27 +201,29 @@ int main(int argc, char** argv) {
   for (const std::string prob : problemNames) {
     for (int threads : {1, 2}) {
       const std::string t = "/threads:" + std::to_string(threads);
-      for (const char* solver : {"cg", "iccg"})
+      // label, solver, extra keywords
+      const std::array<std::array<const char*, 3>, 3> variants{
+          {{"cg", "cg", ""}, {"iccg", "iccg", ""}, {"iccgAmd", "iccg", "ordering amd;"}}};
+      for (const auto& [label, solver, extra] : variants)
         for (scalar tol : {1e-6, 1e-8})
           for (bool warm : {false, true}) {
-            const std::string name = std::string(solver) + "/" + prob + "/tol:" + (tol == 1e-6 ? "1e-6" : "1e-8") +
+            const std::string name = std::string(label) + "/" + prob + "/tol:" + (tol == 1e-6 ? "1e-6" : "1e-8") +
                                      (warm ? "/warm" : "/cold") + t;
-            benchmark::RegisterBenchmark(name.c_str(), iterative, prob, solver, tol, warm, threads)
+            benchmark::RegisterBenchmark(name.c_str(), iterative, prob, solver, extra, tol, warm, threads)
                 ->UseRealTime()
                 ->MinTime(0.3)
                 ->Unit(benchmark::kMillisecond);
           }
       for (bool newSolver : {true, false})
-        benchmark::RegisterBenchmark(
-            ("cholmod/" + prob + (newSolver ? "/newPattern" : "/samePattern") + t).c_str(), direct, prob, newSolver,
-            threads)
+        benchmark::RegisterBenchmark(("cholmod/" + prob + (newSolver ? "/newPattern" : "/samePattern") + t).c_str(),
+                                     direct, prob, newSolver, threads)
             ->UseRealTime()
             ->MinTime(0.3)
             ->Unit(benchmark::kMillisecond);
     }
     for (bool copy : {false, true})
-      benchmark::RegisterBenchmark(("icFactor/" + prob + (copy ? "/colMajorCopy" : "/rowMajorInput")).c_str(),
-                                   icFactor, prob, copy)
+      benchmark::RegisterBenchmark(("icFactor/" + prob + (copy ? "/colMajorCopy" : "/rowMajorInput")).c_str(), icFactor,
+                                   prob, copy)
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("rowToColMajorCopy/" + prob).c_str(), conversion, prob)

@@ -3,7 +3,9 @@
 // MPS-like matrix on scattered particles (weights re/r - 1, the particles near
 // the top Dirichlet). Each solver reaches its tolerance, they agree, a warm
 // start from the solution costs no iteration, non-convergence is reported as
-// onFailure says, a singular matrix fails cleanly, b = 0 gives x = 0.
+// onFailure says, a singular matrix fails cleanly, b = 0 gives x = 0,
+// cholmod's kept analysis never serves a matrix of another pattern, and a
+// misspelt solver name gets a "did you mean".
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,21 +68,26 @@ Matrix poisson2D(int m, bool dirichletTop = true) {
   return assemble(m * m, c, dirichlet);
 }
 
-// Scattered particles in the unit square (a jittered lattice, as particles
-// are after a few steps), MPS weights re/r - 1 within re = 2.1 l0, the
-// particles in the top band Dirichlet (the free surface).
-Matrix mpsLike(int m, unsigned seed) {
+// Scattered particles in the unit square or cube (a jittered lattice, as
+// particles are after a few steps), MPS weights re/r - 1 within re = 2.1 l0,
+// the particles in the top band Dirichlet (the free surface), if there is one.
+Matrix mpsLike(int m, unsigned seed, int dim = 2, bool freeSurface = true) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<scalar> jitter(-0.3, 0.3);
   const scalar l0 = 1.0 / m, re = 2.1 * l0;
   std::vector<Vec3> x;
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) x.emplace_back((i + 0.5 + jitter(gen)) * l0, (j + 0.5 + jitter(gen)) * l0, 0);
+  for (int k = 0; k < (dim == 3 ? m : 1); ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        Vec3 p((i + 0.5 + jitter(gen)) * l0, (j + 0.5 + jitter(gen)) * l0, 0);
+        if (dim == 3) p.z() = (k + 0.5 + jitter(gen)) * l0;
+        x.push_back(p);
+      }
   const int n = static_cast<int>(x.size());
   std::vector<Coupling> c;
   std::vector<bool> dirichlet(n);
   for (int i = 0; i < n; ++i) {
-    dirichlet[i] = x[i].y() > 1 - l0;
+    dirichlet[i] = freeSurface && x[i][dim - 1] > 1 - l0;
     for (int j = i + 1; j < n; ++j) {
       const scalar r = (x[i] - x[j]).norm();
       if (r < re) c.push_back({i, j, re / r - 1});
@@ -156,13 +163,15 @@ TEST(LinearSolvers, EachReachesTheToleranceAndTheyAgree) {
 TEST(LinearSolvers, IccgTakesFewerIterationsThanCg) {
   for (auto& p : problems()) {
     p.b = rhs(p.A, 5);
-    Vector x1, x2;
+    Vector x1, x2, x3;
     const auto cg = makeSolver("cg")->solve(p.A, p.b, x1);
     const auto iccg = makeSolver("iccg")->solve(p.A, p.b, x2);
-    const auto natural = makeSolver("iccg", "ordering natural;")->solve(p.A, p.b, x2);
-    EXPECT_TRUE(cg.converged && iccg.converged && natural.converged) << p.name;
+    const auto amd = makeSolver("iccg", "ordering amd;")->solve(p.A, p.b, x3);
+    EXPECT_TRUE(cg.converged && iccg.converged && amd.converged) << p.name;
     EXPECT_LT(iccg.iterations, cg.iterations) << p.name;
-    EXPECT_LT(natural.iterations, cg.iterations) << p.name;
+    EXPECT_LT(amd.iterations, cg.iterations) << p.name;
+    // Particles in lattice order: the natural order is the better one.
+    EXPECT_LE(iccg.iterations, amd.iterations) << p.name;
   }
 }
 
@@ -238,18 +247,22 @@ TEST(LinearSolvers, NotConvergingWarnsOrStopsAsTheUserSays) {
 
 TEST(LinearSolvers, SingularMatrixFailsCleanly) {
   // Walls all round, no Dirichlet row: constants are in the null space and
-  // b = 1 is not in the range, so A x = b has no solution.
+  // b = 1 is not in the range, so A x = b has no solution. CHOLMOD factors
+  // the 2D grid by columns and the 3D particles by supernodes, which meet
+  // the zero pivot differently.
   const Matrix A = poisson2D(30, false);
   const Vector b = Vector::Ones(A.rows());
   Vector x;
-  try {
-    makeSolver("cholmod")->solve(A, b, x);
-    ADD_FAILURE() << "cholmod solved a singular system";
-  } catch (const FatalError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("cholmod solving for p"), std::string::npos) << msg;
-    EXPECT_TRUE(msg.find("not positive definite") != std::string::npos || msg.find("singular") != std::string::npos)
-        << msg;
+  for (const Matrix& M : {A, mpsLike(10, 5, 3, false)}) {
+    try {
+      makeSolver("cholmod")->solve(M, Vector::Ones(M.rows()), x);
+      ADD_FAILURE() << "cholmod solved a singular system of " << M.rows();
+    } catch (const FatalError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("cholmod solving for p"), std::string::npos) << msg;
+      EXPECT_TRUE(msg.find("not positive definite") != std::string::npos || msg.find("singular") != std::string::npos)
+          << msg;
+    }
   }
   for (const char* name : {"cg", "iccg"}) {
     auto solver = makeSolver(name, "maxIter 300; onFailure fatal;");
@@ -274,27 +287,31 @@ TEST(LinearSolvers, ZeroRightHandSideGivesZero) {
 }
 
 TEST(LinearSolvers, CholmodReanalysesOnlyWhenThePatternChanges) {
-  // One solver, four matrices: the same pattern with new values (the analysis
-  // is reused, the factor must not be), a new pattern of the same size, then
-  // a matrix that is not compressed. Every solve must be exact.
+  // One solver, five matrices: the same pattern with new values (the analysis
+  // is reused, the factor must not be), a new pattern of the same size, a
+  // matrix that is not compressed, the first again. Every solve must be
+  // exact. In 3D, where CHOLMOD factors by supernodes: their structure is
+  // fixed by the analysis, so a stale one gives a wrong factor.
   auto solver = makeSolver("cholmod");
-  const Matrix A = mpsLike(30, 1);
+  const Matrix A = mpsLike(10, 1, 3);
   Matrix scaled = A;
   scaled.diagonal() *= 1.7;
-  const Matrix other = mpsLike(30, 2);
+  const Matrix other = mpsLike(10, 2, 3);
   // Eigen compresses a sparse matrix it copies: this one is never copied.
   Matrix loose = other;
   loose.coeffRef(0, 0) += 1;
   loose.uncompress();
   ASSERT_EQ(A.nonZeros(), scaled.nonZeros());
+  ASSERT_NE(A.nonZeros(), other.nonZeros());
   ASSERT_FALSE(loose.isCompressed());
   int k = 0;
   for (const Matrix* M : std::vector<const Matrix*>{&A, &scaled, &other, &loose, &A}) {
     const Vector b = rhs(*M, 4);
     Vector x;
     const auto perf = solver->solve(*M, b, x);
-    EXPECT_TRUE(perf.converged) << k;
-    EXPECT_LT(relativeResidual(*M, b, x), 1e-13) << "matrix " << k++;
+    EXPECT_TRUE(perf.converged) << "matrix " << k;
+    EXPECT_LT(relativeResidual(*M, b, x), 1e-13) << "matrix " << k;
+    ++k;
   }
 }
 

@@ -1,6 +1,10 @@
-// gradient corrected: the momentum-conserving gradient of Khayyer & Gotoh
-// (2008, Coastal Eng. 55), antisymmetric in i and j:
-//   grad p_i = (d/n0) sum_j ((p_i + p_j) - (pmin_i + pmin_j)) r_ij / |r_ij|^2 w_ij.
+// gradient corrected: the symmetric pressure sum of Khayyer & Gotoh (2008,
+// Coastal Eng. 55), which makes the pair forces nearly antisymmetric
+// (momentum conserving), with i's local minimum pressure as the reference:
+//   grad p_i = (d/n0) sum_j (p_i + p_j - 2 pmin_i) r_ij / |r_ij|^2 w_ij.
+// Taking the neighbours' own minima (pmin_i + pmin_j) instead would make the
+// gradient of a linear field vanish on a regular lattice (the minima shift
+// with the field), which the unit test of this operator rules out.
 #include "MpsOptions.hpp"
 
 namespace Spume {
@@ -32,7 +36,7 @@ class CorrectedGradient final : public MpsGradient {
         const label j = L.j[k];
         const scalar r = L.dist[k];
         if (w[k] == 0 || r <= 0 || type[j] == c.dummy) continue;
-        g += ((p[i] + p[j]) - (pmin[i] + pmin[j])) / (r * r) * w[k] * L.rij[k];
+        g += (p[i] + p[j] - 2 * pmin[i]) / (r * r) * w[k] * L.rij[k];
       }
       grad[i] = scale * g;
     }

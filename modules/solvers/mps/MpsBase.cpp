@@ -46,6 +46,7 @@ MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.di
   const Dictionary empty;
   gradient_ = gd ? MpsGradient::Table::New(*gd, "type", *gd) : MpsGradient::Table::New("standard", "", 0, empty);
   laplacian_ = ld ? MpsLaplacian::Table::New(*ld, "type", *ld) : MpsLaplacian::Table::New("standard", "", 0, empty);
+  accelerationCourant_ = schemes.getOrDefault<scalar>("accelerationCourant", 0.05);
   if (const Dictionary* col = schemes.findDict("collision")) {
     collisionCoeff_ = col->getOrDefault<scalar>("coefficient", 0.2);
     collisionDistance_ = col->getOrDefault<scalar>("distance", 0.85);
@@ -62,6 +63,7 @@ std::vector<KeywordInfo> MpsBase::keywords() {
           {"radii/laplacian", "3.1", "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE"},
           {"gradient/type", "standard", "-", "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"},
           {"laplacian/type", "standard", "-", "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2D)"},
+          {"accelerationCourant", "0.05", "-", "body-force limit dt <= Ca sqrt(l0/|g|)"},
           {"collision", "off", "-", "collision { coefficient 0.2; distance 0.85; }: pairs closer than distance l0"}};
 }
 
@@ -227,9 +229,12 @@ scalar MpsBase::stableDeltaT() const {
   const scalar umax = maxFluidSpeed();
   scalar dt = std::numeric_limits<scalar>::max();
   if (umax > 0) dt = C * l0_ / umax;
-  // Body-force limit: a particle starting at rest moves at most C l0.
+  // Body-force limit dt <= Ca sqrt(l0 / |g|): the compression gravity makes
+  // in one step (g dt^2 / l0 = Ca^2) must stay well below the free-surface
+  // threshold. Measured on tutorials/mps/hydrostatic2D: Ca = 0.2 diverges
+  // within 0.2 s, Ca = 0.05 runs stably.
   const scalar a = g_.norm();
-  if (a > 0) dt = std::min(dt, C * std::sqrt(l0_ / a));
+  if (a > 0) dt = std::min(dt, accelerationCourant_ * std::sqrt(l0_ / a));
   // Explicit viscosity: diffusion number below 0.2 (Koshizuka & Oka 1996).
   if (nu_ > 0) dt = std::min(dt, 0.2 * l0_ * l0_ / nu_);
   return std::min(dt, extraDeltaTLimit());

@@ -60,6 +60,7 @@ class MpsBase : public ParticleSolver {
   std::vector<scalar> nStart_;
   std::vector<Vec3> Ustar_, gradP_;
   MpsContext ctx_;
+  scalar accelerationCourant_ = 0.05;
   scalar collisionCoeff_ = 0, collisionDistance_ = 0;
   std::size_t interactions_ = 0;
 

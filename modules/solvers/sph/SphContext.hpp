@@ -1,0 +1,55 @@
+#pragma once
+// What the SPH option classes see of the solver at one instant: the constants
+// of the equation of state, the neighbour list with its kernel values, the
+// particle fields. Plain data, filled by WcsphSolver before each evaluation of
+// the rates.
+#include <cmath>
+#include <vector>
+
+#include "particles/NeighbourList.hpp"
+
+namespace Spume {
+
+struct SphContext {
+  int dim = 2;
+  scalar l0 = 0;
+  scalar h = 0;       // smoothing length: half the kernel's support
+  scalar rho0 = 0;    // reference density
+  scalar c0 = 0;      // numerical sound speed
+  scalar gamma = 7;   // Tait exponent
+  scalar B = 0;       // c0^2 rho0 / gamma
+  scalar pb = 0;      // background pressure
+  scalar mass = 0;    // rho0 l0^d, the same for every particle
+  scalar nu = 0;      // kinematic viscosity
+  Vec3 g = Vec3::Zero();
+
+  const NeighbourList* list = nullptr;
+  const std::vector<scalar>* W = nullptr;    // w(r_ij) per pair
+  const std::vector<Vec3>* gradW = nullptr;  // grad_i W per pair (points from i towards j)
+
+  const std::vector<label>* type = nullptr;
+  label fluid = 0;
+  const std::vector<Vec3>* x = nullptr;
+  const std::vector<Vec3>* U = nullptr;   // velocity (boundaries: their own, zero when fixed)
+  const std::vector<Vec3>* Uv = nullptr;  // velocity seen by the viscous terms (boundaries: wall model's)
+  const std::vector<scalar>* rho = nullptr;
+  const std::vector<scalar>* p = nullptr;
+
+  bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
+
+  // Tait: p = B ((rho/rho0)^gamma - 1) + pb, and its inverse.
+  scalar pressure(scalar rho) const {
+    const scalar r = rho / rho0;
+    if (gamma == 7) {
+      const scalar r2 = r * r, r3 = r2 * r;
+      return B * (r3 * r3 * r - 1) + pb;
+    }
+    return B * (std::pow(r, gamma) - 1) + pb;
+  }
+  scalar density(scalar p) const {
+    const scalar s = (p - pb) / B + 1;
+    return rho0 * std::pow(s > 0 ? s : 0, 1 / gamma);
+  }
+};
+
+}  // namespace Spume

@@ -1,0 +1,86 @@
+#pragma once
+// The option families of wcsph, each chosen by name in system/schemes and
+// each a small class working on whole arrays (no virtual call per pair):
+//   boundary          how wall particles get their pressure and density
+//   densityDiffusion  the diffusive term added to the continuity equation
+//   viscosity         the viscous acceleration
+//   timeIntegration   how the rates advance positions, velocities, densities
+// They live in libsphSolver.so, registered like every other model.
+#include <limits>
+#include <memory>
+
+#include "SphContext.hpp"
+#include "registry/RunTimeSelectionTable.hpp"
+
+namespace Spume {
+
+class SphBoundary {
+ public:
+  static constexpr const char* familyName = "sphBoundary";
+  static constexpr const char* pluginName = "sphSolver";
+  using Table = RunTimeSelectionTable<SphBoundary, const Dictionary&>;
+  virtual ~SphBoundary() = default;
+  // True when boundary particles carry their own density through the
+  // continuity equation (dynamic boundary particles).
+  virtual bool evolvesDensity() const = 0;
+  // Set rho, p and the viscous velocity Uv of every boundary particle from
+  // the present state (fluid p already follows from its density).
+  virtual void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
+                      std::vector<Vec3>& Uv) const = 0;
+};
+
+class SphDensityDiffusion {
+ public:
+  static constexpr const char* familyName = "sphDensityDiffusion";
+  static constexpr const char* pluginName = "sphSolver";
+  using Table = RunTimeSelectionTable<SphDensityDiffusion, const Dictionary&>;
+  virtual ~SphDensityDiffusion() = default;
+  // drho[i] += the diffusive term, for every fluid particle.
+  virtual void add(const SphContext& c, std::vector<scalar>& drho) const = 0;
+};
+
+class SphViscosity {
+ public:
+  static constexpr const char* familyName = "sphViscosity";
+  static constexpr const char* pluginName = "sphSolver";
+  using Table = RunTimeSelectionTable<SphViscosity, const Dictionary&>;
+  virtual ~SphViscosity() = default;
+  // a[i] += the viscous acceleration, for every fluid particle.
+  virtual void add(const SphContext& c, std::vector<Vec3>& a) const = 0;
+  // Largest stable step of the viscous term alone.
+  virtual scalar deltaTLimit(const SphContext&) const { return std::numeric_limits<scalar>::max(); }
+};
+
+// The solver as the time integrators see it: the state, and the rates at the
+// present state on request.
+class SphStepper {
+ public:
+  virtual ~SphStepper() = default;
+  // dUdt, drhodt and the position velocity (U, plus XSPH when on) from x, U, rho.
+  virtual void computeRates() = 0;
+  virtual std::vector<Vec3>& positions() = 0;
+  virtual std::vector<Vec3>& velocities() = 0;
+  virtual std::vector<scalar>& densities() = 0;
+  virtual const std::vector<Vec3>& accelerations() const = 0;
+  virtual const std::vector<scalar>& densityRates() const = 0;
+  virtual const std::vector<Vec3>& positionVelocities() const = 0;
+  // moves[i]: position and velocity advance (fluid); evolves[i]: density advances.
+  virtual const std::vector<char>& moves() const = 0;
+  virtual const std::vector<char>& evolves() const = 0;
+};
+
+class SphTimeIntegration {
+ public:
+  static constexpr const char* familyName = "sphTimeIntegration";
+  static constexpr const char* pluginName = "sphSolver";
+  using Table = RunTimeSelectionTable<SphTimeIntegration, const Dictionary&>;
+  virtual ~SphTimeIntegration() = default;
+  // Evaluations of the rates per step: above one, the particles move between
+  // evaluations on the same neighbour list.
+  virtual int ratesPerStep() const = 0;
+  virtual void step(SphStepper& s, scalar dt) = 0;
+  // Particles were renumbered (new[i] = old[perm[i]]): reorder any stored state.
+  virtual void reorder(const std::vector<label>&) {}
+};
+
+}  // namespace Spume

@@ -1,0 +1,73 @@
+// timeIntegration verlet: the Verlet scheme of Monaghan (1994, J. Comput.
+// Phys. 110) as in DualSPHysics, one evaluation of the rates per step,
+//   u^{n+1} = u^{n-1} + 2 dt a^n,  rho^{n+1} = rho^{n-1} + 2 dt (drho/dt)^n,
+//   x^{n+1} = x^n + dt u^n + dt^2 a^n / 2,
+// with an Euler step (u^n + dt a^n, rho^n + dt drho^n) every eulerInterval
+// steps (default 40) to keep the two interleaved solutions together, and at
+// the first step (also after a restart, as u^{n-1} is not stored).
+#include "SphOptions.hpp"
+
+namespace Spume {
+
+class VerletIntegration final : public SphTimeIntegration {
+ public:
+  explicit VerletIntegration(const Dictionary& d) : interval_(d.getOrDefault<label>("eulerInterval", 40)) {
+    if (interval_ < 1) throw FatalIOError("timeIntegration: eulerInterval must be at least 1", d.file(), d.line());
+  }
+  static std::vector<KeywordInfo> keywords() {
+    return {{"eulerInterval", "40", "steps", "an Euler step every so many steps"}};
+  }
+  int ratesPerStep() const override { return 1; }
+  void step(SphStepper& s, scalar dt) override {
+    auto& x = s.positions();
+    auto& U = s.velocities();
+    auto& rho = s.densities();
+    const auto& moves = s.moves();
+    const auto& evolves = s.evolves();
+    const std::size_t np = x.size();
+    s.computeRates();
+    const auto& a = s.accelerations();
+    const auto& drho = s.densityRates();
+    const auto& dxdt = s.positionVelocities();
+    const bool euler = count_ % interval_ == 0 || Uold_.size() != np;
+    Uold_.resize(np);
+    rhoOld_.resize(np);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (moves[i]) {
+        const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold_[i] + 2 * dt * a[i]);
+        x[i] += dt * dxdt[i] + 0.5 * dt * dt * a[i];
+        Uold_[i] = U[i];
+        U[i] = Unew;
+      }
+      if (evolves[i]) {
+        const scalar rnew = euler ? rho[i] + dt * drho[i] : rhoOld_[i] + 2 * dt * drho[i];
+        rhoOld_[i] = rho[i];
+        rho[i] = rnew;
+      }
+    }
+    ++count_;
+  }
+  void reorder(const std::vector<label>& perm) override {
+    if (Uold_.size() != perm.size()) return;
+    std::vector<Vec3> U(perm.size());
+    std::vector<scalar> r(perm.size());
+    for (std::size_t i = 0; i < perm.size(); ++i) {
+      U[i] = Uold_[perm[i]];
+      r[i] = rhoOld_[perm[i]];
+    }
+    Uold_.swap(U);
+    rhoOld_.swap(r);
+  }
+
+ private:
+  label interval_;
+  long count_ = 0;
+  std::vector<Vec3> Uold_;
+  std::vector<scalar> rhoOld_;
+};
+
+SPUME_REGISTER(SphTimeIntegration, VerletIntegration, "verlet",
+               "Verlet (Monaghan 1994) with an Euler step every eulerInterval steps")
+
+}  // namespace Spume

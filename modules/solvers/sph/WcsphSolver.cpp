@@ -1,0 +1,324 @@
+#include "WcsphSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace Spume {
+
+namespace {
+
+// An option family's model from `key` in system/schemes: a dictionary with a
+// `type` (missing: the default), a bare name, or nothing (the default).
+template <class Family>
+std::unique_ptr<Family> select(const Dictionary& schemes, const char* key, const char* deflt) {
+  static const Dictionary empty;
+  const Entry* e = schemes.findEntry(key);
+  if (!e) return Family::Table::New(deflt, schemes.file(), schemes.line(), empty);
+  if (e->isDict()) {
+    const Dictionary& d = e->dict();
+    if (d.found("type")) return Family::Table::New(d, "type", d);
+    return Family::Table::New(deflt, d.file(), d.line(), d);
+  }
+  return Family::Table::New(Dictionary::convert<word>(*e), e->file(), e->line(), empty);
+}
+
+scalar positive(const Dictionary& d, const char* key, scalar value) {
+  if (!(value > 0)) {
+    const Entry* e = d.findEntry(key);
+    throw FatalIOError(std::string("wcsph: ") + key + " must be positive", e ? e->file() : d.file(),
+                       e ? e->line() : d.line());
+  }
+  return value;
+}
+
+}  // namespace
+
+WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimension(), 1.0) {
+  const Dictionary& props = c.dict("constant/physicalProperties");
+  ctx_.dim = c.dimension();
+  ctx_.rho0 = positive(props, "rho", props.get<scalar>("rho"));
+  ctx_.nu = props.getOrDefault<scalar>("nu", 0);
+  if (ctx_.nu < 0) {
+    const Entry& e = props.lookupEntry("nu");
+    throw FatalIOError("wcsph: nu must not be negative", e.file(), e.line());
+  }
+  ctx_.g = props.getOrDefault<Vec3>("g", Vec3::Zero());
+  if (props.found("soundSpeed"))
+    ctx_.c0 = positive(props, "soundSpeed", props.get<scalar>("soundSpeed"));
+  else if (props.found("maxVelocity"))
+    ctx_.c0 = 10 * positive(props, "maxVelocity", props.get<scalar>("maxVelocity"));
+  else
+    throw FatalIOError("wcsph needs soundSpeed, or maxVelocity (then c0 = 10 maxVelocity)", props.file(),
+                       props.line());
+  ctx_.gamma = positive(props, "gamma", props.getOrDefault<scalar>("gamma", 7));
+  ctx_.pb = props.getOrDefault<scalar>("backgroundPressure", 0);
+  ctx_.B = ctx_.c0 * ctx_.c0 * ctx_.rho0 / ctx_.gamma;
+
+  const Dictionary& schemes = c.dict("system/schemes");
+  boundary_ = select<SphBoundary>(schemes, "boundary", "adami");
+  diffusion_ = select<SphDensityDiffusion>(schemes, "densityDiffusion", "fourtakas");
+  viscosity_ = select<SphViscosity>(schemes, "viscosity", "artificial");
+  integration_ = select<SphTimeIntegration>(schemes, "timeIntegration", "symplectic");
+  xsph_ = XsphCorrection::New(schemes);
+  maxDensityVariation_ =
+      positive(schemes, "maxDensityVariation", schemes.getOrDefault<scalar>("maxDensityVariation", 0.1));
+}
+
+std::vector<KeywordInfo> WcsphSolver::keywords() {
+  return {{"rho", "", "kg/m^3", "reference density rho0 (constant/physicalProperties)"},
+          {"nu", "0", "m^2/s", "kinematic viscosity (laminar viscosity)"},
+          {"g", "(0 0 0)", "m/s^2", "gravity"},
+          {"soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c0 of the Tait equation"},
+          {"maxVelocity", "", "m/s", "expected largest flow speed (c0 = 10 maxVelocity without soundSpeed)"},
+          {"gamma", "7", "-", "Tait exponent"},
+          {"backgroundPressure", "0", "Pa", "added to the equation of state"},
+          {"kernel", "{ type wendlandC2; }", "-", "system/schemes: SPH kernel with h in l0 (kernels plugin)"},
+          {"boundary/type", "adami", "-", "adami (Adami et al. 2012) | dynamic (dynamic boundary particles)"},
+          {"densityDiffusion/type", "fourtakas", "-", "none | molteni (Molteni & Colagrossi 2009) | fourtakas (2019)"},
+          {"viscosity/type", "artificial", "-", "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"},
+          {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
+          {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
+          {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"}};
+}
+
+void WcsphSolver::initialise() {
+  ParticleSet& p = c_.particles();
+  ctx_.l0 = c_.particleSpacing();
+  if (!(ctx_.l0 > 0)) throw FatalError("wcsph: the particle spacing (state entry particleSpacing) must be positive");
+  const Dictionary& schemes = c_.dict("system/schemes");
+  if (const Dictionary* kd = schemes.findDict("kernel")) {
+    kernel_ = Kernel::New(*kd, ctx_.dim, ctx_.l0);
+  } else {
+    Dictionary d;
+    d.add("type", "wendlandC2");
+    kernel_ = Kernel::New(d, ctx_.dim, ctx_.l0);
+  }
+  if (!kernel_->hasGradient()) throw FatalError("wcsph: the kernel has no gradient (choose an SPH kernel)");
+  ctx_.h = 0.5 * kernel_->radius();
+  ctx_.mass = ctx_.rho0 * std::pow(ctx_.l0, ctx_.dim);
+  ctx_.fluid = p.typeIndex("fluid");
+  p.typeIndex("wall");
+  p.typeIndex("dummy");
+  const scalar skin = integration_->ratesPerStep() > 1 ? 1.05 : 1.0;
+  search_ = NeighbourSearch(ctx_.dim, skin * kernel_->radius());
+
+  p.addField<Vec3>("U", Vec3::Zero());
+  auto& pr = p.addField<scalar>("p", 0);
+  const bool restart = p.hasField("rho");
+  auto& rho = p.addField<scalar>("rho", ctx_.rho0);
+  if (!restart) {
+    // The initial pressure (hydrostatic from spumeGen) is the gauge pressure.
+    for (std::size_t i = 0; i < p.size(); ++i)
+      rho[i] = p.types()[i] == ctx_.fluid ? ctx_.density(pr[i] + ctx_.pb) : ctx_.rho0;
+  }
+  maxAcceleration_ = ctx_.g.norm();
+  const LatticeSums s = latticeSums(*kernel_);
+  c_.log() << "wcsph: " << p.size() << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0
+           << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
+           << " lattice neighbours, sum V W = " << s.volumeSum << "\n";
+  equationOfState();
+}
+
+void WcsphSolver::preSolve() {
+  const scalar dt = c_.time().deltaT();
+  const scalar limit = ctx_.h / (ctx_.c0 + maxFluidSpeed());
+  if (dt > limit) {
+    std::ostringstream msg;
+    msg << "wcsph: deltaT " << dt << " exceeds the acoustic limit h/(c0 + |u|max) = " << limit
+        << " (Tokura eq. 1; c0 = " << ctx_.c0 << " m/s): the explicit step cannot be stable. "
+        << "Use adjustTimeStep yes, or deltaT <= " << c_.time().maxCourant() * limit;
+    throw FatalError(msg.str());
+  }
+}
+
+void WcsphSolver::reorderParticles() {
+  const std::vector<label> perm = search_.cellOrder();
+  c_.particles().reorder(perm);
+  integration_->reorder(perm);
+}
+
+void WcsphSolver::updateNeighbours() {
+  ParticleSet& p = c_.particles();
+  if (reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0) reorderParticles();
+  search_.build(p.positions(), list_);
+  pairsCurrent_ = true;
+  interactions_ = 0;
+  const auto& type = p.types();
+  const std::size_t np = p.size();
+  moves_.resize(np);
+  evolves_.resize(np);
+  const bool boundaryDensity = boundary_->evolvesDensity();
+  for (std::size_t i = 0; i < np; ++i) {
+    moves_[i] = type[i] == ctx_.fluid;
+    evolves_[i] = moves_[i] || boundaryDensity;
+  }
+}
+
+void WcsphSolver::explicitStep() { integration_->step(*this, c_.time().deltaT()); }
+
+void WcsphSolver::postSolve() {
+  // The written pressure goes with the final density.
+  equationOfState();
+  ParticleSet& p = c_.particles();
+  boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
+  checkDensity();
+  ++steps_;
+}
+
+void WcsphSolver::refreshPairs() {
+  if (!pairsCurrent_) {
+    const auto& x = c_.particles().positions();
+    const std::size_t np = list_.particles();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i)
+      for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+        list_.rij[k] = x[list_.j[k]] - x[i];
+        list_.dist[k] = list_.rij[k].norm();
+      }
+  }
+  pairsCurrent_ = false;
+  kernel_->weights(list_, W_);
+  kernel_->gradients(list_, gradW_);
+  interactions_ += list_.pairs();
+}
+
+void WcsphSolver::equationOfState() {
+  ParticleSet& p = c_.particles();
+  const auto& rho = p.field<scalar>("rho");
+  auto& pr = p.field<scalar>("p");
+  const auto& type = p.types();
+  const std::size_t np = p.size();
+  const bool boundaryDensity = boundary_->evolvesDensity();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i)
+    if (type[i] == ctx_.fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+  ctx_.list = &list_;
+  ctx_.W = &W_;
+  ctx_.gradW = &gradW_;
+  ctx_.type = &type;
+  ctx_.x = &p.positions();
+  ctx_.U = &p.field<Vec3>("U");
+  ctx_.rho = &rho;
+  ctx_.p = &pr;
+  Uv_.resize(np);
+  ctx_.Uv = &Uv_;
+}
+
+void WcsphSolver::computeRates() {
+  refreshPairs();
+  ParticleSet& p = c_.particles();
+  equationOfState();
+  const auto& U = p.field<Vec3>("U");
+  for (std::size_t i = 0; i < p.size(); ++i) Uv_[i] = U[i];
+  boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
+  pressureAndContinuity();
+  viscosity_->add(ctx_, dUdt_);
+  diffusion_->add(ctx_, drhodt_);
+  const std::size_t np = p.size();
+  dxdt_.resize(np);
+  for (std::size_t i = 0; i < np; ++i) dxdt_[i] = moves_[i] ? U[i] : Vec3::Zero();
+  if (xsph_) xsph_->add(ctx_, dxdt_);
+  scalar amax = 0;
+  for (std::size_t i = 0; i < np; ++i)
+    if (moves_[i]) amax = std::max(amax, dUdt_[i].norm());
+  maxAcceleration_ = amax;
+}
+
+void WcsphSolver::pressureAndContinuity() {
+  const ParticleSet& p = c_.particles();
+  const auto& U = p.field<Vec3>("U");
+  const auto& rho = p.field<scalar>("rho");
+  const auto& pr = p.field<scalar>("p");
+  const auto& type = p.types();
+  const label fluid = ctx_.fluid;
+  const scalar m = ctx_.mass;
+  const Vec3 g = ctx_.g;
+  const bool boundaryDensity = boundary_->evolvesDensity();
+  const std::size_t np = p.size();
+  dUdt_.resize(np);
+  drhodt_.resize(np);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    const bool isFluid = type[i] == fluid;
+    if (!isFluid && !boundaryDensity) {
+      dUdt_[i].setZero();
+      drhodt_[i] = 0;
+      continue;
+    }
+    const scalar pi = pr[i] / (rho[i] * rho[i]);
+    scalar div = 0;
+    Vec3 a = Vec3::Zero();
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+      const label j = list_.j[k];
+      const Vec3& gw = gradW_[k];
+      // Dynamic boundary particles see only the fluid.
+      if (!isFluid && type[j] != fluid) continue;
+      const scalar vj = m / rho[j];
+      div += vj * (U[i] - U[j]).dot(gw);
+      a -= m * (pi + pr[j] / (rho[j] * rho[j])) * gw;
+    }
+    drhodt_[i] = rho[i] * div;
+    dUdt_[i] = isFluid ? Vec3(a + g) : Vec3::Zero();
+  }
+}
+
+scalar WcsphSolver::maxFluidSpeed() const {
+  const ParticleSet& p = c_.particles();
+  const auto& U = p.field<Vec3>("U");
+  const auto& type = p.types();
+  scalar umax = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (type[i] == ctx_.fluid) umax = std::max(umax, U[i].norm());
+  return umax;
+}
+
+void WcsphSolver::checkDensity() {
+  const ParticleSet& p = c_.particles();
+  const auto& rho = p.field<scalar>("rho");
+  const auto& type = p.types();
+  scalar worst = 0;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (type[i] != ctx_.fluid) continue;
+    const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
+    if (e > worst || !std::isfinite(e)) {
+      worst = e;
+      at = i;
+      if (!std::isfinite(e)) break;
+    }
+  }
+  const scalar t = c_.time().value();
+  if (!(worst <= maxDensityVariation_)) {
+    const Vec3& x = p.positions()[at];
+    std::ostringstream msg;
+    msg << "wcsph: at time " << t << " the density of fluid particle " << p.ids()[at] << " at (" << x.x() << ' '
+        << x.y() << ' ' << x.z() << ") is " << 100 * worst << "% off rho0, over maxDensityVariation "
+        << 100 * maxDensityVariation_ << "%: the sound speed c0 = " << ctx_.c0
+        << " m/s is too low for this flow (raise soundSpeed or maxVelocity), or the time step too large";
+    throw FatalError(msg.str());
+  }
+  if (worst > 0.01 && !densityWarned_) {
+    densityWarned_ = true;
+    c_.log() << "wcsph: warning: at time " << t << " the density varies by " << 100 * worst
+             << "% (over 1%): the sound speed c0 = " << ctx_.c0 << " m/s may be low for this flow\n";
+  }
+}
+
+scalar WcsphSolver::stableDeltaT() const {
+  const scalar C = c_.time().maxCourant();
+  const scalar h = ctx_.h;
+  // Acoustic (Tokura eq. 1) and body-force limits (Monaghan 1992).
+  scalar dt = C * h / (ctx_.c0 + maxFluidSpeed());
+  if (maxAcceleration_ > 0) dt = std::min(dt, C * std::sqrt(h / maxAcceleration_));
+  return std::min(dt, viscosity_->deltaTLimit(ctx_));
+}
+
+scalar WcsphSolver::courantNumber() const { return maxFluidSpeed() * c_.time().deltaT() / ctx_.l0; }
+
+SPUME_REGISTER(ParticleSolver, WcsphSolver, "wcsph",
+               "weakly compressible SPH: continuity, Tait equation of state, dt <= C h/(c0 + |u|)")
+
+}  // namespace Spume

@@ -1,0 +1,92 @@
+#pragma once
+// wcsph: weakly compressible SPH (Monaghan 1994, J. Comput. Phys. 110; Tokura
+// eq. 1, 8-10). Density from the continuity equation
+//   drho_i/dt = rho_i sum_j m_j/rho_j (u_i - u_j) . grad_i W_ij,
+// pressure from the Tait equation of state p = B ((rho/rho0)^gamma - 1) + pb,
+// B = c0^2 rho0 / gamma, and the symmetric pressure gradient
+//   du_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij + visc + g.
+// Every particle has the mass rho0 l0^d. Fluid particles move; wall and
+// dummy particles are both boundary particles, fixed, and get their pressure
+// from the boundary model.
+//
+// constant/physicalProperties: rho, nu, g; soundSpeed c0, or maxVelocity U
+//   (c0 = 10 U); optional gamma (7), backgroundPressure (0).
+// system/schemes:
+//   kernel           { type wendlandC2; h 1.5; }     h in l0 (kernels plugin)
+//   boundary         { type adami; }                 adami | dynamic
+//   densityDiffusion { type fourtakas; delta 0.1; }  none | molteni | fourtakas
+//   viscosity        { type artificial; alpha 0.02; }  artificial | laminar
+//   xsph             off;                            or { epsilon 0.5; }
+//   timeIntegration  { type symplectic; }            symplectic | verlet
+//   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
+#include <memory>
+
+#include "SphOptions.hpp"
+#include "XsphCorrection.hpp"
+#include "numerics/Kernel.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "solver/ParticleSolver.hpp"
+
+namespace Spume {
+
+class WcsphSolver final : public ParticleSolver, public SphStepper {
+ public:
+  explicit WcsphSolver(Case& c);
+  static std::vector<KeywordInfo> keywords();
+
+  void initialise() override;
+  void preSolve() override;
+  void updateNeighbours() override;
+  void explicitStep() override;
+  void postSolve() override;
+
+  scalar stableDeltaT() const override;
+  scalar courantNumber() const override;
+  std::size_t interactions() const override { return interactions_; }
+  std::vector<std::string> writeFields() const override { return {"U", "p", "rho"}; }
+
+  // SphStepper
+  void computeRates() override;
+  std::vector<Vec3>& positions() override { return case_.particles().positions(); }
+  std::vector<Vec3>& velocities() override { return case_.particles().field<Vec3>("U"); }
+  std::vector<scalar>& densities() override { return case_.particles().field<scalar>("rho"); }
+  const std::vector<Vec3>& accelerations() const override { return dUdt_; }
+  const std::vector<scalar>& densityRates() const override { return drhodt_; }
+  const std::vector<Vec3>& positionVelocities() const override { return dxdt_; }
+  const std::vector<char>& moves() const override { return moves_; }
+  const std::vector<char>& evolves() const override { return evolves_; }
+
+  const SphContext& context() const { return ctx_; }
+
+ private:
+  // Distances of the listed pairs at the present positions, and the kernel.
+  void refreshPairs();
+  void equationOfState();
+  void pressureAndContinuity();
+  void checkDensity();
+  scalar maxFluidSpeed() const;
+  void reorderParticles();
+
+  Case& c_;
+  SphContext ctx_;
+  std::unique_ptr<Kernel> kernel_;
+  std::unique_ptr<SphBoundary> boundary_;
+  std::unique_ptr<SphDensityDiffusion> diffusion_;
+  std::unique_ptr<SphViscosity> viscosity_;
+  std::unique_ptr<SphTimeIntegration> integration_;
+  std::unique_ptr<XsphCorrection> xsph_;
+  NeighbourSearch search_;
+  NeighbourList list_;
+  std::vector<scalar> W_, drhodt_;
+  std::vector<Vec3> gradW_, dUdt_, dxdt_, Uv_;
+  std::vector<char> moves_, evolves_;
+  bool pairsCurrent_ = false;
+  scalar maxDensityVariation_ = 0.1;
+  bool densityWarned_ = false;
+  scalar maxAcceleration_ = 0;
+  std::size_t interactions_ = 0;
+  long steps_ = 0;
+  int reorderInterval_ = 50;
+};
+
+}  // namespace Spume

@@ -1,0 +1,130 @@
+// The discrete SPH operators of wcsph on a perfect lattice: the kernel
+// gradient consistency conditions, and the pressure acceleration of a linear
+// pressure field computed by the solver itself (one tiny step through the
+// driver), at interior particles (more than a kernel support from the edge).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "geometry/Lattice.hpp"
+#include "io/TimeDirectory.hpp"
+#include "numerics/Kernel.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "solver/Runner.hpp"
+
+using namespace Spume;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Interior of the box [0, L]^d: farther than `margin` from every face.
+bool interior(const Vec3& x, scalar L, scalar margin, int dim) {
+  for (int d = 0; d < dim; ++d)
+    if (x[d] < margin || x[d] > L - margin) return false;
+  return true;
+}
+
+void write(const fs::path& f, const std::string& text) {
+  fs::create_directories(f.parent_path());
+  std::ofstream(f) << text;
+}
+
+}  // namespace
+
+// sum_j V_j grad_i W_ij = 0 and sum_j V_j x_ij (x) grad_i W_ij = -I, with
+// x_ij = x_i - x_j (with r_ij = x_j - x_i it is +I): the conditions for the
+// SPH gradient of constant and linear fields.
+TEST(SphOperators, KernelGradientConsistencyOnALattice) {
+  const scalar l0 = 0.01;
+  // Lattice quadrature error of the second condition at the default h:
+  // cubicSpline (h 1.2 l0) is the coarsest, 3% in 3D.
+  const std::vector<std::pair<std::string, scalar>> kernels{
+      {"wendlandC2", 0.01}, {"quinticSpline", 0.01}, {"cubicSpline", 0.035}};
+  for (const auto& [type, tolerance] : kernels) {
+    for (int dim : {2, 3}) {
+      const Dictionary d = Dictionary::fromString("type " + type + ";");
+      auto kernel = Kernel::New(d, dim, l0);
+      const int n = dim == 2 ? 20 : 12;
+      const scalar L = n * l0;
+      const auto x = boxLattice(Vec3::Zero(), Vec3::Constant(L), l0, dim);
+      NeighbourSearch search(dim, kernel->radius());
+      NeighbourList list;
+      search.build(x, list);
+      std::vector<Vec3> gradW;
+      kernel->gradients(list, gradW);
+      const scalar V = std::pow(l0, dim);
+      Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+      if (dim == 2) I(2, 2) = 0;
+      int checked = 0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!interior(x[i], L, kernel->radius(), dim)) continue;
+        Vec3 s0 = Vec3::Zero();
+        Eigen::Matrix3d s1 = Eigen::Matrix3d::Zero();
+        for (std::size_t k = list.begin(i); k < list.end(i); ++k) {
+          s0 += V * gradW[k];
+          s1 += V * (-list.rij[k]) * gradW[k].transpose();
+        }
+        EXPECT_LT(s0.norm() * l0, 1e-12) << type << ' ' << dim << "D particle " << i;
+        EXPECT_LT((s1 + I).norm(), tolerance) << type << ' ' << dim << "D particle " << i << "\n" << s1;
+        ++checked;
+      }
+      EXPECT_GT(checked, 0) << type << ' ' << dim << "D";
+    }
+  }
+}
+
+// p = p0 + G.x on a fluid lattice without walls or gravity: after one step of
+// 1e-9 s the velocity is dt times the pressure acceleration, -G/rho in the
+// interior, to the lattice quadrature error of the kernel (0.4% for
+// wendlandC2 at h = 1.5 l0).
+TEST(SphOperators, PressureGradientOfALinearField) {
+  const fs::path c = fs::temp_directory_path() / ("spumeSphGradient_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  write(c / "system/controlDict",
+        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-9; deltaT 1e-9;\n"
+        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
+  write(c / "system/schemes",
+        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type artificial; }\n");
+  write(c / "constant/physicalProperties", "rho 1000; g (0 0 0); soundSpeed 100;\n");
+  const scalar l0 = 0.01, L = 0.3;
+  const Vec3 G(2000, -1000, 0);
+  const scalar p0 = 5000;
+  ParticleSet p(2);
+  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
+  p.resize(x.size());
+  p.typeIndex("fluid");
+  auto& pr = p.addField<scalar>("p", 0);
+  p.addField<Vec3>("U", Vec3::Zero());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.positions()[i] = x[i];
+    p.ids()[i] = static_cast<globalId>(i);
+    p.types()[i] = 0;
+    pr[i] = p0 + G.dot(x[i]);
+  }
+  Dictionary state;
+  state.add("particleSpacing", "0.01");
+  writeTimeDirectory(c, "0", 0, p, state);
+  {
+    Runner runner(c);
+    runner.run();
+  }
+  const auto dirs = listTimeDirectories(c);
+  ASSERT_GE(dirs.size(), 2u);
+  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
+  const auto& U = q.field<Vec3>("U");
+  const auto& rho = q.field<scalar>("rho");
+  int checked = 0;
+  scalar worst = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!interior(q.positions()[i], L, 3.1 * l0, 2)) continue;
+    const Vec3 a = U[i] / 1e-9;
+    const Vec3 expected = -G / rho[i];
+    worst = std::max(worst, (a - expected).norm() / expected.norm());
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_LT(worst, 0.006) << "relative error of the pressure acceleration";
+  fs::remove_all(c);
+}

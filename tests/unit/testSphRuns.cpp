@@ -1,0 +1,160 @@
+// wcsph end to end with spumeGen and spumeRun on the test cases
+// tests/cases/sph*: no fluid particle crosses a wall in a coarse dam break,
+// a run with a sound speed far too low or a time step over the acoustic
+// limit stops with a message that says so, and (label verification, run by
+// tests/sph/CMakeLists.txt with SPUME_VERIFICATION=1) the hydrostatic
+// pressure of a tank at rest.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/TimeDirectory.hpp"
+
+using namespace Spume;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string bin = SPUME_BINARY_DIR "/bin/";
+const std::string env = "SPUME_PLUGIN_PATH=" SPUME_BINARY_DIR "/lib/spume ";
+
+std::string slurp(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& cmd, const fs::path& caseDir) {
+  const fs::path out = caseDir / "log.out";
+  const std::string full = env + cmd + " -case " + caseDir.string() + " > " + out.string() + " 2>&1";
+  const int status = std::system(full.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out)};
+}
+
+fs::path freshCase(const std::string& source, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("spumeSph_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  fs::copy(SPUME_SOURCE_DIR "/tests/cases/" + source, dir, fs::copy_options::recursive);
+  return dir;
+}
+
+// Replace `key value;` (at the start of a line) in a dictionary file.
+void setEntry(const fs::path& file, const std::string& key, const std::string& value) {
+  std::string text = slurp(file);
+  const auto pos = text.find("\n" + key);
+  ASSERT_NE(pos, std::string::npos) << key;
+  const auto end = text.find(';', pos);
+  text.replace(pos + 1, end - pos - 1, key + " " + value);
+  std::ofstream(file) << text;
+}
+
+}  // namespace
+
+// The tank's inner space is [0, 0.3429] x [0, inf): a fluid particle centre
+// outside it has crossed a wall.
+TEST(SphRun, DamBreakFluidStaysInsideTheWalls) {
+  const fs::path c = freshCase("sphDamBreak2D", "damBreak");
+  auto gen = run(bin + "spumeGen", c);
+  ASSERT_EQ(gen.code, 0) << gen.out;
+  auto r = run(bin + "spumeRun", c);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto dirs = listTimeDirectories(c);
+  ASSERT_GE(dirs.size(), 21u);
+  EXPECT_EQ(dirs.back().name, "0.4");
+  std::size_t fluidSeen = 0;
+  for (const auto& d : dirs) {
+    const ParticleSet p = readTimeDirectory(c / d.name);
+    const label fluid = p.findType("fluid");
+    std::size_t behind = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.types()[i] != fluid) continue;
+      ++fluidSeen;
+      const Vec3& x = p.positions()[i];
+      if (x.x() < 0 || x.x() > 0.3429 || x.y() < 0) ++behind;
+    }
+    EXPECT_EQ(behind, 0u) << "fluid particles behind a wall at t = " << d.name;
+  }
+  EXPECT_EQ(fluidSeen, dirs.size() * 200u);
+  fs::remove_all(c);
+}
+
+TEST(SphRun, StopsWhenTheSoundSpeedIsFarTooLow) {
+  const fs::path c = freshCase("sphDamBreak2D", "lowSoundSpeed");
+  setEntry(c / "constant/physicalProperties", "maxVelocity", "0.05");  // c0 = 0.5 m/s, flow 1.5 m/s
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  auto r = run(bin + "spumeRun", c);
+  EXPECT_NE(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("is too low for this flow"), std::string::npos) << r.out.substr(r.out.size() - 2000);
+  EXPECT_EQ(r.out.find("not finite"), std::string::npos);
+  fs::remove_all(c);
+}
+
+TEST(SphRun, StopsWhenTheTimeStepExceedsTheAcousticLimit) {
+  const fs::path c = freshCase("sphDamBreak2D", "largeDeltaT");
+  setEntry(c / "system/controlDict", "adjustTimeStep", "no");
+  setEntry(c / "system/controlDict", "deltaT", "1e-3");  // h/c0 = 0.0086/15 = 5.7e-4
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  auto r = run(bin + "spumeRun", c);
+  EXPECT_NE(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("exceeds the acoustic limit"), std::string::npos) << r.out;
+  fs::remove_all(c);
+}
+
+// Time average over t in [0.2, 0.5] s of the pressure of each fluid row
+// against rho g (H - y) (within 3% at the bottom and along the profile), and
+// the instantaneous RMS deviation of every row (within 8%).
+TEST(SphVerification, HydrostaticPressure) {
+  if (!std::getenv("SPUME_VERIFICATION")) GTEST_SKIP() << "label verification (tests/sph/CMakeLists.txt)";
+  const fs::path c = freshCase("sphHydrostatic2D", "hydrostatic");
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  auto r = run(bin + "spumeRun", c);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const scalar l0 = 0.005, H = 0.1, rhoG = 1000 * 9.81;
+  const int rows = 20;
+  std::vector<scalar> sum(rows, 0), sumSq(rows, 0);
+  int samples = 0;
+  for (const auto& d : listTimeDirectories(c)) {
+    if (d.time < 0.2 - 1e-9) continue;
+    const ParticleSet p = readTimeDirectory(c / d.name);
+    const label fluid = p.findType("fluid");
+    const auto& pr = p.field<scalar>("p");
+    std::vector<scalar> rowP(rows, 0);
+    std::vector<int> rowN(rows, 0);
+    // Rows by the initial lattice row of each particle (ids are row by row).
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.types()[i] != fluid) continue;
+      const int row = static_cast<int>(p.ids()[i] / 10);
+      ASSERT_LT(row, rows);
+      rowP[row] += pr[i];
+      ++rowN[row];
+    }
+    for (int k = 0; k < rows; ++k) {
+      const scalar expected = rhoG * (H - (k + 0.5) * l0);
+      const scalar dev = rowP[k] / rowN[k] - expected;
+      sum[k] += dev;
+      sumSq[k] += dev * dev;
+    }
+    ++samples;
+  }
+  ASSERT_GE(samples, 15);
+  const scalar pBottom = rhoG * H;
+  for (int k = 0; k < rows; ++k) {
+    const scalar mean = sum[k] / samples, rms = std::sqrt(sumSq[k] / samples);
+    EXPECT_LT(std::abs(mean), 0.03 * pBottom) << "time-averaged pressure of row " << k;
+    EXPECT_LT(rms, 0.08 * pBottom) << "RMS pressure error of row " << k;
+    if (k == 0) std::cout << "bottom row: mean error " << mean / pBottom * 100 << "%, RMS " << rms / pBottom * 100 << "% of rho g H\n";
+  }
+  fs::remove_all(c);
+}
