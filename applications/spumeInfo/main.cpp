@@ -1,6 +1,7 @@
 // spumeInfo: what this Spume can do. Loads every plugin on the plugin path and
 // lists each model family, its models with library and description; with
 // -family F -model M, every keyword of M with default, unit and meaning.
+#include <algorithm>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -26,11 +27,19 @@ static void printModel(const FamilyInfo& f, const ModelInfo& m) {
     std::cout << "  reads no keyword\n";
     return;
   }
-  std::cout << "  " << std::left << std::setw(18) << "keyword" << std::setw(12) << "default" << std::setw(12)
+  std::size_t wk = 8, wd = 8, wu = 5;
+  for (const auto& k : m.keywords) {
+    wk = std::max(wk, k.name.size());
+    wd = std::max(wd, k.defaultValue.empty() ? std::size_t(10) : k.defaultValue.size());
+    wu = std::max(wu, k.unit.size());
+  }
+  const int ck = static_cast<int>(wk + 2), cd = static_cast<int>(wd + 2), cu = static_cast<int>(wu + 2);
+  std::cout << "  " << std::left << std::setw(ck) << "keyword" << std::setw(cd) << "default" << std::setw(cu)
             << "unit" << "meaning\n";
   for (const auto& k : m.keywords)
-    std::cout << "  " << std::setw(18) << k.name << std::setw(12) << (k.defaultValue.empty() ? "(required)" : k.defaultValue)
-              << std::setw(12) << k.unit << k.meaning << "\n";
+    std::cout << "  " << std::setw(ck) << k.name << std::setw(cd)
+              << (k.defaultValue.empty() ? "(required)" : k.defaultValue) << std::setw(cu) << k.unit << k.meaning
+              << "\n";
 }
 
 int main(int argc, char** argv) {
@@ -84,8 +93,14 @@ int main(int argc, char** argv) {
       if (!family.empty() && fname != family) continue;
       const FamilyInfo& f = *reg.findFamily(fname);
       std::cout << fname << " (" << f.models.size() << ")\n";
+      std::size_t wn = 0, wl = 0;
+      for (const auto& [name, m] : f.models) {
+        wn = std::max(wn, name.size());
+        wl = std::max(wl, m.library.size());
+      }
       for (const auto& [name, m] : f.models)
-        std::cout << "  " << std::left << std::setw(20) << name << std::setw(28) << m.library << m.description << "\n";
+        std::cout << "  " << std::left << std::setw(static_cast<int>(wn + 2)) << name
+                  << std::setw(static_cast<int>(wl + 2)) << m.library << m.description << "\n";
       std::cout << "\n";
     }
     return 0;

@@ -5,6 +5,7 @@
 // the writer. The solver owns the physics; the driver owns time, I/O and
 // error handling.
 #include <limits>
+#include <ostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,9 @@ class ParticleSolver {
   virtual scalar courantNumber() const { return 0; }
   // Particle pairs evaluated in the last step (for interactions per second).
   virtual std::size_t interactions() const { return 0; }
+
+  // Printed at the end of the run: where the time went, solver statistics.
+  virtual void report(std::ostream&) const {}
 
   // Fields written besides position, id and type; empty: every field.
   virtual std::vector<std::string> writeFields() const { return {}; }

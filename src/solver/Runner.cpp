@@ -226,6 +226,7 @@ RunSummary Runner::run() {
     if (summary.wallSeconds > 0)
       log << "Particle interactions per second: " << summary.interactions / summary.wallSeconds << "\n";
   }
+  solver_->report(log);
   return summary;
 }
 

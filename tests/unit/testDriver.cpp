@@ -239,3 +239,17 @@ TEST(Driver, SpumeGenReportsOverlapsAndGaps) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("leave a gap"), std::string::npos) << r.err;
 }
+
+TEST(Driver, PurgeWriteKeepsTheNewestDirectories) {
+  const fs::path c = freshCase("purge");
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  std::ofstream(c / "system" / "controlDict", std::ios::app) << "purgeWrite 2;\n";
+  ASSERT_EQ(run(bin + "spumeRun", c).code, 0);
+  std::vector<std::string> names;
+  for (const auto& t : listTimeDirectories(c)) names.push_back(t.name);
+  // The initial directory is not this run's to purge.
+  EXPECT_EQ(names, (std::vector<std::string>{"0", "0.15", "0.2"}));
+  const std::string pvd = slurp(c / "purge.pvd");
+  EXPECT_EQ(pvd.find("0.1/fluid.vtp"), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("0.15/fluid.vtp"), std::string::npos) << pvd;
+}

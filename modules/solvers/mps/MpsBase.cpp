@@ -47,6 +47,7 @@ MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.di
   gradient_ = gd ? MpsGradient::Table::New(*gd, "type", *gd) : MpsGradient::Table::New("standard", "", 0, empty);
   laplacian_ = ld ? MpsLaplacian::Table::New(*ld, "type", *ld) : MpsLaplacian::Table::New("standard", "", 0, empty);
   accelerationCourant_ = schemes.getOrDefault<scalar>("accelerationCourant", 0.05);
+  reorderInterval_ = std::max<label>(1, schemes.getOrDefault<label>("reorderInterval", 20));
   if (const Dictionary* col = schemes.findDict("collision")) {
     collisionCoeff_ = col->getOrDefault<scalar>("coefficient", 0.2);
     collisionDistance_ = col->getOrDefault<scalar>("distance", 0.85);
@@ -63,6 +64,7 @@ std::vector<KeywordInfo> MpsBase::keywords() {
           {"radii/laplacian", "3.1", "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE"},
           {"gradient/type", "standard", "-", "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"},
           {"laplacian/type", "standard", "-", "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2D)"},
+          {"reorderInterval", "20", "steps", "sort the particles by cell every this many steps"},
           {"accelerationCourant", "0.05", "-", "body-force limit dt <= Ca sqrt(l0/|g|)"},
           {"collision", "off", "-", "collision { coefficient 0.2; distance 0.85; }: pairs closer than distance l0"}};
 }
@@ -102,6 +104,7 @@ void MpsBase::initialise() {
 }
 
 void MpsBase::searchAndWeigh() {
+  PhaseTimer::Scope scope(timer_, "neighbours");
   ParticleSet& p = case_.particles();
   search_.build(p.positions(), list_);
   kN_->weights(list_, wN_);
@@ -125,14 +128,27 @@ void MpsBase::searchAndWeigh() {
 }
 
 void MpsBase::updateNeighbours() {
+  ++steps_;
   interactions_ = 0;
   ctx_.dt = case_.time().deltaT();
   searchAndWeigh();
+  if (case_.time().timeIndex() % reorderInterval_ == 1) {
+    // Sort the particles by cell, keeping the types grouped as the reader
+    // gives them (so a restart sees the same order), for cache locality and
+    // the neighbour search's fast path; then search again in the new order.
+    PhaseTimer::Scope scope(timer_, "reorder");
+    std::vector<label> perm = search_.cellOrder();
+    const auto& type = case_.particles().types();
+    std::stable_sort(perm.begin(), perm.end(), [&](label a, label b) { return type[a] < type[b]; });
+    case_.particles().reorder(perm);
+    searchAndWeigh();
+  }
   nStart_ = case_.particles().field<scalar>("n");
   ctx_.nStart = &nStart_;
 }
 
 void MpsBase::explicitStep() {
+  PhaseTimer::Scope scope(timer_, "explicit");
   ParticleSet& p = case_.particles();
   auto& x = p.positions();
   auto& U = p.field<Vec3>("U");
@@ -194,6 +210,7 @@ void MpsBase::collide() {
 }
 
 void MpsBase::correct() {
+  PhaseTimer::Scope scope(timer_, "correction");
   ParticleSet& p = case_.particles();
   auto& x = p.positions();
   auto& U = p.field<Vec3>("U");

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "MpsContext.hpp"
+#include "core/PhaseTimer.hpp"
 #include "MpsOptions.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
@@ -39,6 +40,7 @@ class MpsBase : public ParticleSolver {
   scalar stableDeltaT() const override;
   scalar courantNumber() const override;
   std::size_t interactions() const override { return interactions_; }
+  void report(std::ostream& os) const override { timer_.print(os, steps_); }
   std::vector<std::string> writeFields() const override { return {"U", "p", "n", "freeSurface"}; }
 
  protected:
@@ -61,8 +63,11 @@ class MpsBase : public ParticleSolver {
   std::vector<Vec3> Ustar_, gradP_;
   MpsContext ctx_;
   scalar accelerationCourant_ = 0.05;
+  label reorderInterval_ = 20;
   scalar collisionCoeff_ = 0, collisionDistance_ = 0;
   std::size_t interactions_ = 0;
+  PhaseTimer timer_;
+  std::int64_t steps_ = 0;
 
  private:
   void collide();

@@ -87,16 +87,22 @@ void MpsSolver::assemble() {
 void MpsSolver::pressureStep() {
   // Number density and neighbours at the predicted positions.
   searchAndWeigh();
-  surface_->detect(ctx_, surfaceFlag_);
-  assemble();
+  {
+    PhaseTimer::Scope scope(timer_, "assembly");
+    surface_->detect(ctx_, surfaceFlag_);
+    assemble();
+  }
   ParticleSet& p = case_.particles();
   auto& pr = p.field<scalar>("p");
   // Warm start from the last pressure.
   x_.resize(b_.size());
   for (std::size_t i = 0; i < row_.size(); ++i)
     if (row_[i] >= 0) x_[row_[i]] = pr[i];
-  SolverPerformance perf = linearSolver_->solve(A_, b_, x_);
-  perf.field = "p";
+  SolverPerformance perf;
+  {
+    PhaseTimer::Scope scope(timer_, "linearSolve");
+    perf = linearSolver_->solve(A_, b_, x_);
+  }
   case_.log() << perf << "\n";
   linearSolver_->check(perf, case_.time().timeIndex());
   auto& fs = p.field<label>("freeSurface");

@@ -148,6 +148,7 @@ void WcsphSolver::updateNeighbours() {
   interactions_ = 0;
   const auto& type = p.types();
   const std::size_t np = p.size();
+  dropBoundaryPairs(type);
   moves_.resize(np);
   evolves_.resize(np);
   const bool boundaryDensity = boundary_->evolvesDensity();
@@ -155,6 +156,31 @@ void WcsphSolver::updateNeighbours() {
     moves_[i] = type[i] == ctx_.fluid;
     evolves_[i] = moves_[i] || boundaryDensity;
   }
+}
+
+// Boundary particles interact only with the fluid (every model skips
+// boundary-boundary pairs), so those pairs leave the list once per step,
+// before the kernel is evaluated twice on it: in 3D most pairs are of walls.
+void WcsphSolver::dropBoundaryPairs(const std::vector<label>& type) {
+  const label fluid = ctx_.fluid;
+  const std::size_t np = list_.particles();
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < np; ++i) {
+    const std::size_t b = list_.offsets[i], e = list_.offsets[i + 1];
+    list_.offsets[i] = out;
+    const bool fi = type[i] == fluid;
+    for (std::size_t k = b; k < e; ++k) {
+      if (!fi && type[list_.j[k]] != fluid) continue;
+      list_.j[out] = list_.j[k];
+      list_.rij[out] = list_.rij[k];
+      list_.dist[out] = list_.dist[k];
+      ++out;
+    }
+  }
+  list_.offsets[np] = out;
+  list_.j.resize(out);
+  list_.rij.resize(out);
+  list_.dist.resize(out);
 }
 
 void WcsphSolver::explicitStep() { integration_->step(*this, c_.time().deltaT()); }

@@ -61,6 +61,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
  private:
   // Distances of the listed pairs at the present positions, and the kernel.
   void refreshPairs();
+  void dropBoundaryPairs(const std::vector<label>& type);
   void equationOfState();
   void pressureAndContinuity();
   void checkDensity();

@@ -1,0 +1,20 @@
+# Verification cases: real runs of the tutorials compared with references.
+# Label "verification"; the fine resolutions also carry "long" (not in CI).
+add_executable(verifyDamBreak verifyDamBreak.cpp)
+target_link_libraries(verifyDamBreak PRIVATE spumeCore)
+target_compile_definitions(verifyDamBreak PRIVATE
+  SPUME_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  SPUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPUME_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+foreach(res 20 40 80)
+  add_test(NAME mpsDamBreak2D.aOver${res} COMMAND verifyDamBreak mps ${res})
+  set_tests_properties(mpsDamBreak2D.aOver${res} PROPERTIES
+    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
+    RUN_SERIAL TRUE TIMEOUT 3600)
+  if(res EQUAL 20)
+    set_tests_properties(mpsDamBreak2D.aOver${res} PROPERTIES LABELS "verification")
+  else()
+    set_tests_properties(mpsDamBreak2D.aOver${res} PROPERTIES LABELS "verification;long")
+  endif()
+endforeach()
