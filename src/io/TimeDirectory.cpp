@@ -19,14 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A path in quotes for messages (built by appending: GCC 12 warns falsely
-// about "'" + std::string).
-std::string quoted(const fs::path& file) {
-  std::string text(1, '\'');
-  text += file.string();
-  text += '\'';
-  return text;
-}
 
 std::string listText(const std::vector<std::string>& words) {
   std::string text = "(";

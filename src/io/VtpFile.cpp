@@ -24,14 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A path in quotes for messages (built by appending: GCC 12 warns falsely
-// about "'" + std::string).
-std::string quoted(const fs::path& file) {
-  std::string text(1, '\'');
-  text += file.string();
-  text += '\'';
-  return text;
-}
 
 // Gathers what VTK reports through ErrorEvent/WarningEvent. Without an
 // observer VTK only prints to its output window and carries on, so a

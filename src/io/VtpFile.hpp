@@ -12,6 +12,15 @@
 
 namespace Spume {
 
+// A path in quotes for messages (built by appending: GCC 12 warns falsely
+// about "'" + std::string).
+inline std::string quoted(const std::filesystem::path& file) {
+  std::string text(1, '\'');
+  text += file.string();
+  text += '\'';
+  return text;
+}
+
 // Compression of the appended data blocks. Float64 particle data compresses
 // little (see benchVtkWrite), so restart output defaults to none.
 enum class VtkCompression { none, zlib, lz4 };

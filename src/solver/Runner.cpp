@@ -86,7 +86,12 @@ void Runner::readInitialState() {
                      "D particles but controlDict says dimensions " + std::to_string(case_.dimension()));
   time.restart(state.getOrDefault<scalar>("time", time.startTime()), state.getOrDefault<globalId>("timeIndex", 0),
                state.getOrDefault<scalar>("deltaT", time.deltaT()), state.getOrDefault<scalar>("adjustedDeltaT", 0));
-  case_.setParticleSpacing(state.get<scalar>("particleSpacing"));
+  const scalar l0 = state.get<scalar>("particleSpacing");
+  if (!(l0 > 0)) {
+    const Entry& e = state.lookupEntry("particleSpacing");
+    throw FatalIOError("particleSpacing must be positive", e.file(), e.line());
+  }
+  case_.setParticleSpacing(l0);
   if (const Dictionary* s = state.findDict("solver")) solver_->readState(*s);
   state.markAllUsed();
   case_.log() << "Starting from time " << Time::timeName(time.value()) << " (" << dir.filename().string() << "), "
