@@ -41,6 +41,11 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
     else throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
   }
   minDeltaT_ = cd.getOrDefault<scalar>("minDeltaT", 1e-6 * case_.time().deltaT());
+  checkInterval_ = cd.getOrDefault<label>("checkInterval", 10);
+  if (checkInterval_ < 1) {
+    const Entry& e = cd.lookupEntry("checkInterval");
+    throw FatalIOError("checkInterval must be at least 1", e.file(), e.line());
+  }
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
@@ -194,6 +199,7 @@ RunSummary Runner::run() {
     time.advance();
     progress.clear();
     log << "Time = " << time.timeName() << "\n";
+    const bool checked = time.writeTime() || time.timeIndex() % checkInterval_ == 0;
     try {
       solver_->preSolve();
       solver_->updateNeighbours();
@@ -201,7 +207,9 @@ RunSummary Runner::run() {
       solver_->pressureStep();
       solver_->correct();
       solver_->postSolve();
-      checkState();
+      // Every checkInterval steps and before every write: a NaN is never
+      // written, and the snapshot below is always a checked state.
+      if (checked) checkState();
     } catch (const FatalError&) {
       case_.particles() = lastGood_;
       time.restart(lastGoodTime_, lastGoodIndex_, time.deltaT(), time.adjustedDeltaT());
@@ -215,9 +223,11 @@ RunSummary Runner::run() {
     log << "deltaT = " << time.deltaT() << "  Courant Number max: " << solver_->courantNumber() << "\n";
     if (time.writeTime()) write();
     log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
-    lastGood_ = case_.particles();
-    lastGoodTime_ = time.value();
-    lastGoodIndex_ = time.timeIndex();
+    if (checked) {
+      lastGood_ = case_.particles();
+      lastGoodTime_ = time.value();
+      lastGoodIndex_ = time.timeIndex();
+    }
     progress.update(time.value(), seconds());
   }
   progress.clear();

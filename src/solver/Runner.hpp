@@ -41,6 +41,7 @@ class Runner {
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::string> written_;  // time names written by this run (purgeWrite)
   scalar minDeltaT_ = 0;
+  std::int64_t checkInterval_ = 10;  // steps between checks of the state for NaN
   VtkCompression compression_ = VtkCompression::none;
   ParticleSet lastGood_;
   scalar lastGoodTime_ = 0;

@@ -61,7 +61,10 @@ std::vector<KeywordInfo> Time::keywords() {
           {"maxDeltaT", "unlimited", "s", "upper bound of an adjusted step"},
           {"writeControl", "runTime", "-", "timeStep | runTime"},
           {"writeInterval", "", "s or steps", "interval between written time directories"},
-          {"purgeWrite", "0", "-", "keep only this many newest written directories (0: all)"}};
+          {"purgeWrite", "0", "-", "keep only this many newest written directories (0: all)"},
+          {"minDeltaT", "1e-6 deltaT", "s", "stop as diverging when the stable step falls below this"},
+          {"checkInterval", "10", "steps", "check the state for NaN (and keep it as the last good one) this often"},
+          {"writeCompression", "none", "-", "none | lz4 | zlib for the VTK files"}};
 }
 
 void Time::restart(scalar t, std::int64_t index, scalar deltaT, scalar adjustedDeltaT) {
