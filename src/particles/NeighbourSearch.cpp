@@ -68,17 +68,27 @@ std::vector<label> NeighbourSearch::cellOrder() const {
   return perm;
 }
 
-void NeighbourSearch::build(const std::vector<Vec3>& x, NeighbourList& list) {
+void NeighbourSearch::build(const std::vector<Vec3>& x, NeighbourList& list) { buildMasked(x, list, nullptr); }
+
+void NeighbourSearch::build(const std::vector<Vec3>& x, NeighbourList& list,
+                            const std::vector<unsigned char>& needsRow) {
+  if (needsRow.size() != x.size())
+    throw FatalError("NeighbourSearch: the row mask has " + std::to_string(needsRow.size()) + " entries for " +
+                     std::to_string(x.size()) + " particles");
+  buildMasked(x, list, needsRow.data());
+}
+
+void NeighbourSearch::buildMasked(const std::vector<Vec3>& x, NeighbourList& list, const unsigned char* needsRow) {
   if (x.size() >= static_cast<std::size_t>(std::numeric_limits<label>::max() / cellsPerParticle))
     throw FatalError("NeighbourSearch: too many particles (" + std::to_string(x.size()) + ")");
   if (dim_ == 2)
-    buildDim<2>(x, list);
+    buildDim<2>(x, list, needsRow);
   else
-    buildDim<3>(x, list);
+    buildDim<3>(x, list, needsRow);
 }
 
 template <int D>
-void NeighbourSearch::buildDim(const std::vector<Vec3>& x, NeighbourList& list) {
+void NeighbourSearch::buildDim(const std::vector<Vec3>& x, NeighbourList& list, const unsigned char* needsRow) {
   const std::size_t n = x.size();
   setupGrid<D>(x);
   bin<D>(x);
@@ -90,9 +100,9 @@ void NeighbourSearch::buildDim(const std::vector<Vec3>& x, NeighbourList& list) 
   for (label i : ignored_) off[i + 1] = 0;
   const bool minImage = minImage_[0] || minImage_[1] || minImage_[2];
   if (minImage)
-    candidatePass<D, true>(off);
+    candidatePass<D, true>(off, needsRow);
   else
-    candidatePass<D, false>(off);
+    candidatePass<D, false>(off, needsRow);
 
   // Prefix sum of the row lengths, in two sweeps over one chunk per thread.
   std::vector<std::size_t> partial(omp_get_max_threads() + 1, 0);
@@ -537,7 +547,7 @@ void NeighbourSearch::makeChunks() {
 }
 
 template <int D, bool MinImage>
-void NeighbourSearch::candidatePass(std::size_t* rowCount) {
+void NeighbourSearch::candidatePass(std::size_t* rowCount, const unsigned char* needsRow) {
   makeChunks();
   const long nChunks = static_cast<long>(chunkCell_.size()) - 1;
   const PairGeometry g = geometry(px_, py_, pz_, radius_, period_, minImage_);
@@ -554,6 +564,15 @@ void NeighbourSearch::candidatePass(std::size_t* rowCount) {
       for (long c = chunkCell_[ch]; c < chunkCell_[ch + 1]; ++c) {
         const label b = cellStart_[c], e = cellStart_[c + 1];
         if (b == e) continue;
+        if (needsRow) {
+          bool any = false;
+          for (label k = b; k < e; ++k) {
+            const label i = sorted_[k];
+            any = any || needsRow[i];
+            rowCount[i + 1] = 0;
+          }
+          if (!any) continue;
+        }
         const int nr = ranges<D>(c, rg);
         first[0] = 0;
         int own = 0;
@@ -565,6 +584,7 @@ void NeighbourSearch::candidatePass(std::size_t* rowCount) {
         // Room for the last block and the last 8-byte read of the flags.
         if (s.flag.size() < candidates + 2 * block) s.flag.resize(candidates + 2 * block);
         for (label k = b; k < e; ++k) {
+          if (needsRow && !needsRow[sorted_[k]]) continue;
           if (found.size() < used + candidates) found.resize(std::max(2 * found.size(), used + candidates));
           const label self = first[own] + k - rg[own].begin;
           const label nb = findNeighbours<D, MinImage>(g, k, rg, nr, first, self, s.flag.data(), found.data() + used);

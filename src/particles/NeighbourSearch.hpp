@@ -38,6 +38,12 @@ class NeighbourSearch {
   // particles no neighbours and no one sees them. The list's memory is reused:
   // a build with stable sizes allocates nothing.
   void build(const std::vector<Vec3>& x, NeighbourList& list);
+  // The same, with a row only for the particles i with needsRow[i] != 0: the
+  // rows of the others are empty, yet they are found as neighbours j of the
+  // rest (e.g. the dummy particles of MPS, which only add to the number
+  // density of others). The rows skipped cost nothing to search. needsRow has
+  // one entry per particle.
+  void build(const std::vector<Vec3>& x, NeighbourList& list, const std::vector<unsigned char>& needsRow);
 
   // Permutation that sorts particles by cell (for ParticleSet::reorder) from
   // the last build: new[i] = old[perm[i]]. Ignored particles come last. After
@@ -90,8 +96,9 @@ class NeighbourSearch {
   std::vector<std::vector<label>> chunkFound_;  // neighbours (sorted numbering)
   bool identity_ = false;                       // sorted_[k] == k for all particles
 
+  void buildMasked(const std::vector<Vec3>& x, NeighbourList& list, const unsigned char* needsRow);
   template <int D>
-  void buildDim(const std::vector<Vec3>& x, NeighbourList& list);
+  void buildDim(const std::vector<Vec3>& x, NeighbourList& list, const unsigned char* needsRow);
   template <int D>
   void setupGrid(const std::vector<Vec3>& x);
   template <int D>
@@ -100,7 +107,7 @@ class NeighbourSearch {
   int ranges(long cell, Range* out) const;
   void makeChunks();
   template <int D, bool MinImage>
-  void candidatePass(std::size_t* rowCount);
+  void candidatePass(std::size_t* rowCount, const unsigned char* needsRow);
   template <int D, bool MinImage>
   void fillPass(NeighbourList& list);
 };

@@ -89,16 +89,17 @@ label ParticleSet::findType(const std::string& name) const {
 }
 
 void ParticleSet::reorder(const std::vector<label>& perm) {
-  if (perm.size() != size_) throw FatalError("ParticleSet::reorder: permutation of wrong size");
+  if (perm.size() > size_) throw FatalError("ParticleSet::reorder: more indices than particles");
   for (auto& [name, data] : fields_) {
     std::visit(
         [&](auto& v) {
-          std::decay_t<decltype(v)> tmp(v.size());
+          std::decay_t<decltype(v)> tmp(perm.size());
           for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = v[perm[i]];
           v.swap(tmp);
         },
         data);
   }
+  size_ = perm.size();
 }
 
 void ParticleSet::compact(const std::vector<char>& keep) {

@@ -51,7 +51,8 @@ class ParticleSet {
   label findType(const std::string& name) const;  // -1 if absent
   void setTypeNames(std::vector<std::string> names) { typeNames_ = std::move(names); }
 
-  // Apply a permutation to every field: new[i] = old[perm[i]].
+  // Apply a permutation to every field: new[i] = old[perm[i]]; a shorter
+  // perm also drops the particles it does not name.
   void reorder(const std::vector<label>& perm);
   // Keep particles with keep[i] != 0, in order.
   void compact(const std::vector<char>& keep);

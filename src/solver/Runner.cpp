@@ -41,6 +41,17 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
     else throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
   }
   minDeltaT_ = cd.getOrDefault<scalar>("minDeltaT", 1e-6 * case_.time().deltaT());
+  if (const Dictionary* dom = cd.findDict("domain")) {
+    haveDomain_ = true;
+    domainMin_ = dom->get<Vec3>("min");
+    domainMax_ = dom->get<Vec3>("max");
+    const word policy = dom->getOrDefault<word>("outside", "error");
+    if (policy != "error" && policy != "remove") {
+      const Entry& e = dom->lookupEntry("outside");
+      throw FatalIOError("domain/outside must be error or remove, not '" + policy + "'", e.file(), e.line());
+    }
+    removeOutside_ = policy == "remove";
+  }
   checkInterval_ = cd.getOrDefault<label>("checkInterval", 10);
   if (checkInterval_ < 1) {
     const Entry& e = cd.lookupEntry("checkInterval");
@@ -135,6 +146,34 @@ void Runner::purge() {
   if (removed) writePvdIndex(case_.path());
 }
 
+void Runner::applyDomain() {
+  ParticleSet& p = case_.particles();
+  const auto& x = p.positions();
+  const int dim = case_.dimension();
+  std::vector<label> keep;
+  keep.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    bool inside = true;
+    for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= domainMin_[d] && x[i][d] <= domainMax_[d];
+    if (inside) {
+      keep.push_back(static_cast<label>(i));
+      continue;
+    }
+    if (!removeOutside_) {
+      std::ostringstream msg;
+      msg << "particle " << p.ids()[i] << " (" << p.typeNames()[p.types()[i]] << ") at (" << x[i].x() << ' '
+          << x[i].y() << ' ' << x[i].z() << ") left the domain box (" << domainMin_.transpose() << ") ("
+          << domainMax_.transpose() << ") at step " << case_.time().timeIndex()
+          << " (set domain { outside remove; } in system/controlDict to remove such particles)";
+      throw FatalError(msg.str());
+    }
+  }
+  if (keep.size() == p.size()) return;
+  case_.log() << "Removed " << p.size() - keep.size() << " particles that left the domain\n";
+  p.reorder(keep);
+  solver_->renumbered(keep);
+}
+
 void Runner::checkState() const {
   const ParticleSet& p = case_.particles();
   for (const auto& [name, data] : p.fields()) {
@@ -207,6 +246,7 @@ RunSummary Runner::run() {
       solver_->pressureStep();
       solver_->correct();
       solver_->postSolve();
+      if (haveDomain_) applyDomain();
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.
       if (checked) checkState();

@@ -36,10 +36,15 @@ class Runner {
   void write();
   void purge();
   void checkState() const;
+  void applyDomain();
   Case case_;
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::string> written_;  // time names written by this run (purgeWrite)
+  // Optional domain box (controlDict `domain`): particles leaving it are an
+  // error naming the particle, or removed, as the user chose.
+  bool haveDomain_ = false, removeOutside_ = false;
+  Vec3 domainMin_ = Vec3::Zero(), domainMax_ = Vec3::Zero();
   scalar minDeltaT_ = 0;
   std::int64_t checkInterval_ = 10;  // steps between checks of the state for NaN
   VtkCompression compression_ = VtkCompression::none;

@@ -253,3 +253,32 @@ TEST(Driver, PurgeWriteKeepsTheNewestDirectories) {
   EXPECT_EQ(pvd.find("0.1/fluid.vtp"), std::string::npos) << pvd;
   EXPECT_NE(pvd.find("0.15/fluid.vtp"), std::string::npos) << pvd;
 }
+
+TEST(Driver, ParticlesLeavingTheDomainStopTheRunOrAreRemoved) {
+  // The falling fluid (lowest at y = 0.005, dropping 0.196 by t = 0.2) crosses
+  // y = -0.12; the walls and dummies reach down to -0.035 only.
+  const fs::path c = freshCase("domainError");
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  std::ofstream(c / "system" / "controlDict", std::ios::app) << "domain { min (-1 -0.12 0); max (1 1 0); }\n";
+  auto r = run(bin + "spumeRun", c);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("(fluid) at ("), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("left the domain box"), std::string::npos) << r.err;
+
+  const fs::path d = freshCase("domainRemove");
+  ASSERT_EQ(run(bin + "spumeGen", d).code, 0);
+  std::ofstream(d / "system" / "controlDict", std::ios::app)
+      << "domain { min (-1 -0.12 0); max (1 1 0); outside remove; }\n";
+  r = run(bin + "spumeRun", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("particles that left the domain"), std::string::npos);
+  ParticleSet p0 = readTimeDirectory(d / "0"), p = readTimeDirectory(d / "0.2");
+  EXPECT_LT(p.size(), p0.size());
+  for (const auto& x : p.positions()) EXPECT_GE(x.y(), -0.12);
+  // The walls and dummies all stay.
+  std::size_t boundary = 0;
+  for (auto t : p.types()) boundary += t != p.findType("fluid");
+  std::size_t boundary0 = 0;
+  for (auto t : p0.types()) boundary0 += t != p0.findType("fluid");
+  EXPECT_EQ(boundary, boundary0);
+}

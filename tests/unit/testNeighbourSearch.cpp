@@ -409,6 +409,103 @@ TEST_P(Dimensions, ListMemoryIsReused) {
   expectMatches(list, bruteForce(x, dim, 0.1), 0);
 }
 
+// Rows only where the mask says so; the particles without a row are still
+// found as neighbours of the others. Both the fast path (cell order) and
+// rows that need sorting (random order), with and without periodic faces.
+TEST_P(Dimensions, RowMaskMatchesBruteForce) {
+  const int dim = GetParam();
+  const scalar radius = dim == 2 ? 0.06 : 0.15;
+  SearchBox box;
+  box.max = Vec3(1, 0.8, dim == 3 ? 0.9 : 0);
+  box.periodic = {true, false, dim == 3};
+  const auto random = randomParticles(dim == 2 ? 3000 : 2500, dim, box.min, box.max, 21);
+  std::mt19937 gen(22);
+  std::vector<unsigned char> mask(random.size());
+  for (auto& m : mask) m = gen() % 3 != 0;
+  for (const bool periodic : {false, true})
+    for (const bool cellOrdered : {false, true}) {
+      NeighbourSearch search(dim, radius);
+      if (periodic) search.setBox(box);
+      NeighbourList full, masked;
+      search.build(random, full);
+      std::vector<Vec3> x = random;
+      if (cellOrdered) {
+        const auto perm = search.cellOrder();
+        for (std::size_t k = 0; k < perm.size(); ++k) x[k] = random[perm[k]];
+        search.build(x, full);
+      }
+      search.build(x, masked, mask);
+      auto ref = bruteForce(x, dim, radius, periodic ? &box : nullptr);
+      std::size_t seenByOthers = 0;
+      for (std::size_t i = 0; i < ref.size(); ++i) {
+        if (!mask[i]) ref[i].clear();
+        for (const Pair& q : ref[i]) seenByOthers += !mask[q.j];
+      }
+      EXPECT_GT(seenByOthers, x.size());
+      SCOPED_TRACE(std::string(periodic ? "periodic, " : "") + (cellOrdered ? "cell order" : "random order"));
+      expectMatches(masked, ref, periodic ? 1e-12 : 0);  // an image is (x_j + L) - x_i here, x_j - x_i + L there
+      // A row kept is the row of the unmasked build, bit for bit.
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!mask[i]) continue;
+        ASSERT_EQ(masked.end(i) - masked.begin(i), full.end(i) - full.begin(i));
+        for (std::size_t k = masked.begin(i), f = full.begin(i); k < masked.end(i); ++k, ++f) {
+          ASSERT_EQ(masked.j[k], full.j[f]);
+          ASSERT_EQ(masked.rij[k], full.rij[f]);
+          ASSERT_EQ(masked.dist[k], full.dist[f]);
+        }
+      }
+    }
+}
+
+TEST_P(Dimensions, RowMaskSameOnOneAndTwoThreads) {
+  const int dim = GetParam();
+  const int saved = omp_get_max_threads();
+  const auto x = randomParticles(dim == 2 ? 20000 : 15000, dim, Vec3::Zero(), Vec3::Ones(), 23);
+  // Whole regions without rows, as the dummy layers of a tank.
+  std::vector<unsigned char> mask(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) mask[i] = x[i][0] > 0.3 || (i % 5 == 0);
+  NeighbourSearch search(dim, dim == 2 ? 0.02 : 0.06);
+  NeighbourList one, two;
+  omp_set_num_threads(1);
+  search.build(x, one, mask);
+  omp_set_num_threads(2);
+  search.build(x, two, mask);
+  omp_set_num_threads(saved);
+  EXPECT_GT(one.pairs(), 3 * x.size());
+  EXPECT_EQ(one.offsets, two.offsets);
+  EXPECT_EQ(one.j, two.j);
+  EXPECT_EQ(one.rij, two.rij);
+  EXPECT_EQ(one.dist, two.dist);
+}
+
+TEST_P(Dimensions, RowMaskAllOrNothing) {
+  const int dim = GetParam();
+  auto x = randomParticles(1500, dim, Vec3::Zero(), Vec3::Ones(), 24);
+  NeighbourSearch search(dim, 0.12);
+  NeighbourList full, all, none;
+  search.build(x, full);
+  search.build(x, all, std::vector<unsigned char>(x.size(), 1));
+  EXPECT_GT(full.pairs(), 2 * x.size());
+  EXPECT_EQ(all.offsets, full.offsets);
+  EXPECT_EQ(all.j, full.j);
+  EXPECT_EQ(all.rij, full.rij);
+  search.build(x, none, std::vector<unsigned char>(x.size(), 0));
+  EXPECT_EQ(none.pairs(), 0u);
+  EXPECT_EQ(none.offsets, std::vector<std::size_t>(x.size() + 1, 0));
+  // The mask is still honoured for particles outside the box (they are ignored).
+  SearchBox box;
+  box.max = Vec3(0.5, 1, dim == 3 ? 1 : 0);
+  search.setBox(box);
+  search.setOutsidePolicy(OutsidePolicy::Ignore);
+  std::vector<unsigned char> mask(x.size(), 1);
+  for (std::size_t i = 0; i < x.size(); i += 2) mask[i] = 0;
+  search.build(x, all, mask);
+  auto ref = bruteForce(x, dim, 0.12, &box);
+  for (std::size_t i = 0; i < x.size(); i += 2) ref[i].clear();
+  expectMatches(all, ref, 0);
+  EXPECT_THROW(search.build(x, all, std::vector<unsigned char>(x.size() - 1, 1)), FatalError);
+}
+
 INSTANTIATE_TEST_SUITE_P(NeighbourSearch, Dimensions, ::testing::Values(2, 3),
                          [](const auto& info) { return std::to_string(info.param) + "D"; });
 

@@ -9,6 +9,13 @@
 // within 5%, and the front speed dZ/dT (least-squares slope over
 // 1.5 <= T <= 3) within 10% of the experiment's. The unshifted error is
 // reported too. Exit status 0 when every criterion holds.
+//
+// The last line, "RESULT key=value ...", carries the run's cost and accuracy
+// for tools/compareMethods.sh: particles (all and fluid), time steps, median
+// dt, time per step, wall time, the errors above and the pressure noise at
+// the wallProbe probe of the tutorial (RMS of p minus its centred moving
+// average over noiseWindow, over rho g 2a: what a wall gauge would see as
+// scatter about the smooth signal).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +26,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "dictionary/Dictionary.hpp"
 
@@ -28,6 +37,10 @@ using Curve = std::vector<std::pair<double, double>>;
 namespace {
 
 constexpr double a = 0.05715;  // column width, 2.25 in
+// Long enough to smooth out the acoustic and pressure-solver oscillations of
+// a/20 to a/80 runs (periods of 1e-4 s to 1e-3 s), short against the draining
+// of the column (0.1 s).
+constexpr double noiseWindow = 0.01;
 
 Curve readColumns(const fs::path& file, char sep, int tCol, int zCol) {
   std::ifstream in(file);
@@ -78,6 +91,43 @@ double slope(const Curve& c, double t0, double t1, double shift) {
   return (n * stz - st * sz) / (n * stt - st * st);
 }
 
+// RMS of f minus its centred moving average over `window`, taken where the
+// whole window lies inside the record; nan if no sample does.
+double movingAverageNoise(const Curve& f, double window) {
+  const std::size_t n = f.size();
+  if (n < 3 || f.back().first - f.front().first <= window) return NAN;
+  std::vector<double> sum(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) sum[i + 1] = sum[i] + f[i].second;
+  double ss = 0;
+  std::size_t lo = 0, hi = 0, count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = f[i].first;
+    if (t - window / 2 < f.front().first || t + window / 2 > f.back().first) continue;
+    while (f[lo].first < t - window / 2) ++lo;
+    while (hi < n && f[hi].first <= t + window / 2) ++hi;
+    const double mean = (sum[hi] - sum[lo]) / static_cast<double>(hi - lo);
+    ss += (f[i].second - mean) * (f[i].second - mean);
+    ++count;
+  }
+  return count ? std::sqrt(ss / static_cast<double>(count)) : NAN;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The text after `prefix` on the last line of `file` that starts with it.
+std::string lastValue(const fs::path& file, const std::string& prefix) {
+  std::ifstream in(file);
+  std::string value = "nan";
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) value = line.substr(prefix.size());
+  return value;
+}
+
 int run(const std::string& cmd) {
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -86,16 +136,36 @@ int run(const std::string& cmd) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: verifyDamBreak <mps|explicitMps|sph> <resolution a/l0>\n";
+  const std::string usage =
+      "usage: verifyDamBreak <mps|explicitMps|sph|wcsph> <resolution a/l0> [-endTime t] [-keep dir]\n"
+      "  -endTime t  end the run at t s instead of the tutorial's endTime (T = 3 is t = 0.162 s)\n"
+      "  -keep dir   copy the logs and postProcessing/ of the run into dir\n";
+  if (argc < 3 || argc % 2 == 0) {
+    std::cerr << usage;
     return 2;
   }
-  const std::string method = argv[1];
+  const std::string method = argv[1] == std::string("sph") ? "wcsph" : argv[1];
+  if (method != "mps" && method != "explicitMps" && method != "wcsph") {
+    std::cerr << "verifyDamBreak: unknown method '" << argv[1] << "'\n" << usage;
+    return 2;
+  }
   const int resolution = std::stoi(argv[2]);
-  const std::string tutorialMethod = method == "explicitMps" ? "mps" : method;
+  std::string endTime, keep;
+  for (int i = 3; i < argc; i += 2) {
+    const std::string option = argv[i];
+    if (option == "-endTime") {
+      endTime = argv[i + 1];
+    } else if (option == "-keep") {
+      keep = argv[i + 1];
+    } else {
+      std::cerr << "verifyDamBreak: unknown option '" << option << "'\n" << usage;
+      return 2;
+    }
+  }
+  const std::string tutorialMethod = method == "wcsph" ? "sph" : "mps";
   try {
-    const fs::path work = fs::temp_directory_path() / ("spumeVerify_" + method + std::to_string(resolution) + "_" +
-                                                       std::to_string(getpid()));
+    const fs::path work = fs::temp_directory_path() /
+                          ("spumeVerify_" + method + std::to_string(resolution) + "_" + std::to_string(getpid()));
     fs::remove_all(work);
     fs::copy(SPUME_SOURCE_DIR "/tutorials", work, fs::copy_options::recursive);
     const fs::path c = work / tutorialMethod / "damBreak2D";
@@ -105,7 +175,13 @@ int main(int argc, char** argv) {
     char l0[64];
     std::snprintf(l0, sizeof l0, "%.10g", a / resolution);
     Spume::setEntryInFile(c / "system" / "particleDict", "l0", l0);
-    if (method == "explicitMps") Spume::setEntryInFile(c / "system" / "controlDict", "solver", "explicitMps");
+    if (method == "explicitMps") {
+      Spume::setEntryInFile(c / "system" / "controlDict", "solver", "explicitMps");
+      // Its artificial sound speed: ten times sqrt(2 g 2a), the fastest the
+      // collapsing column can flow.
+      Spume::setEntryInFile(c / "constant" / "physicalProperties", "maxVelocity", "1.5");
+    }
+    if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);
     const std::string bin = SPUME_BINARY_DIR "/bin/";
     const std::string caseArg = " -case " + c.string();
     if (run(bin + "spumeGen" + caseArg + " > " + (c / "log.spumeGen").string() + " 2>&1") != 0)
@@ -133,20 +209,51 @@ int main(int argc, char** argv) {
     }
     const double speedExp = slope(exp, 1.5, 3, 0), speedSim = slope(sim, 1.5, 3, shift);
     const double speedErr = std::abs(speedSim - speedExp) / speedExp;
-    std::string steps = "?";
+    const fs::path runLog = c / "log.spumeRun";
+    const std::string steps = lastValue(runLog, "Steps: "), msPerStep = lastValue(runLog, "Time per step: ");
+    std::vector<double> dts;
     {
-      std::ifstream log(c / "log.spumeRun");
+      std::ifstream log(runLog);
       for (std::string line; std::getline(log, line);)
-        if (line.rfind("Steps: ", 0) == 0) steps = line.substr(7);
+        if (line.rfind("deltaT = ", 0) == 0) dts.push_back(std::stod(line.substr(9)));
     }
-    std::printf("dam break 2D, %s, l0 = a/%d: %s steps, wall %.1f s\n", method.c_str(), resolution, steps.c_str(),
-                wall);
+    const std::string start = lastValue(runLog, "Starting from time ");
+    const auto comma = start.rfind(", ");
+    const std::string particles =
+        comma == std::string::npos ? "nan" : std::to_string(std::stol(start.substr(comma + 2)));
+    const std::string fluid = std::to_string(std::stol(lastValue(c / "log.spumeGen", "  fluid ")));
+
+    const fs::path probeFile = c / "postProcessing" / "wallProbe" / "0" / "p.dat";
+    double noise = NAN;
+    if (fs::exists(probeFile)) {
+      const auto props = Spume::Dictionary::fromFile(c / "constant" / "physicalProperties");
+      const double rho = props.get<double>("rho"), g = props.get<Spume::Vec3>("g").norm();
+      noise = movingAverageNoise(readColumns(probeFile, ' ', 0, 1), noiseWindow) / (rho * g * 2 * a);
+    }
+
+    std::printf("dam break 2D, %s, l0 = a/%d: %s particles (%s fluid), %s steps, median dt %.3g s, wall %.1f s\n",
+                method.c_str(), resolution, particles.c_str(), fluid.c_str(), steps.c_str(), median(dts), wall);
     std::printf("  largest error over 1 <= T <= 3: unshifted %.1f%%, with shift s = %+.3f: %.1f%% (limit 5%%)\n",
                 100 * unshifted, shift, 100 * best);
     std::printf("  front speed dZ/dT over 1.5 <= T <= 3: %.3f vs experiment %.3f, %.1f%% (limit 10%%)\n", speedSim,
                 speedExp, 100 * speedErr);
+    std::printf("  pressure noise at the wall probe: %.2f%% of rho g 2a (RMS about a %g s moving average)\n",
+                100 * noise, noiseWindow);
     const bool ok = best <= 0.05 && speedErr <= 0.10 && std::abs(shift) <= 0.3;
     std::printf("%s\n", ok ? "PASS" : "FAIL");
+    if (!keep.empty()) {
+      fs::create_directories(keep);
+      for (const char* f : {"log.spumeGen", "log.spumeRun"})
+        fs::copy_file(c / f, fs::path(keep) / f, fs::copy_options::overwrite_existing);
+      fs::copy(c / "postProcessing", fs::path(keep) / "postProcessing",
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+    if (!ok) std::printf("case kept in %s\n", c.string().c_str());
+    std::printf(
+        "RESULT method=%s resolution=%d particles=%s fluid=%s steps=%s dt=%.4g msPerStep=%s wall=%.2f "
+        "unshifted=%.4f shift=%+.3f error=%.4f speedError=%.4f noise=%.4f pass=%d\n",
+        method.c_str(), resolution, particles.c_str(), fluid.c_str(), steps.c_str(), median(dts),
+        msPerStep.substr(0, msPerStep.find(' ')).c_str(), wall, unshifted, shift, best, speedErr, noise, ok ? 1 : 0);
     if (ok) fs::remove_all(work);
     return ok ? 0 : 1;
   } catch (const std::exception& e) {

@@ -106,7 +106,12 @@ void MpsBase::initialise() {
 void MpsBase::searchAndWeigh() {
   PhaseTimer::Scope scope(timer_, "neighbours");
   ParticleSet& p = case_.particles();
-  search_.build(p.positions(), list_);
+  // Dummies only add to the number density of others: no row of their own
+  // (their n is left 0), which saves about half of the pairs of a tank.
+  const auto& type = p.types();
+  std::vector<unsigned char> needsRow(type.size());
+  for (std::size_t i = 0; i < type.size(); ++i) needsRow[i] = type[i] != ctx_.dummy;
+  search_.build(p.positions(), list_, needsRow);
   kN_->weights(list_, wN_);
   kG_->weights(list_, wG_);
   kL_->weights(list_, wL_);

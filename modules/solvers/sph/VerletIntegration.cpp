@@ -49,7 +49,7 @@ class VerletIntegration final : public SphTimeIntegration {
     ++count_;
   }
   void reorder(const std::vector<label>& perm) override {
-    if (Uold_.size() != perm.size()) return;
+    if (Uold_.empty()) return;
     std::vector<Vec3> U(perm.size());
     std::vector<scalar> r(perm.size());
     for (std::size_t i = 0; i < perm.size(); ++i) {

@@ -140,6 +140,8 @@ void WcsphSolver::reorderParticles() {
   integration_->reorder(perm);
 }
 
+void WcsphSolver::renumbered(const std::vector<label>& perm) { integration_->reorder(perm); }
+
 void WcsphSolver::updateNeighbours() {
   ParticleSet& p = c_.particles();
   if (reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0) reorderParticles();

@@ -43,6 +43,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar stableDeltaT() const override;
   scalar courantNumber() const override;
   std::size_t interactions() const override { return interactions_; }
+  void renumbered(const std::vector<label>& perm) override;
   std::vector<std::string> writeFields() const override { return {"U", "p", "rho"}; }
 
   // SphStepper
