@@ -4,7 +4,7 @@
 # with its resolution. Columns of the CSV: 1 method, 2 resolution, 8 wall,
 # 11 error (after the time shift).
 set datafile separator ','
-set terminal pngcairo size 900,600 font ',11'
+set terminal pngcairo size 900,600 font ',11' noenhanced
 set output png
 set logscale x
 set format x '%g'

@@ -57,6 +57,7 @@ export OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE SPUME_PLUGIN_PATH="$build/lib/s
 csv="$results/comparison.csv"
 echo "method,resolution,particles,fluid,steps,dt,msPerStep,wall,unshifted,shift,error,speedError,noise,pass,load" \
   > "$csv"
+failures=()
 start_date="$(date -u '+%Y-%m-%d %H:%M UTC')"
 echo "compareMethods: $methods at a/{${resolutions// /,}} to t = $end_time s, results in $results"
 for m in $methods; do
@@ -67,12 +68,20 @@ for m in $methods; do
     mkdir -p "$run_dir"
     printf '  %-12s a/%-3s (load %s) ... ' "$m" "$n" "$load"
     "$verify" "$m" "$n" -endTime "$end_time" -keep "$run_dir" > "$run_dir/verifyDamBreak.log" 2>&1 || true
-    # A failed criterion keeps the temporary case; its figures are in the row.
-    kept="$(sed -n 's/^case kept in //p' "$run_dir/verifyDamBreak.log")"
-    case "$kept" in */spumeVerify_*) rm -rf "$kept" ;; esac
+    # A failed criterion or run keeps the temporary copy of the tutorials
+    # (/tmp/spumeVerify_<method><N>_<pid>); what the table needs is in run_dir.
+    kept="$(sed -n 's/^case kept in //p; s/^verifyDamBreak: .* see \(.*\)\/log\.spumeRun$/\1/p' \
+      "$run_dir/verifyDamBreak.log" | head -n 1)"
+    kept="$(echo "$kept" | sed -n 's|^\(.*/spumeVerify_[A-Za-z]*[0-9]*_[0-9]*\)/.*|\1|p')"
+    if [ -n "$kept" ]; then
+      [ -f "$run_dir/log.spumeRun" ] || cp "$kept"/*/damBreak2D/log.spume* "$run_dir"/ 2>/dev/null || true
+      rm -rf "$kept"
+    fi
     result="$(grep '^RESULT ' "$run_dir/verifyDamBreak.log" || true)"
     if [ -z "$result" ]; then
       echo "no result: see $run_dir/verifyDamBreak.log"
+      why="$(grep -h -m1 'FATAL' "$run_dir/log.spumeRun" 2>/dev/null || head -n 1 "$run_dir/verifyDamBreak.log")"
+      failures+=("$m a/$n: ${why#--> }")
       echo "$m,$n,,,,,,,,,,,,0,$load" >> "$csv"
       continue
     fi
@@ -103,6 +112,11 @@ md="$results/comparison.md"
   echo "(1952), after the single time shift |s| <= 0.3 that minimises it (the experiment's gate opened late)."
   echo "p noise: RMS of the wall-probe pressure (left wall, y = 0.1a, a/20 into the water) about its 0.01 s"
   echo "centred moving average, over rho g 2a. load: 1-minute load average when the run started."
+  if [ ${#failures[@]} -gt 0 ]; then
+    echo
+    echo "Failed runs:"
+    for f in "${failures[@]}"; do echo "- $f"; done
+  fi
 } > "$md"
 
 if command -v gnuplot >/dev/null; then

@@ -468,16 +468,34 @@ struct RowOutput {
   bool identity;
 };
 
-// Rows of the particles [b, e) of one cell from their neighbours (in sorted
-// numbering, ascending) in `found`: r_ij recomputed exactly as
-// findNeighbours computed it, with the shift of the range each one lies in.
-// Returns the number of pairs consumed from `found`.
+// One pair: r_ij of candidate m of range rg seen from particle k, computed
+// exactly as findNeighbours computed it, written at position t of the row.
 template <int D, bool MinImage, class Range>
-SPUME_PAIR_LOOP std::size_t writeRows(const PairGeometry& g, label b, label e, const Range* rg, const label* found,
-                                      const RowOutput& out, label* order, label* js, scalar* rs, scalar* ds) {
+inline void writePair(const PairGeometry& g, label k, label m, const Range& rg, label j, label t, label* __restrict J,
+                      scalar* __restrict R, scalar* __restrict Dist) {
   const scalar* __restrict X = g.X;
   const scalar* __restrict Y = g.Y;
   const scalar* __restrict Z = g.Z;
+  const scalar dx = folded<MinImage>(X[m] - (X[k] - rg.shift[0]), g, 0);
+  const scalar dy = folded<MinImage>(Y[m] - (Y[k] - rg.shift[1]), g, 1);
+  scalar d2 = dx * dx + dy * dy, dz = 0;
+  if constexpr (D == 3) {
+    dz = folded<MinImage>(Z[m] - (Z[k] - rg.shift[2]), g, 2);
+    d2 += dz * dz;
+  }
+  J[t] = j;
+  R[3 * t] = dx;
+  R[3 * t + 1] = dy;
+  R[3 * t + 2] = dz;
+  Dist[t] = std::sqrt(d2);
+}
+
+// Rows of the particles [b, e) of one cell from their neighbours (in sorted
+// numbering, ascending) in `found`, each with the shift of the range it lies
+// in. Returns the number of pairs consumed from `found`.
+template <int D, bool MinImage, class Range>
+SPUME_PAIR_LOOP std::size_t writeRows(const PairGeometry& g, label b, label e, const Range* rg, const label* found,
+                                      const RowOutput& out, std::uint64_t* key, unsigned char* rangeOf) {
   std::size_t used = 0;
   for (label k = b; k < e; ++k) {
     const label i = out.sorted[k];
@@ -489,40 +507,29 @@ SPUME_PAIR_LOOP std::size_t writeRows(const PairGeometry& g, label b, label e, c
     scalar* __restrict R = out.rij + 3 * p;
     scalar* __restrict Dist = out.dist + p;
     int r = 0;
+    if (out.identity) {
+      for (label t = 0; t < nb; ++t) {
+        const label m = fk[t];
+        while (m >= rg[r].end) ++r;
+        writePair<D, MinImage>(g, k, m, rg[r], m, t, J, R, Dist);
+      }
+      continue;
+    }
+    // Particles not in cell order: j = sorted[m] does not ascend with m. The
+    // row is sorted first, as keys (j, place in found), then written in
+    // order, so that nothing is moved twice.
+    bool ascending = true;
     for (label t = 0; t < nb; ++t) {
       const label m = fk[t];
       while (m >= rg[r].end) ++r;
-      const scalar dx = folded<MinImage>(X[m] - (X[k] - rg[r].shift[0]), g, 0);
-      const scalar dy = folded<MinImage>(Y[m] - (Y[k] - rg[r].shift[1]), g, 1);
-      scalar d2 = dx * dx + dy * dy, dz = 0;
-      if constexpr (D == 3) {
-        dz = folded<MinImage>(Z[m] - (Z[k] - rg[r].shift[2]), g, 2);
-        d2 += dz * dz;
-      }
-      J[t] = out.identity ? m : out.sorted[m];
-      R[3 * t] = dx;
-      R[3 * t + 1] = dy;
-      R[3 * t + 2] = dz;
-      Dist[t] = std::sqrt(d2);
+      rangeOf[t] = static_cast<unsigned char>(r);
+      key[t] = std::uint64_t(out.sorted[m]) << 32 | std::uint32_t(t);
+      ascending = ascending && (t == 0 || key[t] > key[t - 1]);
     }
-    if (out.identity) continue;
-
-    // Particles not in cell order: the row is sorted by j if it is not already.
-    bool ascending = true;
-    for (label t = 1; t < nb; ++t) ascending = ascending && J[t] > J[t - 1];
-    if (ascending) continue;
-    for (label t = 0; t < nb; ++t) order[t] = t;
-    std::sort(order, order + nb, [&](label a, label c) { return J[a] < J[c]; });
-    std::copy(J, J + nb, js);
-    std::copy(R, R + 3 * nb, rs);
-    std::copy(Dist, Dist + nb, ds);
+    if (!ascending) std::sort(key, key + nb);
     for (label t = 0; t < nb; ++t) {
-      const label o = order[t];
-      J[t] = js[o];
-      R[3 * t] = rs[3 * o];
-      R[3 * t + 1] = rs[3 * o + 1];
-      R[3 * t + 2] = rs[3 * o + 2];
-      Dist[t] = ds[o];
+      const label q = static_cast<label>(key[t] & 0xffffffffu);
+      writePair<D, MinImage>(g, k, fk[q], rg[rangeOf[q]], static_cast<label>(key[t] >> 32), t, J, R, Dist);
     }
   }
   return used;
@@ -615,14 +622,11 @@ void NeighbourSearch::fillPass(NeighbourList& list) {
         const int nr = ranges<D>(c, rg);
         std::size_t candidates = 0;
         for (int r = 0; r < nr; ++r) candidates += rg[r].end - rg[r].begin;
-        if (!identity_ && s.order.size() < candidates) {
-          s.order.resize(candidates);
-          s.j.resize(candidates);
-          s.rij.resize(3 * candidates);
-          s.dist.resize(candidates);
+        if (!identity_ && s.key.size() < candidates) {
+          s.key.resize(candidates);
+          s.rangeOf.resize(candidates);
         }
-        found +=
-            writeRows<D, MinImage>(g, b, e, rg, found, out, s.order.data(), s.j.data(), s.rij.data(), s.dist.data());
+        found += writeRows<D, MinImage>(g, b, e, rg, found, out, s.key.data(), s.rangeOf.data());
       }
     }
   }

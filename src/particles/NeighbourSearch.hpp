@@ -7,6 +7,7 @@
 // NeighbourList sorted by j within each particle's row, identical whatever the
 // thread count. Fastest when the particles are in cellOrder().
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "particles/NeighbourList.hpp"
@@ -65,9 +66,8 @@ class NeighbourSearch {
     std::array<scalar, 3> shift;
   };
   struct Scratch {
-    std::vector<unsigned char> flag;
-    std::vector<label> order, j;
-    std::vector<scalar> rij, dist;
+    std::vector<unsigned char> flag, rangeOf;
+    std::vector<std::uint64_t> key;
   };
 
   int dim_;

@@ -18,3 +18,19 @@ foreach(res 20 40 80)
     set_tests_properties(mpsDamBreak2D.aOver${res} PROPERTIES LABELS "verification;long")
   endif()
 endforeach()
+
+# Water at rest: the probes' pressure against rho g (H - y). About 10 s for
+# mps at one thread, so it runs in CI; wcsph (acoustic time step) is long.
+add_executable(verifyHydrostatic verifyHydrostatic.cpp)
+target_link_libraries(verifyHydrostatic PRIVATE spumeCore)
+target_compile_definitions(verifyHydrostatic PRIVATE
+  SPUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPUME_BINARY_DIR="${PROJECT_BINARY_DIR}")
+foreach(method mps wcsph)
+  add_test(NAME ${method}Hydrostatic2D COMMAND verifyHydrostatic ${method})
+  set_tests_properties(${method}Hydrostatic2D PROPERTIES
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
+    RUN_SERIAL TRUE TIMEOUT 1800)
+endforeach()
+set_tests_properties(mpsHydrostatic2D PROPERTIES LABELS "verification")
+set_tests_properties(wcsphHydrostatic2D PROPERTIES LABELS "verification;long")

@@ -177,8 +177,8 @@ int main(int argc, char** argv) {
     Spume::setEntryInFile(c / "system" / "particleDict", "l0", l0);
     if (method == "explicitMps") {
       Spume::setEntryInFile(c / "system" / "controlDict", "solver", "explicitMps");
-      // Its artificial sound speed: ten times sqrt(2 g 2a), the fastest the
-      // collapsing column can flow.
+      // The fastest the collapsing column flows, sqrt(2 g 2a); the solver
+      // takes its artificial sound speed from it.
       Spume::setEntryInFile(c / "constant" / "physicalProperties", "maxVelocity", "1.5");
     }
     if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);

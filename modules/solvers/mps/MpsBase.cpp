@@ -184,6 +184,7 @@ void MpsBase::explicitStep() {
   for (std::size_t i = 0; i < np; ++i)
     if (type[i] == fluid) x[i] += dt * Ustar_[i];
   ctx_.U = &Ustar_;
+  ctx_.Uk = &U;
 }
 
 // Koshizuka et al. (1998) collision model: approaching pairs closer than

@@ -18,8 +18,8 @@ MpsSolver::MpsSolver(Case& c) : MpsBase(c) {
 
 std::vector<KeywordInfo> MpsSolver::keywords() {
   auto k = MpsBase::keywords();
-  k.push_back({"sourceTerm/type", "numberDensity", "-", "numberDensity | mixed | higherOrder"});
-  k.push_back({"freeSurface/type", "numberDensity", "-", "numberDensity (beta 0.97) | neighbourDistribution"});
+  k.push_back({"sourceTerm/type", "numberDensity", "-", "numberDensity | mixed | higherOrder | errorCompensated"});
+  k.push_back({"freeSurface/type", "numberDensity", "-", "numberDensity (beta 0.97) | neighbourDistribution (ASA)"});
   k.push_back({"compressibility", "0", "1/Pa", "artificial compressibility alpha on the PPE diagonal"});
   k.push_back({"clampNegativePressure", "yes", "-", "set negative pressures to zero after the solve"});
   k.push_back({"p", "", "-", "system/solution: linear solver of the PPE (solver, tolerance, maxIter)"});

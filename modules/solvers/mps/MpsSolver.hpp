@@ -10,14 +10,21 @@
 // system/schemes (besides MpsBase's):
 //   sourceTerm   { type numberDensity; relaxation 1; }
 //                  numberDensity (Koshizuka & Oka 1996) | mixed (Tanaka &
-//                  Masunaga 2010) | higherOrder (Khayyer & Gotoh 2009)
+//                  Masunaga 2010) | higherOrder (Khayyer & Gotoh 2009) |
+//                  errorCompensated (Khayyer & Gotoh 2011)
 //   freeSurface  { type numberDensity; beta 0.97; }  | neighbourDistribution
+//                  (n < beta n0 confirmed by a one-sided arrangement, ASA)
 //   compressibility 0;        alpha [1/Pa] on the diagonal (Ikeda et al. 2001)
 //   clampNegativePressure yes;
 // system/solution: p { solver iccg; tolerance 1e-8; maxIter 1000; }
 //
 // Defaults and why: numberDensity source with relaxation 1 is the original
-// method; mixed is smoother and recommended for impact pressure. A tiny
+// method. The tutorials use relaxation 0.2, the neighbourDistribution surface
+// and the corrected gradient: relaxation 1 overshoots the density correction
+// (period 2, growing), and the plain surface test puts p = 0 inside the
+// disordered liquid (hydrostatic2D: bottom RMS error 47% -> 7%). The
+// velocity-divergence sources (mixed, higherOrder, errorCompensated) diverge
+// in hydrostatic2D, starting at the wall/free-surface corner. A tiny
 // compressibility (1e-9 of the diagonal scale, see below) is always added so
 // that a fluid cluster with no free-surface particle (a closed box, a
 // detached drop) never makes the matrix singular.

@@ -1,10 +1,18 @@
-// freeSurface neighbourDistribution: the number-density test, plus an
-// auxiliary test on how one-sided the neighbours are, which catches particles
-// near a surface whose number density is still above beta n0 (after Khayyer,
-// Gotoh & Shao 2009, Appl. Ocean Res. 31 and Tsukamoto et al. 2011):
-//   F_i = |sum_j w_ij r_ij / |r_ij|| / n0,  surface when F_i > threshold.
-// F is 0 inside a uniform fluid and about 0.28 at a flat surface on the
-// square lattice with re = 2.1; the default threshold is 0.2.
+// freeSurface neighbourDistribution: the number-density test, confirmed by
+// how one-sided the neighbours are, after the "assessment of free surface
+// based on nearly symmetric arrangement" (ASA) of Khayyer, Gotoh & Shao
+// (2009, Appl. Ocean Res. 31): a particle with n < beta n0 is on the surface
+// only if its neighbours are not nearly symmetric,
+//   F_i = |sum_j w_ij r_ij / |r_ij|| / n0 > threshold,
+// or if its number density is so low (n < betaSplash n0) that it is a splash
+// or a thin jet whatever its arrangement. In a disordered interior n dips
+// below 0.97 n0 while F stays small; flagging those particles puts p = 0
+// inside the liquid, the main source of the pressure noise in a tank at rest
+// (tutorials/mps/hydrostatic2D: instantaneous bottom error 47% with the
+// plain test, see the closing note of issue 3).
+// On the square lattice with re = 2.1: F = 0 inside, 0.28 at a flat surface,
+// 0.17 for a particle missing one nearest neighbour; a disordered interior
+// gives F of a few hundredths. The default threshold 0.1 lies between.
 #include "MpsOptions.hpp"
 
 namespace Spume {
@@ -12,10 +20,18 @@ namespace Spume {
 class NeighbourDistributionSurface final : public MpsFreeSurface {
  public:
   explicit NeighbourDistributionSurface(const Dictionary& d)
-      : beta_(d.getOrDefault<scalar>("beta", 0.97)), threshold_(d.getOrDefault<scalar>("threshold", 0.2)) {}
+      : beta_(d.getOrDefault<scalar>("beta", 0.97)),
+        betaSplash_(d.getOrDefault<scalar>("betaSplash", 0.8)),
+        threshold_(d.getOrDefault<scalar>("threshold", 0.1)) {
+    if (!(beta_ > 0 && beta_ < 1)) throw FatalIOError("freeSurface: beta must lie in (0, 1)", d.file(), d.line());
+    if (!(betaSplash_ >= 0 && betaSplash_ <= beta_))
+      throw FatalIOError("freeSurface: betaSplash must lie in [0, beta]", d.file(), d.line());
+    if (!(threshold_ > 0)) throw FatalIOError("freeSurface: threshold must be positive", d.file(), d.line());
+  }
   static std::vector<KeywordInfo> keywords() {
-    return {{"beta", "0.97", "-", "surface when n < beta n0"},
-            {"threshold", "0.2", "-", "also surface when |sum w r/|r|| / n0 exceeds this"}};
+    return {{"beta", "0.97", "-", "candidate surface particle when n < beta n0"},
+            {"threshold", "0.1", "-", "a candidate is on the surface when |sum w r/|r|| / n0 exceeds this"},
+            {"betaSplash", "0.8", "-", "surface whatever the arrangement when n < betaSplash n0"}};
   }
   void detect(const MpsContext& c, std::vector<label>& surface) const override {
     const auto& n = *c.n;
@@ -23,11 +39,11 @@ class NeighbourDistributionSurface final : public MpsFreeSurface {
     const auto& w = *c.wN;
     const std::size_t np = n.size();
     surface.resize(np);
-    const scalar limit = beta_ * c.n0N;
+    const scalar limit = beta_ * c.n0N, splash = betaSplash_ * c.n0N;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
-      if (n[i] < limit) {
-        surface[i] = 1;
+      if (n[i] >= limit || n[i] < splash) {
+        surface[i] = n[i] < splash;
         continue;
       }
       Vec3 f = Vec3::Zero();
@@ -38,10 +54,10 @@ class NeighbourDistributionSurface final : public MpsFreeSurface {
   }
 
  private:
-  scalar beta_, threshold_;
+  scalar beta_, betaSplash_, threshold_;
 };
 
 SPUME_REGISTER(MpsFreeSurface, NeighbourDistributionSurface, "neighbourDistribution",
-               "n < beta n0, or one-sided neighbours (after Khayyer et al. 2009)")
+               "n < beta n0 and one-sided neighbours (ASA, Khayyer, Gotoh & Shao 2009)")
 
 }  // namespace Spume

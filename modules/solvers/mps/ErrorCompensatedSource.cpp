@@ -1,0 +1,40 @@
+// sourceTerm errorCompensated: the higher-order source with the error
+// compensating parts (ECS) of Khayyer & Gotoh (2011, J. Comput. Phys. 230,
+// eq. 20-22 there):
+//   b_i = (rho/(n0 dt)) Dn*_i/Dt
+//       + alpha_i (rho/(n0 dt)) Dn^k_i/Dt + beta_i (rho/(n0 dt^2)) (n^k_i - n0),
+//   alpha_i = |n^k_i - n0| / n0,   beta_i = |dt Dn^k_i/Dt| / n0,
+// Dn/Dt from the kernel derivative (NumberDensityRate.hpp), with u* for the
+// first term and u^k for the others; n^k is the number density at the start
+// of the step. The coefficients are dynamic: the compensation grows with the
+// density error and its rate, and vanishes for an exactly incompressible
+// state, so it needs no tuning.
+#include <cmath>
+
+#include "MpsOptions.hpp"
+#include "NumberDensityRate.hpp"
+
+namespace Spume {
+
+class ErrorCompensatedSource final : public MpsSourceTerm {
+ public:
+  explicit ErrorCompensatedSource(const Dictionary&) {}
+  void rhs(const MpsContext& c, const std::vector<label>& row, Eigen::VectorXd& b) const override {
+    const auto& nk = *c.nStart;
+    const scalar n0 = c.n0N, dt = c.dt;
+    const std::size_t np = row.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (row[i] < 0) continue;
+      const scalar rateStar = numberDensityRate(c, *c.U, i);
+      const scalar rateK = numberDensityRate(c, *c.Uk, i);
+      const scalar alpha = std::abs(nk[i] - n0) / n0, beta = std::abs(dt * rateK) / n0;
+      b[row[i]] = c.rho / (n0 * dt) * (rateStar + alpha * rateK) + beta * c.rho / (n0 * dt * dt) * (nk[i] - n0);
+    }
+  }
+};
+
+SPUME_REGISTER(MpsSourceTerm, ErrorCompensatedSource, "errorCompensated",
+               "higher-order source with error compensation (Khayyer & Gotoh 2011)")
+
+}  // namespace Spume

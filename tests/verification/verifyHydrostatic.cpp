@@ -1,0 +1,148 @@
+// Water at rest (issue 3): runs tutorials/<method>/hydrostatic2D in a
+// temporary copy of the tutorials and compares the probes' pressure with
+// rho g (H - y), H the depth of the water region of
+// tutorials/geometry/hydrostatic2D, rho and g from constant/physicalProperties.
+//
+// Over the last 0.25 s of the run (every row the probes wrote, i.e. every
+// step), per probe: the error of the time-averaged pressure and the RMS of
+// the instantaneous error, relative to rho g H (the issue's wording: "within
+// 3% of rho g H") and, in brackets, to the local rho g (H - y) (a stricter
+// reading, reported, not asserted). Criteria: mean within 3% and
+// instantaneous RMS within 8% of rho g H at every probe. Exit status 0 when
+// all hold.
+//
+// usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-keep]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "dictionary/Dictionary.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double window = 0.25;  // s averaged at the end of the run
+constexpr double meanLimit = 0.03, rmsLimit = 0.08;
+
+int run(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Rows of the probes file: time, then one value per probe.
+std::vector<std::vector<double>> readRows(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    std::vector<double> v;
+    for (std::string w; ss >> w;) v.push_back(w == "nan" ? NAN : std::stod(w));
+    rows.push_back(std::move(v));
+  }
+  return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-keep]\n";
+    return 2;
+  }
+  const std::string method = argv[1];
+  const std::string tutorialMethod = method == "wcsph" ? "sph" : method;
+  std::string endTime;
+  bool keep = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string option = argv[i];
+    if (option == "-endTime" && i + 1 < argc)
+      endTime = argv[++i];
+    else if (option == "-keep")
+      keep = true;
+    else {
+      std::cerr << "verifyHydrostatic: unknown option " << option << "\n";
+      return 2;
+    }
+  }
+  try {
+    const fs::path work = fs::temp_directory_path() / ("spumeVerifyHydrostatic_" + method + "_" + std::to_string(getpid()));
+    fs::remove_all(work);
+    fs::copy(SPUME_SOURCE_DIR "/tutorials", work, fs::copy_options::recursive);
+    const fs::path c = work / tutorialMethod / "hydrostatic2D";
+    for (const auto& e : fs::directory_iterator(c))
+      if (std::isdigit(e.path().filename().string()[0])) fs::remove_all(e.path());
+    fs::remove_all(c / "postProcessing");
+    if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);
+    if (method != tutorialMethod) Spume::setEntryInFile(c / "system" / "controlDict", "solver", method);
+
+    const std::string bin = SPUME_BINARY_DIR "/bin/";
+    const std::string caseArg = " -case " + c.string();
+    if (run(bin + "spumeGen" + caseArg + " > " + (c / "log.spumeGen").string() + " 2>&1") != 0)
+      throw std::runtime_error("spumeGen failed: see " + (c / "log.spumeGen").string());
+    const auto t0 = std::chrono::steady_clock::now();
+    if (run(bin + "spumeRun" + caseArg + " > " + (c / "log.spumeRun").string() + " 2>&1") != 0)
+      throw std::runtime_error("spumeRun failed: see " + (c / "log.spumeRun").string());
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    const auto props = Spume::Dictionary::fromFile(c / "constant" / "physicalProperties");
+    const double rho = props.get<double>("rho"), g = props.get<Spume::Vec3>("g").norm();
+    const auto geometry = Spume::Dictionary::fromFile(work / "geometry" / "hydrostatic2D");
+    const auto& water = geometry.subDict("regions").subDict("water");
+    const double H = water.get<Spume::Vec3>("max")[1] - water.get<Spume::Vec3>("min")[1];
+    const double bottom = water.get<Spume::Vec3>("min")[1];
+    const auto control = Spume::Dictionary::fromFile(c / "system" / "controlDict");
+    const auto probes = control.subDict("functions").subDict("bottom").get<std::vector<Spume::Vec3>>("probeLocations");
+
+    const auto rows = readRows(c / "postProcessing" / "bottom" / "0" / "p.dat");
+    if (rows.empty()) throw std::runtime_error("the probes wrote no row");
+    const double tEnd = rows.back()[0];
+    std::string steps = "?";
+    {
+      std::ifstream log(c / "log.spumeRun");
+      for (std::string line; std::getline(log, line);)
+        if (line.rfind("Steps: ", 0) == 0) steps = line.substr(7);
+    }
+    std::printf("hydrostatic 2D, %s: H = %g m, end time %g s, %s steps, wall %.1f s\n", method.c_str(), H, tEnd,
+                steps.c_str(), wall);
+    std::printf("  over the last %g s: mean error and instantaneous RMS error, relative to rho g H "
+                "[to rho g (H - y)]; limits %g%% and %g%% of rho g H\n",
+                window, 100 * meanLimit, 100 * rmsLimit);
+    bool ok = tEnd > window;
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      const double y = probes[k][1] - bottom, exact = rho * g * (H - y), scale = rho * g * H;
+      double sum = 0, sum2 = 0;
+      long count = 0;
+      for (const auto& r : rows) {
+        if (r[0] < tEnd - window || r.size() <= k + 1) continue;
+        const double e = r[k + 1] - exact;  // a nan makes the probe fail
+        sum += e;
+        sum2 += e * e;
+        ++count;
+      }
+      const double mean = count ? sum / count : NAN, rms = count ? std::sqrt(sum2 / count) : NAN;
+      const bool pass = std::abs(mean) <= meanLimit * scale && rms <= rmsLimit * scale;
+      ok = ok && pass;
+      std::printf("  probe %zu y = %-6g p = %7.1f Pa: mean %+6.2f%% [%+6.2f%%], rms %6.2f%% [%6.2f%%]  %s\n", k, y,
+                  exact, 100 * mean / scale, 100 * mean / exact, 100 * rms / scale, 100 * rms / exact,
+                  pass ? "ok" : "FAIL");
+    }
+    std::printf("%s\n", ok ? "PASS" : "FAIL");
+    if (ok && !keep)
+      fs::remove_all(work);
+    else
+      std::printf("case kept in %s\n", c.c_str());
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "verifyHydrostatic: " << e.what() << "\n";
+    return 1;
+  }
+}

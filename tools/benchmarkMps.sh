@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Time per step of the semi-implicit MPS solver on the dam break
+# (tutorials/mps/damBreak2D and damBreak3D) at several particle counts, with
+# the split into neighbour search, matrix assembly, linear solve and the rest.
+#
+#   tools/benchmarkMps.sh [options] [CASE...]
+#     CASE            2D:R or 3D:R, the dam break at l0 = a/R (a = column width);
+#                     default 2D:100 2D:340 3D:10 3D:31 (about 25 k, 250 k, 25 k and
+#                     250 k particles; 3D:10 is the tutorial, 25,616 particles)
+#     --slow          also 2D:1100 (about 2.5 M particles, minutes and ~3 GB)
+#     --build DIR     build tree with bin/ and lib/spume (default: <repo>/build)
+#     --threads N     OMP_NUM_THREADS (default 2)
+#     --steps N       time steps per case (default 20)
+#     --tolerance T   pressure solver tolerance (default: the tutorial's)
+#     --solver S      pressure solver, e.g. cg or iccg (default: the tutorial's)
+#     --timeout S     give up on a case after S seconds (default 300)
+#     --keep          keep the temporary case directories
+#
+# Every case runs from rest with the tutorial's time-step control (the step
+# ramps up from deltaT to the solver's limits) to endTime = steps x dt, where
+# dt = min(0.05 sqrt(l0/g), maxDeltaT) is the solver's body-force limit, the
+# step it takes once the ramp is over: about that many steps plus the few of
+# the ramp (the table gives the count). A fixed step would break the Courant
+# limit at fine resolutions. ms/step is measured from the end of step 1 to
+# the end of the step before last: the first step's allocations and the
+# final VTK write are left out. The phase times are the
+# solver's own table (averages over all steps); "rest" is ms/step minus
+# neighbours, assembly and linearSolve (explicit prediction, correction,
+# reordering, the driver's checks). Interactions are the particle pairs the
+# solver visited per step (both neighbour searches), per second of ms/step.
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$repo/build"
+threads=2
+steps=20
+tolerance=""
+solver=""
+timeoutSeconds=300
+keep=0
+cases=()
+slow=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --slow) slow=1 ;;
+    --build) build="$(cd "$2" && pwd)"; shift ;;
+    --threads) threads="$2"; shift ;;
+    --steps) steps="$2"; shift ;;
+    --tolerance) tolerance="$2"; shift ;;
+    --solver) solver="$2"; shift ;;
+    --timeout) timeoutSeconds="$2"; shift ;;
+    --keep) keep=1 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    [23]D:[0-9]*) cases+=("$1") ;;
+    *) echo "benchmarkMps: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ ${#cases[@]} -gt 0 ] || cases=(2D:100 2D:340 3D:10 3D:31)
+[ $slow -eq 0 ] || cases+=(2D:1100)
+for app in spumeGen spumeRun spumeDictionary; do
+  [ -x "$build/bin/$app" ] || { echo "benchmarkMps: no $build/bin/$app (build first, or --build DIR)" >&2; exit 1; }
+done
+
+export OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY=PASSIVE
+export SPUME_PLUGIN_PATH="$build/lib/spume${SPUME_PLUGIN_PATH:+:$SPUME_PLUGIN_PATH}"
+work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkMps.XXXXXX")"
+[ $keep -eq 1 ] && echo "cases in $work" || trap 'rm -rf "$work"' EXIT
+dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
+
+echo "MPS dam break, $threads threads, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+fmt="%-3s %6s %9s %8s %5s %8s %10s %9s %9s %7s %7s %10s %7s\n"
+printf "$fmt" dim a/l0 particles fluid steps ms/step neighbours assembly linSolve rest iters pairs/s peakMB
+for spec in "${cases[@]}"; do
+  dim="${spec%%:*}"
+  res="${spec##*:}"
+  # The layout of tutorials/: the case includes ../../../geometry/damBreak<dim>.
+  c="$work/$dim$res/mps/damBreak$dim"
+  mkdir -p "$c"
+  cp -r "$repo/tutorials/geometry" "$work/$dim$res/"
+  cp -r "$repo/tutorials/mps/damBreak$dim/constant" "$repo/tutorials/mps/damBreak$dim/system" "$c/"
+  l0=$(awk -v r="$res" 'BEGIN { printf "%.10g", 0.05715 / r }')
+  dict -entry l0 -set "$l0" "$c/system/particleDict"
+  if ! "$build/bin/spumeGen" -case "$c" > "$c/log.spumeGen" 2>&1; then
+    echo "$dim a/$res: spumeGen failed, see $c/log.spumeGen"
+    keep=1
+    continue
+  fi
+  n=$(awk '/particles \(l0/ { print $2; exit }' "$c/log.spumeGen")
+  nFluid=$(awk '$1 == "fluid" { print $2; exit }' "$c/log.spumeGen")
+  nSteps="$steps"
+  maxDt=$("$build/bin/spumeDictionary" -entry maxDeltaT -value "$c/system/controlDict")
+  dt=$(awk -v l="$l0" -v m="$maxDt" 'BEGIN { d = 0.05 * sqrt(l / 9.81); if (d > m) d = m; printf "%.6g", d }')
+  endTime=$(awk -v d="$dt" -v s="$nSteps" 'BEGIN { printf "%.10g", d * s }')
+  dict -entry endTime -set "$endTime" "$c/system/controlDict"
+  dict -entry writeInterval -set "$endTime" "$c/system/controlDict"
+  [ -z "$tolerance" ] || dict -entry p/tolerance -set "$tolerance" "$c/system/solution"
+  [ -z "$solver" ] || dict -entry p/solver -set "$solver" "$c/system/solution"
+  status=0
+  /usr/bin/time -f "%M" -o "$c/rss" timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" \
+    > "$c/log.spumeRun" 2>&1 || status=$?
+  if [ $status -eq 124 ]; then
+    printf "%-3s %6s %9s %8s  skipped: more than %s s for %s steps (--timeout)\n" \
+      "$dim" "$res" "$n" "$nFluid" "$timeoutSeconds" "$nSteps"
+    continue
+  elif [ $status -ne 0 ]; then
+    why=$(grep -m 1 -o 'diverging at step [0-9]*' "$c/log.spumeRun" || echo "status $status")
+    echo "$dim a/$res: spumeRun failed ($why), see $c/log.spumeRun"
+    keep=1
+    trap - EXIT
+    continue
+  fi
+  awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v rss="$(tail -n 1 "$c/rss")" -v fmt="$fmt" '
+    /^ExecutionTime = / { et[++k] = $3 }
+    /No Iterations/ { it += $NF; ns++ }
+    /^Steps: / { steps = $2 }
+    /^Wall time: / { wall = $3 }
+    /^Particle interactions per second: / { ips = $5 }
+    /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
+    END {
+      ms = k > 2 ? (et[k - 1] - et[1]) / (k - 2) * 1e3 : wall / steps * 1e3
+      rest = ms - phase["neighbours"] - phase["assembly"] - phase["linearSolve"]
+      pairsPerStep = ips * wall / steps
+      printf fmt, dim, res, n, nf, steps, sprintf("%.1f", ms), sprintf("%.1f", phase["neighbours"]),
+        sprintf("%.1f", phase["assembly"]), sprintf("%.1f", phase["linearSolve"]), sprintf("%.1f", rest),
+        sprintf("%.1f", ns ? it / ns : 0), sprintf("%.3g", pairsPerStep / (ms * 1e-3)), int(rss / 1024)
+    }' "$c/log.spumeRun"
+done
