@@ -16,18 +16,19 @@
 #     --timeout S     give up on a case after S seconds (default 300)
 #     --keep          keep the temporary case directories
 #
-# Every case runs from rest with the tutorial's time-step control (the step
-# ramps up from deltaT to the solver's limits) to endTime = steps x dt, where
-# dt = min(0.05 sqrt(l0/g), maxDeltaT) is the solver's body-force limit, the
-# step it takes once the ramp is over: about that many steps plus the few of
-# the ramp (the table gives the count). A fixed step would break the Courant
-# limit at fine resolutions. ms/step is measured from the end of step 1 to
-# the end of the step before last: the first step's allocations and the
-# final VTK write are left out. The phase times are the
-# solver's own table (averages over all steps); "rest" is ms/step minus
-# neighbours, assembly and linearSolve (explicit prediction, correction,
-# reordering, the driver's checks). Interactions are the particle pairs the
-# solver visited per step (both neighbour searches), per second of ms/step.
+# Every case runs from rest with the tutorial's time-step control (the
+# solver's Courant and body-force limits) to endTime = steps x dt, where
+# dt = min(0.05 sqrt(l0/g), maxDeltaT) is the body-force limit, the step the
+# solver takes while the column is still slow: about that many steps (the
+# table gives the count). A fixed step would break the Courant limit at fine
+# resolutions. ms/step is the run's wall time (every step, the first one's
+# allocations and the final VTK write included) over the steps; the phase
+# times are the solver's own table, averages over the same steps; "rest" is
+# ms/step minus neighbours, assembly and linearSolve (explicit prediction,
+# correction, reordering, the driver's checks and the write). Interactions
+# are the particle pairs the solver visited per step (both neighbour
+# searches), per second of ms/step; iters is the pressure solver's mean
+# iteration count per step.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -118,7 +119,8 @@ for spec in "${cases[@]}"; do
     /^Particle interactions per second: / { ips = $5 }
     /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
     END {
-      ms = k > 2 ? (et[k - 1] - et[1]) / (k - 2) * 1e3 : wall / steps * 1e3
+      # ExecutionTime has two decimals, "Wall time" two significant digits.
+      ms = (k == steps ? et[k] : wall) / steps * 1e3
       rest = ms - phase["neighbours"] - phase["assembly"] - phase["linearSolve"]
       pairsPerStep = ips * wall / steps
       printf fmt, dim, res, n, nf, steps, sprintf("%.1f", ms), sprintf("%.1f", phase["neighbours"]),

@@ -35,7 +35,7 @@ void ExplicitMpsSolver::pressureStep() {
   for (std::size_t i = 0; i < np; ++i) {
     const scalar v = type[i] == ctx_.dummy ? 0 : k * (n[i] - ctx_.n0N);
     pr[i] = v > 0 ? v : 0;
-    fs[i] = n[i] < 0.97 * ctx_.n0N;
+    fs[i] = type[i] != ctx_.dummy && n[i] < 0.97 * ctx_.n0N;
   }
 }
 

@@ -107,9 +107,10 @@ void MpsSolver::pressureStep() {
   linearSolver_->check(perf, case_.time().timeIndex());
   auto& fs = p.field<label>("freeSurface");
   const std::size_t np = p.size();
+  const auto& type = p.types();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
-    fs[i] = surfaceFlag_[i];
+    fs[i] = type[i] != ctx_.dummy && surfaceFlag_[i];
     const scalar v = row_[i] >= 0 ? x_[row_[i]] : 0;
     pr[i] = clamp_ && v < 0 ? 0 : v;
   }
