@@ -78,8 +78,8 @@ void tank(const Case& c, const Dictionary& d, scalar l0, int regionIndex, Genera
   const int dummyLayers = d.getOrDefault<label>("dummyLayers", 2);
   if (wallLayers < 1 || dummyLayers < 0)
     throw FatalIOError("tank: wallLayers must be >= 1 and dummyLayers >= 0", d.file(), d.line());
-  for (const auto& pt : tankLattice(d.get<Vec3>("min"), d.get<Vec3>("max"), l0, c.dimension(),
-                                    wallLayers + dummyLayers)) {
+  for (const auto& pt :
+       tankLattice(d.get<Vec3>("min"), d.get<Vec3>("max"), l0, c.dimension(), wallLayers + dummyLayers)) {
     g.x.push_back(pt.x);
     g.U.push_back(Vec3::Zero());
     g.p.push_back(0);

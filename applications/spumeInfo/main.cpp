@@ -34,8 +34,8 @@ static void printModel(const FamilyInfo& f, const ModelInfo& m) {
     wu = std::max(wu, k.unit.size());
   }
   const int ck = static_cast<int>(wk + 2), cd = static_cast<int>(wd + 2), cu = static_cast<int>(wu + 2);
-  std::cout << "  " << std::left << std::setw(ck) << "keyword" << std::setw(cd) << "default" << std::setw(cu)
-            << "unit" << "meaning\n";
+  std::cout << "  " << std::left << std::setw(ck) << "keyword" << std::setw(cd) << "default" << std::setw(cu) << "unit"
+            << "meaning\n";
   for (const auto& k : m.keywords)
     std::cout << "  " << std::setw(ck) << k.name << std::setw(cd)
               << (k.defaultValue.empty() ? "(required)" : k.defaultValue) << std::setw(cu) << k.unit << k.meaning
@@ -46,9 +46,12 @@ int main(int argc, char** argv) {
   std::string family, model;
   bool libs = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-family") && i + 1 < argc) family = argv[++i];
-    else if (!std::strcmp(argv[i], "-model") && i + 1 < argc) model = argv[++i];
-    else if (!std::strcmp(argv[i], "-libs")) libs = true;
+    if (!std::strcmp(argv[i], "-family") && i + 1 < argc)
+      family = argv[++i];
+    else if (!std::strcmp(argv[i], "-model") && i + 1 < argc)
+      model = argv[++i];
+    else if (!std::strcmp(argv[i], "-libs"))
+      libs = true;
     else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
       usage();
       return 0;

@@ -10,8 +10,7 @@ void PhaseTimer::print(std::ostream& os, std::int64_t steps) const {
   os << "Time per step by phase (ms):\n";
   for (const auto& [name, s] : seconds_)
     os << "  " << std::left << std::setw(20) << name << std::right << std::fixed << std::setprecision(3)
-       << (steps ? 1e3 * s / steps : 0) << "  (" << std::setprecision(1) << (total > 0 ? 100 * s / total : 0)
-       << "%)\n"
+       << (steps ? 1e3 * s / steps : 0) << "  (" << std::setprecision(1) << (total > 0 ? 100 * s / total : 0) << "%)\n"
        << std::defaultfloat;
 }
 

@@ -38,9 +38,9 @@ std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l
         long out = std::max({-i, i - (nx - 1), -j, 0L});
         if (dim == 3) out = std::max({out, -k, k - (nz - 1)});
         if (out <= 0) continue;
-        pts.push_back({Vec3(min.x() + (i + 0.5) * l0, min.y() + (j + 0.5) * l0,
-                            dim == 3 ? min.z() + (k + 0.5) * l0 : 0.0),
-                       static_cast<int>(out)});
+        pts.push_back(
+            {Vec3(min.x() + (i + 0.5) * l0, min.y() + (j + 0.5) * l0, dim == 3 ? min.z() + (k + 0.5) * l0 : 0.0),
+             static_cast<int>(out)});
       }
   return pts;
 }

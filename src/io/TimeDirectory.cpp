@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 std::string listText(const std::vector<std::string>& words) {
   std::string text = "(";
   for (std::size_t i = 0; i < words.size(); ++i) text += (i ? " " : "") + words[i];

@@ -24,7 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 // Gathers what VTK reports through ErrorEvent/WarningEvent. Without an
 // observer VTK only prints to its output window and carries on, so a
 // truncated or corrupt file would come back as a silently short data set.

@@ -84,7 +84,7 @@ struct LatticeSums {
   scalar n0 = 0;
   scalar lambda = 0;
   long neighbours = 0;
-  scalar volumeSum = 0;  // sum of l0^d w over the lattice, self included (1 for an SPH kernel)
+  scalar volumeSum = 0;             // sum of l0^d w over the lattice, self included (1 for an SPH kernel)
   Vec3 firstMoment = Vec3::Zero();  // sum of l0^d w r_ij, self included (0 by symmetry)
 };
 LatticeSums latticeSums(const Kernel& kernel);

@@ -53,9 +53,9 @@ const std::vector<T>& ParticleSet::field(const std::string& name) const {
   return const_cast<ParticleSet*>(this)->field<T>(name);
 }
 
-#define SPUME_PARTICLESET_INSTANTIATE(T)                                               \
-  template std::vector<T>& ParticleSet::addField<T>(const std::string&, const T&);     \
-  template std::vector<T>& ParticleSet::field<T>(const std::string&);                  \
+#define SPUME_PARTICLESET_INSTANTIATE(T)                                           \
+  template std::vector<T>& ParticleSet::addField<T>(const std::string&, const T&); \
+  template std::vector<T>& ParticleSet::field<T>(const std::string&);              \
   template const std::vector<T>& ParticleSet::field<T>(const std::string&) const;
 SPUME_PARTICLESET_INSTANTIATE(scalar)
 SPUME_PARTICLESET_INSTANTIATE(Vec3)

@@ -47,7 +47,7 @@ class ParticleSet {
   // Particle types: "fluid", "wall", "dummy", ... The index is the value of
   // the "type" field.
   const std::vector<std::string>& typeNames() const { return typeNames_; }
-  label typeIndex(const std::string& name);  // adds the name if new
+  label typeIndex(const std::string& name);       // adds the name if new
   label findType(const std::string& name) const;  // -1 if absent
   void setTypeNames(std::vector<std::string> names) { typeNames_ = std::move(names); }
 

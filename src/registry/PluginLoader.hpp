@@ -44,7 +44,5 @@ class PluginLoader {
 }  // namespace Spume
 
 // Put once in one .cpp file of every plugin.
-#define SPUME_PLUGIN()                                                                           \
-  extern "C" __attribute__((visibility("default"))) int spumePluginAbiVersion() {               \
-    return ::Spume::pluginAbiVersion;                                                           \
-  }
+#define SPUME_PLUGIN() \
+  extern "C" __attribute__((visibility("default"))) int spumePluginAbiVersion() { return ::Spume::pluginAbiVersion; }

@@ -26,8 +26,8 @@ struct ModelInfo {
 };
 
 struct FamilyInfo {
-  std::string name;          // "kernel", "solver", ...
-  std::string pluginPattern; // library that provides the family: "kernels", or "{name}Solver"
+  std::string name;           // "kernel", "solver", ...
+  std::string pluginPattern;  // library that provides the family: "kernels", or "{name}Solver"
   std::map<std::string, ModelInfo> models;
   // The plugin that should provide `model`: "libkernels.so", "libmpsSolver.so".
   std::string pluginFor(const std::string& model) const;

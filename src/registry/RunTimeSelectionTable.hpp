@@ -38,9 +38,8 @@ class RunTimeSelectionTable {
     info.name = name;
     info.description = description;
     if constexpr (requires { Model::keywords(); }) info.keywords = Model::keywords();
-    info.factory = std::make_shared<Factory>([](Args... args) -> std::unique_ptr<Base> {
-      return std::make_unique<Model>(std::forward<Args>(args)...);
-    });
+    info.factory = std::make_shared<Factory>(
+        [](Args... args) -> std::unique_ptr<Base> { return std::make_unique<Model>(std::forward<Args>(args)...); });
     Registry::global().add(Base::familyName, Base::pluginName, std::move(info));
     return true;
   }
@@ -97,8 +96,9 @@ class RunTimeSelectionTable {
 #define SPUME_REGISTER_CAT2(a, b) a##b
 #define SPUME_REGISTER_CAT(a, b) SPUME_REGISTER_CAT2(a, b)
 // Register Model under `name` in Base's family (use once per model, in its .cpp).
-#define SPUME_REGISTER(Base, Model, name, description)                                        \
-  namespace {                                                                                  \
-  [[maybe_unused]] const bool SPUME_REGISTER_CAT(spumeRegistered_, __LINE__) =                \
-      ::Spume::Base::Table::template add<Model>(name, description);                            \
+#define SPUME_REGISTER(Base, Model, name, description)                                                               \
+  namespace {                                                                                                        \
+  [[maybe_unused]] const bool SPUME_REGISTER_CAT(spumeRegistered_,                                                   \
+                                                 __LINE__) = ::Spume::Base::Table::template add<Model>(name,         \
+                                                                                                       description); \
   }

@@ -5,8 +5,8 @@
 // the writer. The solver owns the physics; the driver owns time, I/O and
 // error handling.
 #include <limits>
-#include <ostream>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 

@@ -35,10 +35,14 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   const Dictionary& cd = case_.controlDict();
   if (const Entry* e = cd.findEntry("writeCompression")) {
     const word c = Dictionary::convert<word>(*e);
-    if (c == "none" || c == "off") compression_ = VtkCompression::none;
-    else if (c == "lz4") compression_ = VtkCompression::lz4;
-    else if (c == "zlib" || c == "on") compression_ = VtkCompression::zlib;
-    else throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
+    if (c == "none" || c == "off")
+      compression_ = VtkCompression::none;
+    else if (c == "lz4")
+      compression_ = VtkCompression::lz4;
+    else if (c == "zlib" || c == "on")
+      compression_ = VtkCompression::zlib;
+    else
+      throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
   }
   minDeltaT_ = cd.getOrDefault<scalar>("minDeltaT", 1e-6 * case_.time().deltaT());
   if (const Dictionary* dom = cd.findDict("domain")) {
@@ -92,8 +96,7 @@ void Runner::readInitialState() {
     dir = case_.path() / dirs.back().name;
   } else {
     dir = case_.path() / Time::timeName(time.startTime());
-    if (!fs::is_directory(dir))
-      throw FatalError("no initial time directory " + dir.string() + " (run spumeGen first)");
+    if (!fs::is_directory(dir)) throw FatalError("no initial time directory " + dir.string() + " (run spumeGen first)");
   }
   Dictionary state;
   case_.particles() = readTimeDirectory(dir, &state);
@@ -125,8 +128,7 @@ void Runner::write() {
   state.add("particleSpacing", exact(case_.particleSpacing()));
   solver_->writeState(state.addDict("solver"));
   const std::string name = time.timeName();
-  writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields(),
-                     compression_);
+  writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields(), compression_);
   writePvdIndex(case_.path());
   for (auto& f : functions_) f->write();
   if (written_.empty() || written_.back() != name) written_.push_back(name);
@@ -161,9 +163,9 @@ void Runner::applyDomain() {
     }
     if (!removeOutside_) {
       std::ostringstream msg;
-      msg << "particle " << p.ids()[i] << " (" << p.typeNames()[p.types()[i]] << ") at (" << x[i].x() << ' '
-          << x[i].y() << ' ' << x[i].z() << ") left the domain box (" << domainMin_.transpose() << ") ("
-          << domainMax_.transpose() << ") at step " << case_.time().timeIndex()
+      msg << "particle " << p.ids()[i] << " (" << p.typeNames()[p.types()[i]] << ") at (" << x[i].x() << ' ' << x[i].y()
+          << ' ' << x[i].z() << ") left the domain box (" << domainMin_.transpose() << ") (" << domainMax_.transpose()
+          << ") at step " << case_.time().timeIndex()
           << " (set domain { outside remove; } in system/controlDict to remove such particles)";
       throw FatalError(msg.str());
     }

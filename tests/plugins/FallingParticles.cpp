@@ -62,9 +62,7 @@ class FallingParticles : public ParticleSolver {
     return umax > 0 ? case_.time().maxCourant() * l0 / umax : std::numeric_limits<scalar>::max();
   }
 
-  scalar courantNumber() const override {
-    return maxSpeed() * case_.time().deltaT() / case_.particleSpacing();
-  }
+  scalar courantNumber() const override { return maxSpeed() * case_.time().deltaT() / case_.particleSpacing(); }
 
   std::size_t interactions() const override { return list_.pairs(); }
 

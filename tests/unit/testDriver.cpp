@@ -36,8 +36,8 @@ struct Result {
 
 Result run(const std::string& cmd, const fs::path& caseDir, const std::string& extraEnv = "") {
   const fs::path out = caseDir / "log.out", err = caseDir / "log.err";
-  const std::string full = env + extraEnv + " " + cmd + " -case " + caseDir.string() + " > " + out.string() + " 2> " +
-                           err.string();
+  const std::string full =
+      env + extraEnv + " " + cmd + " -case " + caseDir.string() + " > " + out.string() + " 2> " + err.string();
   const int status = std::system(full.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }

@@ -64,7 +64,8 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
   // A jittered lattice; weights symmetric in i,j, gradients antisymmetric.
   std::vector<Vec3> x;
   for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j) x.emplace_back(0.1 * i + 0.013 * std::sin(7.0 * i + j), 0.1 * j + 0.01 * std::cos(3.0 * j - i), 0);
+    for (int j = 0; j < 12; ++j)
+      x.emplace_back(0.1 * i + 0.013 * std::sin(7.0 * i + j), 0.1 * j + 0.01 * std::cos(3.0 * j - i), 0);
   for (const char* type : sphKernels) {
     auto k = makeKernel(type, 2, 0.1);
     NeighbourSearch search(2, k->radius());

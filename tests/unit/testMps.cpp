@@ -48,7 +48,8 @@ fs::path caseDir(const std::string& name, const std::string& schemes) {
   fs::remove_all(dir);
   fs::create_directories(dir / "system");
   fs::create_directories(dir / "constant");
-  std::ofstream(dir / "system" / "controlDict") << "solver mps; dimensions 2; endTime 1; deltaT 1e-3; writeInterval 1;\n";
+  std::ofstream(dir / "system" / "controlDict")
+      << "solver mps; dimensions 2; endTime 1; deltaT 1e-3; writeInterval 1;\n";
   std::ofstream(dir / "system" / "schemes") << "kernel { type mps; }\n" << schemes;
   std::ofstream(dir / "system" / "solution") << "p { solver cg; tolerance 1e-10; maxIter 5000; }\n";
   std::ofstream(dir / "constant" / "physicalProperties") << "rho 1000; nu 0; g (0 0 0);\n";
@@ -229,7 +230,8 @@ TEST_F(Mps, ClosedBoxWithoutFreeSurfaceIsSolvable) {
 
 TEST_F(Mps, PressureCorrectionReducesTheDensityError) {
   const char* radii = std::getenv("SPUME_TEST_RADII");
-  Case c(caseDir("correction", std::string("sourceTerm { type numberDensity; relaxation 1; }\n") + (radii ? radii : "")));
+  Case c(
+      caseDir("correction", std::string("sourceTerm { type numberDensity; relaxation 1; }\n") + (radii ? radii : "")));
   auto s = makeSolver(c, 20, 20, true);
   ParticleSet& p = c.particles();
   std::mt19937 rng(7);

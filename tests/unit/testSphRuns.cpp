@@ -154,7 +154,9 @@ TEST(SphVerification, HydrostaticPressure) {
     const scalar mean = sum[k] / samples, rms = std::sqrt(sumSq[k] / samples);
     EXPECT_LT(std::abs(mean), 0.03 * pBottom) << "time-averaged pressure of row " << k;
     EXPECT_LT(rms, 0.08 * pBottom) << "RMS pressure error of row " << k;
-    if (k == 0) std::cout << "bottom row: mean error " << mean / pBottom * 100 << "%, RMS " << rms / pBottom * 100 << "% of rho g H\n";
+    if (k == 0)
+      std::cout << "bottom row: mean error " << mean / pBottom * 100 << "%, RMS " << rms / pBottom * 100
+                << "% of rho g H\n";
   }
   fs::remove_all(c);
 }

@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const fs::path work = fs::temp_directory_path() / ("spumeVerifyHydrostatic_" + method + "_" + std::to_string(getpid()));
+    const fs::path work =
+        fs::temp_directory_path() / ("spumeVerifyHydrostatic_" + method + "_" + std::to_string(getpid()));
     fs::remove_all(work);
     fs::copy(SPUME_SOURCE_DIR "/tutorials", work, fs::copy_options::recursive);
     const fs::path c = work / tutorialMethod / "hydrostatic2D";
@@ -113,9 +114,10 @@ int main(int argc, char** argv) {
     }
     std::printf("hydrostatic 2D, %s: H = %g m, end time %g s, %s steps, wall %.1f s\n", method.c_str(), H, tEnd,
                 steps.c_str(), wall);
-    std::printf("  over the last %g s: mean error and instantaneous RMS error, relative to rho g H "
-                "[to rho g (H - y)]; limits %g%% and %g%% of rho g H\n",
-                window, 100 * meanLimit, 100 * rmsLimit);
+    std::printf(
+        "  over the last %g s: mean error and instantaneous RMS error, relative to rho g H "
+        "[to rho g (H - y)]; limits %g%% and %g%% of rho g H\n",
+        window, 100 * meanLimit, 100 * rmsLimit);
     bool ok = tEnd > window;
     for (std::size_t k = 0; k < probes.size(); ++k) {
       const double y = probes[k][1] - bottom, exact = rho * g * (H - y), scale = rho * g * H;

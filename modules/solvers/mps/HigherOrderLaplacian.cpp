@@ -27,6 +27,7 @@ class HigherOrderLaplacian final : public MpsLaplacian {
   int line_;
 };
 
-SPUME_REGISTER(MpsLaplacian, HigherOrderLaplacian, "higherOrder", "(1/n0) sum (phi_j - phi_i) re/r^3 (Khayyer & Gotoh 2010, 2D)")
+SPUME_REGISTER(MpsLaplacian, HigherOrderLaplacian, "higherOrder",
+               "(1/n0) sum (phi_j - phi_i) re/r^3 (Khayyer & Gotoh 2010, 2D)")
 
 }  // namespace Spume

@@ -18,8 +18,8 @@
 #include <memory>
 
 #include "MpsContext.hpp"
-#include "core/PhaseTimer.hpp"
 #include "MpsOptions.hpp"
+#include "core/PhaseTimer.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/ParticleSolver.hpp"

@@ -24,10 +24,10 @@ struct MpsContext {
   // Per particle.
   const std::vector<label>* type = nullptr;
   label fluid = 0, wall = 1, dummy = 2;
-  const std::vector<scalar>* n = nullptr;      // number density at the predicted positions
-  const std::vector<scalar>* nStart = nullptr; // number density at the start of the step
-  const std::vector<Vec3>* U = nullptr;        // predicted velocity u*
-  const std::vector<Vec3>* Uk = nullptr;       // velocity u^k at the start of the step
+  const std::vector<scalar>* n = nullptr;       // number density at the predicted positions
+  const std::vector<scalar>* nStart = nullptr;  // number density at the start of the step
+  const std::vector<Vec3>* U = nullptr;         // predicted velocity u*
+  const std::vector<Vec3>* Uk = nullptr;        // velocity u^k at the start of the step
 
   bool inPressureEquation(std::size_t i) const { return (*type)[i] != dummy; }
 };

@@ -10,7 +10,8 @@ MpsSolver::MpsSolver(Case& c) : MpsBase(c) {
   const Dictionary* sd = schemes.findDict("sourceTerm");
   source_ = sd ? MpsSourceTerm::Table::New(*sd, "type", *sd) : MpsSourceTerm::Table::New("numberDensity", "", 0, empty);
   const Dictionary* fd = schemes.findDict("freeSurface");
-  surface_ = fd ? MpsFreeSurface::Table::New(*fd, "type", *fd) : MpsFreeSurface::Table::New("numberDensity", "", 0, empty);
+  surface_ =
+      fd ? MpsFreeSurface::Table::New(*fd, "type", *fd) : MpsFreeSurface::Table::New("numberDensity", "", 0, empty);
   alpha_ = schemes.getOrDefault<scalar>("compressibility", 0);
   clamp_ = schemes.getOrDefault<bool>("clampNegativePressure", true);
   linearSolver_ = LinearSolver::New(c.dict("system/solution").subDict("p"));

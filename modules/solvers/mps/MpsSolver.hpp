@@ -49,7 +49,7 @@ class MpsSolver : public MpsBase {
   std::unique_ptr<LinearSolver> linearSolver_;
   scalar alpha_;
   bool clamp_;
-  std::vector<label> row_;       // unknown index of each particle, -1 if none
+  std::vector<label> row_;  // unknown index of each particle, -1 if none
   std::vector<label> surfaceFlag_;
   LinearSolver::Matrix A_;
   LinearSolver::Vector b_, x_;

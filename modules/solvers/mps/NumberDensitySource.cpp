@@ -24,7 +24,6 @@ class NumberDensitySource final : public MpsSourceTerm {
   scalar relaxation_;
 };
 
-SPUME_REGISTER(MpsSourceTerm, NumberDensitySource, "numberDensity",
-               "(rho/dt^2)(n* - n0)/n0 (Koshizuka & Oka 1996)")
+SPUME_REGISTER(MpsSourceTerm, NumberDensitySource, "numberDensity", "(rho/dt^2)(n* - n0)/n0 (Koshizuka & Oka 1996)")
 
 }  // namespace Spume

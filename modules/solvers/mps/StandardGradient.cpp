@@ -35,6 +35,7 @@ class StandardGradient final : public MpsGradient {
   }
 };
 
-SPUME_REGISTER(MpsGradient, StandardGradient, "standard", "eq. 11 with the local minimum pressure (Koshizuka & Oka 1996)")
+SPUME_REGISTER(MpsGradient, StandardGradient, "standard",
+               "eq. 11 with the local minimum pressure (Koshizuka & Oka 1996)")
 
 }  // namespace Spume

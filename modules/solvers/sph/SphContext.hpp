@@ -13,14 +13,14 @@ namespace Spume {
 struct SphContext {
   int dim = 2;
   scalar l0 = 0;
-  scalar h = 0;       // smoothing length: half the kernel's support
-  scalar rho0 = 0;    // reference density
-  scalar c0 = 0;      // numerical sound speed
-  scalar gamma = 7;   // Tait exponent
-  scalar B = 0;       // c0^2 rho0 / gamma
-  scalar pb = 0;      // background pressure
-  scalar mass = 0;    // rho0 l0^d, the same for every particle
-  scalar nu = 0;      // kinematic viscosity
+  scalar h = 0;      // smoothing length: half the kernel's support
+  scalar rho0 = 0;   // reference density
+  scalar c0 = 0;     // numerical sound speed
+  scalar gamma = 7;  // Tait exponent
+  scalar B = 0;      // c0^2 rho0 / gamma
+  scalar pb = 0;     // background pressure
+  scalar mass = 0;   // rho0 l0^d, the same for every particle
+  scalar nu = 0;     // kinematic viscosity
   Vec3 g = Vec3::Zero();
 
   const NeighbourList* list = nullptr;

@@ -51,8 +51,7 @@ WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimensio
   else if (props.found("maxVelocity"))
     ctx_.c0 = 10 * positive(props, "maxVelocity", props.get<scalar>("maxVelocity"));
   else
-    throw FatalIOError("wcsph needs soundSpeed, or maxVelocity (then c0 = 10 maxVelocity)", props.file(),
-                       props.line());
+    throw FatalIOError("wcsph needs soundSpeed, or maxVelocity (then c0 = 10 maxVelocity)", props.file(), props.line());
   ctx_.gamma = positive(props, "gamma", props.getOrDefault<scalar>("gamma", 7));
   ctx_.pb = props.getOrDefault<scalar>("backgroundPressure", 0);
   ctx_.B = ctx_.c0 * ctx_.c0 * ctx_.rho0 / ctx_.gamma;
