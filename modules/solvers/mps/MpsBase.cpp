@@ -195,7 +195,8 @@ void MpsBase::collide() {
   const label fluid = ctx_.fluid;
   const scalar dmin = collisionDistance_ * l0_;
   const std::size_t np = Ustar_.size();
-  std::vector<Vec3> dU(np, Vec3::Zero());
+  auto& dU = collisionDU_;
+  dU.assign(np, Vec3::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     if (type[i] != fluid) continue;

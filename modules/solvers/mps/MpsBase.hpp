@@ -60,7 +60,7 @@ class MpsBase : public ParticleSolver {
   NeighbourList list_;
   std::vector<scalar> wN_, wG_, wL_, lapCoeff_;
   std::vector<scalar> nStart_;
-  std::vector<Vec3> Ustar_, gradP_;
+  std::vector<Vec3> Ustar_, gradP_, collisionDU_;
   MpsContext ctx_;
   scalar accelerationCourant_ = 0.05;
   label reorderInterval_ = 20;
