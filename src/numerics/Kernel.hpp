@@ -45,6 +45,10 @@ class Kernel {
   // beyond the support. Returns the number of pairs inside the support.
   virtual std::size_t pairValues(const std::vector<Vec3>& x, const PairIndex& pairs, std::vector<scalar>& w,
                                  std::vector<scalar>& f) const = 0;
+  // From n squared distances r2[k] (each below radius()^2): w[k] = w(r) and
+  // f[k] = w'(r)/r (0 at r = 0). w may be null. For pair loops that gather a
+  // row of neighbours into local arrays: one virtual call per row.
+  virtual void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const = 0;
 
  protected:
   int dim_;
@@ -112,6 +116,14 @@ class KernelBase : public Kernel {
       }
     }
     return inside;
+  }
+  void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
+    if (w)
+      for (std::size_t k = 0; k < n; ++k) w[k] = self().wImpl(std::sqrt(r2[k]));
+    for (std::size_t k = 0; k < n; ++k) {
+      const scalar r = std::sqrt(r2[k]);
+      f[k] = r > 0 ? dwdrOverR(r) : 0;
+    }
   }
 
  private:

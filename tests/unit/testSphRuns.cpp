@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "CaseRun.hpp"
@@ -182,5 +184,76 @@ TEST(SphRun, RestartGivesTheSameParticlesBitForBit) {
     }
     fs::remove_all(a);
     fs::remove_all(b);
+  }
+}
+
+// The fused pair loop (one pass for the pressure, the viscosity and the
+// density diffusion: SphFusedRates) and a pass per model (fusedPairLoop no,
+// the path a model from another plugin takes) give the same motion, for each
+// pair of models and both wall treatments: the two differ only in the order
+// of the additions, so after 0.05 s (about 1,500 steps) positions, velocities
+// and densities agree far below any physical difference. That a physical
+// difference shows: switching the viscosity off moves them by much more.
+TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
+  struct Combo {
+    std::string viscosity, diffusion, boundary;
+  };
+  const std::vector<Combo> combos{
+      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }"},
+      {"{ type laminar; }", "{ type molteni; delta 0.1; }", "{ type dynamic; }"},
+      {"{ type artificial; alpha 0.05; }", "{ type none; }", "{ type adami; }"}};
+  const auto runWith = [](const Combo& m, const std::string& fused, const std::string& name) {
+    const fs::path c = freshCase("sphDamBreak2D", name);
+    setEntry(c / "system/schemes", "viscosity", m.viscosity);
+    setEntry(c / "system/schemes", "densityDiffusion", m.diffusion);
+    setEntry(c / "system/schemes", "boundary", m.boundary);
+    std::ofstream(c / "system/schemes", std::ios::app) << "fusedPairLoop " << fused << ";\n";
+    setEntry(c / "system/controlDict", "endTime", "0.05");
+    setEntry(c / "system/controlDict", "writeInterval", "0.05");
+    setEntry(c / "constant/physicalProperties", "nu", "1e-4");
+    EXPECT_EQ(run(bin + "spumeGen", c).code, 0);
+    const RunResult r = run(bin + "spumeRun", c);
+    EXPECT_EQ(r.code, 0) << r.out;
+    const bool saysFused = r.out.find("one pass over the pairs") != std::string::npos;
+    EXPECT_EQ(saysFused, fused == "yes") << r.out;
+    ParticleSet p = readTimeDirectory(c / "0.05");
+    fs::remove_all(c);
+    return p;
+  };
+  // Largest difference of a field over its largest magnitude.
+  const auto differ = [](const auto& a, const auto& b) {
+    scalar d = 0, s = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(a[i])>, Vec3>) {
+        d = std::max(d, (a[i] - b[i]).norm());
+        s = std::max(s, a[i].norm());
+      } else {
+        d = std::max(d, std::abs(a[i] - b[i]));
+        s = std::max(s, std::abs(a[i] - 1000));
+      }
+    }
+    return d / s;
+  };
+  int k = 0;
+  for (const Combo& m : combos) {
+    SCOPED_TRACE(m.viscosity + " " + m.diffusion + " " + m.boundary);
+    const ParticleSet f = runWith(m, "yes", "fused" + std::to_string(k));
+    const ParticleSet s = runWith(m, "no", "separate" + std::to_string(k));
+    ++k;
+    ASSERT_EQ(f.size(), s.size());
+    ASSERT_EQ(f.ids(), s.ids());
+    std::cout << m.viscosity << " " << m.diffusion << " " << m.boundary << ": relative differences x "
+              << differ(f.positions(), s.positions()) << ", U " << differ(f.field<Vec3>("U"), s.field<Vec3>("U"))
+              << ", rho " << differ(f.field<scalar>("rho"), s.field<scalar>("rho")) << "\n";
+    EXPECT_LT(differ(f.positions(), s.positions()), 1e-9);
+    EXPECT_LT(differ(f.field<Vec3>("U"), s.field<Vec3>("U")), 1e-9);
+    EXPECT_LT(differ(f.field<scalar>("rho"), s.field<scalar>("rho")), 1e-9);
+    if (k == 1) {
+      Combo inviscid = m;
+      inviscid.viscosity = "{ type artificial; alpha 0; }";
+      const ParticleSet v = runWith(inviscid, "yes", "inviscid");
+      std::cout << "without viscosity: U differs by " << differ(f.field<Vec3>("U"), v.field<Vec3>("U")) << "\n";
+      EXPECT_GT(differ(f.field<Vec3>("U"), v.field<Vec3>("U")), 1e-4);
+    }
   }
 }

@@ -11,8 +11,53 @@
 // the mirrored velocity keeps fluid out: fine at rest (hydrostatic2D), but in
 // a dam break films cross the floor (WcsphSolver.hpp); dynamic is the default.
 #include "SphOptions.hpp"
+#include "SphPairLoop.hpp"
 
 namespace Spume {
+
+namespace {
+
+// The row of a boundary particle holds only fluid particles.
+struct AdamiTerm {
+  const SphContext& c;
+  const scalar* U;
+  scalar* rho;
+  scalar* p;
+  Vec3* Uv;
+  bool wants(std::size_t i) const { return !c.isFluid(i); }
+  bool needsW() const { return true; }
+  template <int D>
+  void row(const SphRow& r) {
+    const std::size_t w = r.i;
+    scalar sumW = 0, sumP = 0, rx = 0, ry = 0, rz = 0, ux = 0, uy = 0, uz = 0;
+#pragma omp simd reduction(+ : sumW, sumP, rx, ry, rz, ux, uy, uz)
+    for (std::size_t q = 0; q < r.n; ++q) {
+      const label f = r.j[q];
+      const scalar wk = r.w[q], rw = rho[f] * wk;
+      sumW += wk;
+      sumP += p[f] * wk;
+      rx += rw * r.dx[q];
+      ry += rw * r.dy[q];
+      if constexpr (D == 3) rz += rw * r.dz[q];
+      ux += wk * U[3 * f];
+      uy += wk * U[3 * f + 1];
+      uz += wk * U[3 * f + 2];
+    }
+    const Vec3 Uw(U[3 * w], U[3 * w + 1], U[3 * w + 2]);
+    if (sumW > 0) {
+      const scalar pw = (sumP + c.g.dot(Vec3(rx, ry, rz))) / sumW;
+      p[w] = pw > c.pb ? pw : c.pb;
+      rho[w] = c.density(p[w]);
+      Uv[w] = 2 * Uw - Vec3(ux, uy, uz) / sumW;
+    } else {
+      p[w] = c.pb;
+      rho[w] = c.rho0;
+      Uv[w] = Uw;
+    }
+  }
+};
+
+}  // namespace
 
 class AdamiBoundary final : public SphBoundary {
  public:
@@ -20,37 +65,10 @@ class AdamiBoundary final : public SphBoundary {
   bool evolvesDensity() const override { return false; }
   void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
               std::vector<Vec3>& Uv) const override {
-    const auto& L = *c.pairs;
-    const auto& W = *c.W;
-    const auto& U = *c.U;
-    const auto& x = *c.x;
-    const std::size_t np = L.particles();
-#pragma omp parallel for schedule(static)
-    for (std::size_t w = 0; w < np; ++w) {
-      if (c.isFluid(w)) continue;
-      // The row of a boundary particle holds only fluid particles.
-      scalar sumW = 0, sumP = 0;
-      Vec3 sumRhoR = Vec3::Zero(), sumU = Vec3::Zero();
-      const Vec3 xw = x[w];
-      for (std::size_t k = L.begin(w); k < L.end(w); ++k) {
-        const label f = L.j[k];
-        const scalar wk = W[k];
-        sumW += wk;
-        sumP += p[f] * wk;
-        sumRhoR += rho[f] * wk * (xw - x[f]);
-        sumU += wk * U[f];
-      }
-      if (sumW > 0) {
-        const scalar pw = (sumP + c.g.dot(sumRhoR)) / sumW;
-        p[w] = pw > c.pb ? pw : c.pb;
-        rho[w] = c.density(p[w]);
-        Uv[w] = 2 * U[w] - sumU / sumW;
-      } else {
-        p[w] = c.pb;
-        rho[w] = c.rho0;
-        Uv[w] = U[w];
-      }
-    }
+    // Boundary rows read fluid densities and pressures only, and write
+    // boundary ones: no row reads what another writes.
+    AdamiTerm t{c, c.U->data()->data(), rho.data(), p.data(), Uv.data()};
+    forEachRow(c, t);
   }
 };
 

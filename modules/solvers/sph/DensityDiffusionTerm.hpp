@@ -1,11 +1,12 @@
 #pragma once
 // The delta-SPH diffusive term shared by the molteni and fourtakas models:
 //   drho_i += delta h c0 sum_j psi_ij . grad_i W_ij m_j / rho_j,
-//   psi_ij = 2 (rho_j - rho_i - hydrostatic_ij) r_ij / (|r_ij|^2 + 0.01 h^2),
+//   psi_ij = 2 (rho_j - rho_i - (rhoH_j - rhoH_i)) r_ij / (|r_ij|^2 + 0.01 h^2),
 // over fluid neighbours only (boundary densities are a wall model's business).
-// `hydrostatic(i, j)` is the part of rho_j - rho_i that gravity alone explains (zero
-// for Molteni & Colagrossi).
+// rhoH_j - rhoH_i is the part of rho_j - rho_i that gravity alone explains
+// (none for Molteni & Colagrossi: rhoH null).
 #include "SphOptions.hpp"
+#include "SphPairLoop.hpp"
 
 namespace Spume {
 
@@ -15,29 +16,41 @@ inline scalar densityDiffusionDelta(const Dictionary& d) {
   return delta;
 }
 
-template <class Hydrostatic>
-void addDensityDiffusion(const SphContext& c, scalar delta, std::vector<scalar>& drho, const Hydrostatic& hydro) {
-  const auto& L = *c.pairs;
-  const auto& F = *c.F;
-  const auto& x = *c.x;
-  const auto& rho = *c.rho;
-  const std::size_t np = L.particles();
-  const scalar coeff = 2 * delta * c.h * c.c0 * c.mass;
-  const scalar eta2 = 0.01 * c.h * c.h;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (!c.isFluid(i)) continue;
-    scalar s = 0;
-    const Vec3 xi = x[i];
-    for (std::size_t k = L.begin(i); k < L.end(i); ++k) {
-      const label j = L.j[k];
-      if (!c.isFluid(j)) continue;
-      // r_ij . grad_i W = -F |x_ij|^2 (positive)
-      const scalar r2 = (xi - x[j]).squaredNorm();
-      s -= (rho[j] - rho[i] - hydro(i, j)) * F[k] * r2 / (rho[j] * (r2 + eta2));
-    }
-    drho[i] += coeff * s;
+// The pair term (forEachPair); Hydrostatic: rhoH is given. In the units of
+// the sums (drho/dt over m rho_i) the term is antisymmetric:
+//   r_i += 2 delta h c0 (rho_i - rho_j + rhoH_j - rhoH_i) f r^2 / (rho_i rho_j (r^2 + 0.01 h^2)),
+// r_j the opposite.
+template <bool Hydrostatic>
+struct DensityDiffusionTerm {
+  scalar coeff, eta2;
+  const scalar* rho;
+  const scalar* rhoH;
+  const label* type;
+  label fluid;
+  DensityDiffusionTerm(const SphContext& c, scalar delta, const scalar* hydrostatic)
+      : coeff(2 * delta * c.h * c.c0),
+        eta2(0.01 * c.h * c.h),
+        rho(c.rho->data()),
+        rhoH(hydrostatic),
+        type(c.type->data()),
+        fluid(c.fluid) {}
+  struct I {
+    scalar rho, rhoH;
+    bool fluid;
+  };
+  I load(std::size_t i) const { return {rho[i], Hydrostatic ? rhoH[i] : 0, type[i] == fluid}; }
+  template <int D>
+  void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
+    const label j = p.j;
+    // Fluid pairs only.
+    if (!a.fluid || type[j] != fluid) return;
+    scalar d = rho[j] - a.rho;
+    if constexpr (Hydrostatic) d -= rhoH[j] - a.rhoH;
+    // r_ij . grad_i W = -f |x_ij|^2 (positive)
+    const scalar t = coeff * d * p.f * p.r2 / (a.rho * rho[j] * (p.r2 + eta2));
+    si.r -= t;
+    sj.r += t;
   }
-}
+};
 
 }  // namespace Spume

@@ -1,13 +1,8 @@
-// densityDiffusion none: the plain continuity equation.
-#include "SphOptions.hpp"
+// Registration of densityDiffusion none (the class lives in NoDensityDiffusion.hpp, where SphFusedRates.cpp
+// also finds its pair term).
+#include "NoDensityDiffusion.hpp"
 
 namespace Spume {
-
-class NoDensityDiffusion final : public SphDensityDiffusion {
- public:
-  explicit NoDensityDiffusion(const Dictionary&) {}
-  void add(const SphContext&, std::vector<scalar>&) const override {}
-};
 
 SPUME_REGISTER(SphDensityDiffusion, NoDensityDiffusion, "none", "no density diffusion")
 

@@ -1,19 +1,19 @@
 #pragma once
 // What the SPH option classes see of the solver at one instant: the constants
-// of the equation of state, the pair list with its kernel values, the
-// particle fields. Plain data, filled by WcsphSolver before each evaluation of
-// the rates.
+// of the equation of state, the pair list and the kernel, the particle
+// fields. Plain data, filled by WcsphSolver before each evaluation of the
+// rates.
 //
 // The pair list is a Verlet list (kept over several steps, with a skin): a
 // row of a fluid particle holds every particle within the support radius
 // plus the skin, a row of a boundary particle only its fluid neighbours
-// (boundary-boundary pairs play no part in any model). Pairs in the skin
-// have W = F = 0, so sums over a row need no distance test. The separation
-// is taken from the present positions, x_ij = x_i - x_j, and
-//   grad_i W_ij = F[k] x_ij.
+// (boundary-boundary pairs play no part in any model). forEachRow
+// (SphPairLoop.hpp) drops the skin's pairs and gives each row's separations
+// x_ij = x_i - x_j and kernel values, with grad_i W_ij = f x_ij, f = w'(r)/r.
 #include <cmath>
 #include <vector>
 
+#include "numerics/Kernel.hpp"
 #include "particles/NeighbourList.hpp"
 
 namespace Spume {
@@ -31,9 +31,11 @@ struct SphContext {
   scalar nu = 0;     // kinematic viscosity
   Vec3 g = Vec3::Zero();
 
-  const PairIndex* pairs = nullptr;
-  const std::vector<scalar>* W = nullptr;  // w(r_ij) per pair
-  const std::vector<scalar>* F = nullptr;  // w'(r_ij)/r_ij per pair: grad_i W = F x_ij
+  const PairIndex* pairs = nullptr;            // full rows: j in the row of i and i in that of j
+  const PairIndex* halfPairs = nullptr;        // each pair once, in the row of the lower index
+  const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
+  const std::vector<char>* evolves = nullptr;  // density advances
+  const Kernel* kernel = nullptr;
 
   const std::vector<label>* type = nullptr;
   label fluid = 0;

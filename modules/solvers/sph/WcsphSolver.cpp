@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "SphPressureTerm.hpp"
 #include "particles/CoincidentParticles.hpp"
 
 namespace Spume {
@@ -14,17 +15,23 @@ namespace {
 
 // An option family's model from `key` in system/schemes: a dictionary with a
 // `type` (missing: the default), a bare name, or nothing (the default).
+// `name` receives the model's name.
 template <class Family>
-std::unique_ptr<Family> select(const Dictionary& schemes, const char* key, const char* deflt) {
+std::unique_ptr<Family> select(const Dictionary& schemes, const char* key, const char* deflt, word& name) {
   static const Dictionary empty;
   const Entry* e = schemes.findEntry(key);
+  name = deflt;
   if (!e) return Family::Table::New(deflt, schemes.file(), schemes.line(), empty);
   if (e->isDict()) {
     const Dictionary& d = e->dict();
-    if (d.found("type")) return Family::Table::New(d, "type", d);
+    if (d.found("type")) {
+      name = d.get<word>("type");
+      return Family::Table::New(d, "type", d);
+    }
     return Family::Table::New(deflt, d.file(), d.line(), d);
   }
-  return Family::Table::New(Dictionary::convert<word>(*e), e->file(), e->line(), empty);
+  name = Dictionary::convert<word>(*e);
+  return Family::Table::New(name, e->file(), e->line(), empty);
 }
 
 scalar positive(const Dictionary& d, const char* key, scalar value) {
@@ -59,10 +66,17 @@ WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimensio
   ctx_.B = ctx_.c0 * ctx_.c0 * ctx_.rho0 / ctx_.gamma;
 
   const Dictionary& schemes = c.dict("system/schemes");
-  boundary_ = select<SphBoundary>(schemes, "boundary", "dynamic");
-  diffusion_ = select<SphDensityDiffusion>(schemes, "densityDiffusion", "fourtakas");
-  viscosity_ = select<SphViscosity>(schemes, "viscosity", "artificial");
-  integration_ = select<SphTimeIntegration>(schemes, "timeIntegration", "symplectic");
+  word boundary, diffusion, viscosity, integration;
+  boundary_ = select<SphBoundary>(schemes, "boundary", "dynamic", boundary);
+  diffusion_ = select<SphDensityDiffusion>(schemes, "densityDiffusion", "fourtakas", diffusion);
+  viscosity_ = select<SphViscosity>(schemes, "viscosity", "artificial", viscosity);
+  integration_ = select<SphTimeIntegration>(schemes, "timeIntegration", "symplectic", integration);
+  // One pass over the pairs for the pressure, the viscosity and the density
+  // diffusion where this plugin has it for the pair of models (and the case
+  // does not ask for separate passes); each model's own pass otherwise.
+  fusedName_ = viscosity + "+" + diffusion;
+  if (schemes.getOrDefault<bool>("fusedPairLoop", true) && SphFusedRates::Table::found(fusedName_))
+    fused_ = SphFusedRates::Table::New(fusedName_, schemes.file(), schemes.line(), *viscosity_, *diffusion_);
   xsph_ = XsphCorrection::New(schemes);
   maxDensityVariation_ =
       positive(schemes, "maxDensityVariation", schemes.getOrDefault<scalar>("maxDensityVariation", 0.1));
@@ -74,21 +88,23 @@ WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimensio
 }
 
 std::vector<KeywordInfo> WcsphSolver::keywords() {
-  return {{"rho", "", "kg/m^3", "reference density rho0 (constant/physicalProperties)"},
-          {"nu", "0", "m^2/s", "kinematic viscosity (laminar viscosity)"},
-          {"g", "(0 0 0)", "m/s^2", "gravity"},
-          {"soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c0 of the Tait equation"},
-          {"maxVelocity", "", "m/s", "expected largest flow speed (c0 = 10 maxVelocity without soundSpeed)"},
-          {"gamma", "7", "-", "Tait exponent"},
-          {"backgroundPressure", "0", "Pa", "added to the equation of state"},
-          {"kernel", "{ type wendlandC2; }", "-", "system/schemes: SPH kernel with h in l0 (kernels plugin)"},
-          {"boundary/type", "dynamic", "-", "dynamic (dynamic boundary particles) | adami (Adami et al. 2012)"},
-          {"densityDiffusion/type", "fourtakas", "-", "none | molteni (Molteni & Colagrossi 2009) | fourtakas (2019)"},
-          {"viscosity/type", "artificial", "-", "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"},
-          {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
-          {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
-          {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
-          {"neighbourSkin", "0.1", "kernel radii", "Verlet-list skin: 0 searches every evaluation"}};
+  return {
+      {"rho", "", "kg/m^3", "reference density rho0 (constant/physicalProperties)"},
+      {"nu", "0", "m^2/s", "kinematic viscosity (laminar viscosity)"},
+      {"g", "(0 0 0)", "m/s^2", "gravity"},
+      {"soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c0 of the Tait equation"},
+      {"maxVelocity", "", "m/s", "expected largest flow speed (c0 = 10 maxVelocity without soundSpeed)"},
+      {"gamma", "7", "-", "Tait exponent"},
+      {"backgroundPressure", "0", "Pa", "added to the equation of state"},
+      {"kernel", "{ type wendlandC2; }", "-", "system/schemes: SPH kernel with h in l0 (kernels plugin)"},
+      {"boundary/type", "dynamic", "-", "dynamic (dynamic boundary particles) | adami (Adami et al. 2012)"},
+      {"densityDiffusion/type", "fourtakas", "-", "none | molteni (Molteni & Colagrossi 2009) | fourtakas (2019)"},
+      {"viscosity/type", "artificial", "-", "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"},
+      {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
+      {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
+      {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
+      {"neighbourSkin", "0.1", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
+      {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};
 }
 
 void WcsphSolver::initialise() {
@@ -127,7 +143,8 @@ void WcsphSolver::initialise() {
   const LatticeSums s = latticeSums(*kernel_);
   c_.log() << "wcsph: " << p.size() << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0
            << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
-           << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii\n";
+           << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
+           << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model") << "\n";
   equationOfState();
 }
 
@@ -238,6 +255,17 @@ void WcsphSolver::buildPairs() {
   }
   pairs_.offsets[np] = out;
   pairs_.j.resize(out);
+  // The half list: each pair once, in the row of its lower index.
+  half_.offsets.resize(np + 1);
+  half_.j.resize(out / 2 + np);
+  std::size_t h = 0;
+  for (std::size_t i = 0; i < np; ++i) {
+    half_.offsets[i] = h;
+    for (std::size_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
+      if (static_cast<std::size_t>(pairs_.j[k]) > i) half_.j[h++] = pairs_.j[k];
+  }
+  half_.offsets[np] = h;
+  half_.j.resize(h);
   xBuilt_ = x;
   moves_.resize(np);
   evolves_.resize(np);
@@ -255,6 +283,7 @@ void WcsphSolver::explicitStep() { integration_->step(*this, c_.time().deltaT())
 void WcsphSolver::postSolve() {
   // The written pressure goes with the final density.
   equationOfState();
+  ensurePairs();
   ParticleSet& p = c_.particles();
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
   checkDensity();
@@ -272,8 +301,10 @@ void WcsphSolver::equationOfState() {
   for (std::size_t i = 0; i < np; ++i)
     if (type[i] == ctx_.fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
   ctx_.pairs = &pairs_;
-  ctx_.W = &W_;
-  ctx_.F = &F_;
+  ctx_.halfPairs = &half_;
+  ctx_.moves = &moves_;
+  ctx_.evolves = &evolves_;
+  ctx_.kernel = kernel_.get();
   ctx_.type = &type;
   ctx_.x = &p.positions();
   ctx_.U = &p.field<Vec3>("U");
@@ -285,21 +316,33 @@ void WcsphSolver::equationOfState() {
 
 void WcsphSolver::computeRates() {
   ensurePairs();
-  ParticleSet& p = c_.particles();
-  {
-    PhaseTimer::Scope scope(timer_, "kernel");
-    interactions_ += kernel_->pairValues(p.positions(), pairs_, W_, F_);
-  }
   PhaseTimer::Scope scope(timer_, "forces");
+  ParticleSet& p = c_.particles();
   equationOfState();
   const auto& U = p.field<Vec3>("U");
+  const auto& rho = p.field<scalar>("rho");
+  const auto& pr = p.field<scalar>("p");
   const std::size_t np = p.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) Uv_[i] = U[i];
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
-  pressureAndContinuity();
-  viscosity_->add(ctx_, dUdt_);
-  diffusion_->add(ctx_, drhodt_);
+  // Per particle once, not per pair: 1/rho and m p/rho^2.
+  invRho_.resize(np);
+  pOverRho2_.resize(np);
+  const scalar m = ctx_.mass;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) {
+    invRho_[i] = 1 / rho[i];
+    pOverRho2_[i] = m * pr[i] * invRho_[i] * invRho_[i];
+  }
+  const PressureContinuityTerm own{U.data()->data(), invRho_.data(), pOverRho2_.data()};
+  if (fused_) {
+    interactions_ += fused_->evaluate(ctx_, own, dUdt_, drhodt_);
+  } else {
+    interactions_ += forEachPair(ctx_, SphSumsTo::set, dUdt_, drhodt_, own);
+    viscosity_->add(ctx_, dUdt_);
+    diffusion_->add(ctx_, drhodt_);
+  }
   dxdt_.resize(np);
   scalar a2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : a2)
@@ -309,53 +352,6 @@ void WcsphSolver::computeRates() {
   }
   if (xsph_) xsph_->add(ctx_, dxdt_);
   maxAcceleration_ = std::sqrt(a2);
-}
-
-void WcsphSolver::pressureAndContinuity() {
-  const ParticleSet& p = c_.particles();
-  const auto& U = p.field<Vec3>("U");
-  const auto& rho = p.field<scalar>("rho");
-  const auto& pr = p.field<scalar>("p");
-  const auto& type = p.types();
-  const auto& x = p.positions();
-  const label fluid = ctx_.fluid;
-  const scalar m = ctx_.mass;
-  const Vec3 g = ctx_.g;
-  const bool boundaryDensity = boundary_->evolvesDensity();
-  const std::size_t np = p.size();
-  const auto& L = pairs_;
-  dUdt_.resize(np);
-  drhodt_.resize(np);
-  // Per particle once, not per pair: 1/rho and p/rho^2.
-  invRho_.resize(np);
-  pOverRho2_.resize(np);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    invRho_[i] = 1 / rho[i];
-    pOverRho2_[i] = pr[i] * invRho_[i] * invRho_[i];
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    const bool isFluid = type[i] == fluid;
-    if (!isFluid && !boundaryDensity) {
-      dUdt_[i].setZero();
-      drhodt_[i] = 0;
-      continue;
-    }
-    // grad_i W = F x_ij; the rows of boundary particles hold only fluid.
-    const scalar pi = pOverRho2_[i];
-    const Vec3 xi = x[i], ui = U[i];
-    scalar div = 0;
-    Vec3 a = Vec3::Zero();
-    for (std::size_t k = L.begin(i); k < L.end(i); ++k) {
-      const label j = L.j[k];
-      const Vec3 fx = F_[k] * (xi - x[j]);
-      div += invRho_[j] * (ui - U[j]).dot(fx);
-      a -= (pi + pOverRho2_[j]) * fx;
-    }
-    drhodt_[i] = m * rho[i] * div;
-    dUdt_[i] = isFluid ? Vec3(m * a + g) : Vec3::Zero();
-  }
 }
 
 scalar WcsphSolver::maxFluidSpeed() const {

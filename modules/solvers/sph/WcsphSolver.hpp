@@ -26,16 +26,25 @@
 //   timeIntegration  { type symplectic; }            symplectic | verlet
 //   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
 //   neighbourSkin    0.1;                            Verlet skin, in kernel radii
+//   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
 // radius plus a skin and its list serves until some particle has moved half
 // the skin since (then no pair inside the support can be missing). At the
 // acoustic time step a particle moves about 0.02 h a step, so with the
-// default skin the search runs every 5 to 10 steps, the pair loops see about
-// 20% (2D) to 33% (3D) more pairs, all of them with zero kernel.
+// default skin the search runs every 5 to 10 steps; the pair loops drop the
+// skin's pairs (about 20% in 2D, 33% in 3D) before any kernel value.
+//
+// The rates come from one pass over the half list (each pair once, adding
+// to both particles: SphPairLoop.hpp) that does the pressure, the
+// continuity, the viscosity and the density diffusion together, where this
+// plugin has a fused evaluation for the pair of models (SphFusedRates.cpp);
+// otherwise, or with fusedPairLoop no, a pass each. Sums from the threads are
+// added in thread order: a run repeats bit for bit at the same thread count.
 #include <memory>
 
 #include "SphOptions.hpp"
+#include "SphPressureTerm.hpp"
 #include "XsphCorrection.hpp"
 #include "core/PhaseTimer.hpp"
 #include "numerics/Kernel.hpp"
@@ -84,7 +93,6 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   void buildPairs();
   scalar maxDisplacement() const;
   void equationOfState();
-  void pressureAndContinuity();
   void checkDensity();
   scalar maxFluidSpeed() const;
   void reorderParticles();
@@ -97,15 +105,17 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::unique_ptr<SphViscosity> viscosity_;
   std::unique_ptr<SphTimeIntegration> integration_;
   std::unique_ptr<XsphCorrection> xsph_;
+  std::unique_ptr<SphFusedRates> fused_;  // null: a pass per model
+  word fusedName_;
   NeighbourSearch search_;
   NeighbourList list_;
-  PairIndex pairs_;
+  PairIndex pairs_, half_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
   bool pairsValid_ = false;
   scalar skin_ = 0.1;  // in kernel radii
   long builds_ = 0;
   bool restarted_ = false;
-  std::vector<scalar> W_, F_, drhodt_, invRho_, pOverRho2_;
+  std::vector<scalar> drhodt_, invRho_, pOverRho2_;
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;

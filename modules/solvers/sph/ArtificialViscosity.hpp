@@ -1,0 +1,63 @@
+#pragma once
+// viscosity artificial: Monaghan's artificial viscosity (Monaghan 1992, Annu.
+// Rev. Astron. Astrophys. 30), on approaching pairs only,
+//   a_i -= sum_j m_j Pi_ij grad_i W_ij,  Pi_ij = -alpha c0 mu_ij / rho_ij,
+//   mu_ij = h u_ij . x_ij / (|x_ij|^2 + 0.01 h^2)  when u_ij . x_ij < 0,
+// u_ij = u_i - u_j, x_ij = x_i - x_j, rho_ij the mean density. Boundary
+// particles take part with the velocity of the wall model.
+#include "SphOptions.hpp"
+#include "SphPairLoop.hpp"
+
+namespace Spume {
+
+class ArtificialViscosity final : public SphViscosity {
+ public:
+  explicit ArtificialViscosity(const Dictionary& d) : alpha_(d.getOrDefault<scalar>("alpha", 0.02)) {
+    if (!(alpha_ >= 0 && alpha_ <= 1)) throw FatalIOError("viscosity: alpha must lie in [0, 1]", d.file(), d.line());
+  }
+  static std::vector<KeywordInfo> keywords() {
+    return {{"alpha", "0.02", "-", "artificial viscosity coefficient (0.01 to 0.1 for water)"}};
+  }
+
+  // The pair term (forEachPair), for this pass and for fused ones.
+  struct Term {
+    scalar k, eta2;
+    const scalar* Uv;  // x, y, z of each particle's viscous velocity
+    const scalar* rho;
+    struct I {
+      scalar ux, uy, uz, rho;
+    };
+    I load(std::size_t i) const { return {Uv[3 * i], Uv[3 * i + 1], Uv[3 * i + 2], rho[i]}; }
+    template <int D>
+    void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
+      const label j = p.j;
+      scalar vr = (a.ux - Uv[3 * j]) * p.dx + (a.uy - Uv[3 * j + 1]) * p.dy;
+      if constexpr (D == 3) vr += (a.uz - Uv[3 * j + 2]) * p.dz;
+      // Approaching pairs only; -m Pi grad W with Pi = -alpha c0 h mu / rho_ij,
+      // rho_ij = (rho_i + rho_j)/2. The same for j, with x_ji = -x_ij.
+      if (vr >= 0) return;
+      const scalar s = k * vr * p.f / ((p.r2 + eta2) * (a.rho + rho[j]));
+      si.ax += s * p.dx;
+      si.ay += s * p.dy;
+      sj.ax -= s * p.dx;
+      sj.ay -= s * p.dy;
+      if constexpr (D == 3) {
+        si.az += s * p.dz;
+        sj.az -= s * p.dz;
+      }
+    }
+  };
+  Term term(const SphContext& c) const {
+    return {2 * alpha_ * c.c0 * c.h * c.mass, 0.01 * c.h * c.h, c.Uv->data()->data(), c.rho->data()};
+  }
+  void add(const SphContext& c, std::vector<Vec3>& a) const override {
+    if (alpha_ == 0) return;
+    std::vector<scalar> none;
+    forEachPair(c, SphSumsTo::add, a, none, term(c));
+  }
+
+ private:
+  scalar alpha_;
+};
+
+}  // namespace Spume

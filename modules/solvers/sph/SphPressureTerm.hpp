@@ -1,0 +1,59 @@
+#pragma once
+// The solver's own pair term: the symmetric pressure gradient and the
+// continuity equation (WcsphSolver.hpp),
+//   du_i/dt   = -m sum_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij + g,
+//   drho_i/dt =  m rho_i sum_j (u_i - u_j) . grad_i W_ij / rho_j,
+// for fluid rows, and the density rate alone for boundary rows when the wall
+// model evolves boundary densities (dynamic particles): a pair term of
+// forEachPair, run first (SphSumsTo::set).
+#include "SphOptions.hpp"
+#include "SphPairLoop.hpp"
+
+namespace Spume {
+
+struct PressureContinuityTerm {
+  const scalar* U;       // x, y, z of each velocity
+  const scalar* invRho;  // 1/rho
+  const scalar* P;       // m p/rho^2
+  struct I {
+    scalar ux, uy, uz, P, invRho;
+  };
+  I load(std::size_t i) const { return {U[3 * i], U[3 * i + 1], U[3 * i + 2], P[i], invRho[i]}; }
+  template <int D>
+  void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
+    const label j = p.j;
+    const scalar fx = p.f * p.dx, fy = p.f * p.dy;
+    scalar d = (a.ux - U[3 * j]) * fx + (a.uy - U[3 * j + 1]) * fy;
+    const scalar pp = a.P + P[j];
+    si.ax -= pp * fx;
+    si.ay -= pp * fy;
+    sj.ax += pp * fx;
+    sj.ay += pp * fy;
+    if constexpr (D == 3) {
+      const scalar fz = p.f * p.dz;
+      d += (a.uz - U[3 * j + 2]) * fz;
+      si.az -= pp * fz;
+      sj.az += pp * fz;
+    }
+    // (u_j - u_i) . grad_j W_ji = (u_i - u_j) . grad_i W_ij
+    si.r += invRho[j] * d;
+    sj.r += a.invRho * d;
+  }
+};
+
+// A fused evaluation of the rates: the pressure term, a viscosity and a
+// density diffusion in one pass over the pairs. Registered for each pair of
+// models of this plugin by the name "viscosity+densityDiffusion"
+// (SphFusedRates.cpp); for other pairs the solver runs each model's own pass.
+class SphFusedRates {
+ public:
+  static constexpr const char* familyName = "sphFusedRates";
+  static constexpr const char* pluginName = "sphSolver";
+  using Table = RunTimeSelectionTable<SphFusedRates, const SphViscosity&, const SphDensityDiffusion&>;
+  virtual ~SphFusedRates() = default;
+  // Sets dUdt and drhodt; returns the interactions (forEachPair).
+  virtual std::size_t evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
+                               std::vector<scalar>& drhodt) const = 0;
+};
+
+}  // namespace Spume
