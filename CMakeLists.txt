@@ -23,6 +23,9 @@ if(SPUME_NATIVE)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# No errno from sqrt and friends (nothing reads it): their loops can then be
+# vectorised, as the kernels' row calls are.
+add_compile_options(-fno-math-errno)
 
 # Layout of the build tree mirrors an install: bin/, lib/, lib/spume/ (plugins).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -109,13 +109,13 @@ for spec in "${cases[@]}"; do
     /No Iterations/ { it += $NF; ns++ }
     /^Steps: / { steps = $2 }
     /^Wall time: / { wall = $3 }
-    /^Particle interactions per second: / { ips = $5 }
+    /^Particle interactions: / { pairs = $3 }
     /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
     END {
       # ExecutionTime has two decimals, "Wall time" two significant digits.
       ms = (k == steps ? et[k] : wall) / steps * 1e3
       rest = ms - phase["neighbours"] - phase["assembly"] - phase["linearSolve"]
-      pairsPerStep = ips * wall / steps
+      pairsPerStep = pairs / steps
       printf fmt, dim, res, n, nf, steps, sprintf("%.1f", ms), sprintf("%.1f", phase["neighbours"]),
         sprintf("%.1f", phase["assembly"]), sprintf("%.1f", phase["linearSolve"]), sprintf("%.1f", rest),
         sprintf("%.1f", ns ? it / ns : 0), sprintf("%.3g", pairsPerStep / (ms * 1e-3)), int(rss / 1024)

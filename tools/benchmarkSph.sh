@@ -53,7 +53,7 @@ for app in spumeGen spumeRun spumeDictionary; do
   [ -x "$build/bin/$app" ] || { echo "benchmarkSph: no $build/bin/$app (build first, or --build DIR)" >&2; exit 1; }
 done
 
-export OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY=PASSIVE
+export OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 export SPUME_PLUGIN_PATH="$build/lib/spume${SPUME_PLUGIN_PATH:+:$SPUME_PLUGIN_PATH}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 [ $keep -eq 1 ] && echo "cases in $work" || trap 'rm -rf "$work"' EXIT
@@ -98,11 +98,11 @@ for spec in "${cases[@]}"; do
     /^ExecutionTime = / { et[++k] = $3 }
     /^Steps: / { steps = $2 }
     /^Wall time: / { wall = $3 }
-    /^Particle interactions per second: / { ips = $5 }
+    /^Particle interactions: / { pairs = $3 }
     /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
     END {
       ms = (k == steps ? et[k] : wall) / steps * 1e3
-      pairsPerStep = ips * wall / steps
+      pairsPerStep = pairs / steps
       printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
         sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
         sprintf("%.2f", phase["kernel"]), sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])

@@ -3,6 +3,9 @@
 //   w = sigma (1 - q/2)^4 (2q + 1),
 // sigma = 7 / (4 pi h^2) in 2D, 21 / (16 pi h^3) in 3D. No pairing
 // instability; recommended for water (DualSPHysics' default).
+#include <algorithm>
+#include <cmath>
+
 #include "numerics/Kernel.hpp"
 
 namespace Spume {
@@ -30,6 +33,24 @@ class WendlandC2 final : public KernelBase<WendlandC2> {
     if (q >= 2) return 0;
     const scalar a = 1 - 0.5 * q;
     return -5 * sigma_ * invH_ * invH_ * a * a * a;
+  }
+  // The row call without branches, so that the compiler vectorises it (the
+  // pair loops of wcsph spend their kernel time here): a = max(1 - q/2, 0) as
+  // (t + |t|)/2, exact; at r = 0, f is its limit -5 sigma/h^2.
+  void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
+    const scalar cf = -5 * sigma_ * invH_ * invH_, invH = invH_, sigma = sigma_;
+    if (w) {
+#pragma omp simd
+      for (std::size_t k = 0; k < n; ++k) {
+        const scalar q = std::sqrt(r2[k]) * invH, t = 1 - 0.5 * q, a = 0.5 * (t + std::fabs(t)), a2 = a * a;
+        w[k] = sigma * a2 * a2 * (2 * q + 1);
+      }
+    }
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      const scalar q = std::sqrt(r2[k]) * invH, t = 1 - 0.5 * q, a = 0.5 * (t + std::fabs(t));
+      f[k] = cf * a * a * a;
+    }
   }
 
  private:

@@ -45,9 +45,10 @@ class Kernel {
   // beyond the support. Returns the number of pairs inside the support.
   virtual std::size_t pairValues(const std::vector<Vec3>& x, const PairIndex& pairs, std::vector<scalar>& w,
                                  std::vector<scalar>& f) const = 0;
-  // From n squared distances r2[k] (each below radius()^2): w[k] = w(r) and
-  // f[k] = w'(r)/r (0 at r = 0). w may be null. For pair loops that gather a
-  // row of neighbours into local arrays: one virtual call per row.
+  // From n squared distances r2[k]: w[k] = w(r) and f[k] = w'(r)/r, both 0
+  // beyond the support; at r = 0, f is 0 or its limit (grad_i W = f x_ij
+  // vanishes either way). w may be null. For pair loops that gather a row
+  // of neighbours into local arrays: one virtual call per row.
   virtual void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const = 0;
 
  protected:

@@ -297,6 +297,7 @@ RunSummary Runner::run() {
       << "Steps: " << summary.steps << "\nWall time: " << summary.wallSeconds << " s\n";
   if (summary.steps > 0) {
     log << "Time per step: " << summary.wallSeconds / summary.steps * 1e3 << " ms\n";
+    log << "Particle interactions: " << std::setprecision(15) << summary.interactions << std::setprecision(6) << "\n";
     if (summary.wallSeconds > 0)
       log << "Particle interactions per second: " << summary.interactions / summary.wallSeconds << "\n";
   }

@@ -33,8 +33,9 @@ class FourtakasDiffusion final : public SphDensityDiffusion {
     rhoH_.resize(np);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
+      // Fluid pairs only: walls need none (and no power).
       const scalar s = 1 + k * (g.dot(x[i]) + top);
-      rhoH_[i] = c.rho0 * std::pow(s > 0 ? s : 0, invGamma);
+      rhoH_[i] = c.isFluid(i) ? c.rho0 * std::pow(s > 0 ? s : 0, invGamma) : c.rho0;
     }
     return Term(c, delta_, rhoH_.data());
   }

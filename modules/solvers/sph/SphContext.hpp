@@ -33,6 +33,7 @@ struct SphContext {
 
   const PairIndex* pairs = nullptr;            // full rows: j in the row of i and i in that of j
   const PairIndex* halfPairs = nullptr;        // each pair once, in the row of the lower index
+  std::size_t longestRow = 0;                  // of either list
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances
   const Kernel* kernel = nullptr;

@@ -87,6 +87,20 @@ struct SphRowBuffer {
   }
 };
 
+// The rows of thread t of n: a contiguous block holding about 1/n of the
+// pairs (rows differ in length: those of wall particles are short), fixed by
+// the thread count.
+inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, int n) {
+  const std::size_t np = L.particles(), total = L.pairs();
+  const auto at = [&](int u) {
+    if (u >= n) return np;
+    const std::size_t target = total * static_cast<std::size_t>(u) / static_cast<std::size_t>(n);
+    return static_cast<std::size_t>(std::lower_bound(L.offsets.begin(), L.offsets.begin() + np, target) -
+                                    L.offsets.begin());
+  };
+  return {t == 0 ? 0 : at(t), at(t + 1)};
+}
+
 inline SphRowBuffer& rowBuffer() {
   static thread_local SphRowBuffer b;
   return b;
@@ -95,22 +109,19 @@ inline SphRowBuffer& rowBuffer() {
 template <int D, class... Terms>
 std::size_t forEachRowD(const SphContext& c, Terms&... terms) {
   const PairIndex& L = *c.pairs;
-  const std::size_t np = L.particles();
   const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
   const bool needsW = (terms.needsW() || ...);
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < np; ++i) longest = std::max(longest, off[i + 1] - off[i]);
   std::size_t inside = 0;
 #pragma omp parallel reduction(+ : inside)
   {
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(longest);
+    buffer.reserve(c.longestRow);
     SphRow r = buffer.row();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < np; ++i) {
+    const auto [lo, hi] = rowBlock(L, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = lo; i < hi; ++i) {
       if (!(terms.wants(i) || ...)) continue;
       const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
       // Every pair is written; the count moves on only inside the support
@@ -191,8 +202,6 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < np; ++i) longest = std::max(longest, off[i + 1] - off[i]);
   if (mode == SphSumsTo::set) {
     dUdt.resize(np);
     drhodt.resize(np);
@@ -206,14 +215,13 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   {
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(longest);
+    buffer.reserve(c.longestRow);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
     mine.zero(np);
     sums[t] = &mine;
     scalar *Ax = mine.ax.data(), *Ay = mine.ay.data(), *Az = mine.az.data(), *R = mine.r.data();
-    // Contiguous blocks of rows, fixed by the thread count.
-    const std::size_t lo = np * t / n, hi = np * (t + 1) / n;
+    const auto [lo, hi] = rowBlock(L, t, n);
     for (std::size_t i = lo; i < hi; ++i) {
       const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
       std::size_t m = 0;

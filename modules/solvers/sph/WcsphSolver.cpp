@@ -167,7 +167,9 @@ void WcsphSolver::preSolve() {
 // restart continues bit for bit.
 void WcsphSolver::reorderParticles() {
   ParticleSet& p = c_.particles();
-  search_.build(p.positions(), list_);
+  // Binning only: no particle needs its row for the cell order.
+  needsRow_.assign(p.size(), 0);
+  search_.build(p.positions(), list_, needsRow_);
   // Types stay grouped, in the order a restart reads them back.
   std::vector<label> perm = search_.cellOrder();
   const auto& type = p.types();
@@ -238,23 +240,34 @@ scalar WcsphSolver::maxDisplacement() const {
 void WcsphSolver::buildPairs() {
   ParticleSet& p = c_.particles();
   const auto& x = p.positions();
-  search_.build(x, list_);
   const auto& type = p.types();
   const label fluid = ctx_.fluid;
-  const std::size_t np = list_.particles();
-  pairs_.offsets.resize(np + 1);
-  pairs_.j.resize(list_.pairs());
-  std::size_t out = 0;
+  const std::size_t np = x.size();
+  // The search finds the rows of fluid particles only (boundary-boundary
+  // pairs are never looked at); the rows of boundary particles, their fluid
+  // neighbours, follow by transposition, in increasing order as searched.
+  needsRow_.resize(np);
+  for (std::size_t i = 0; i < np; ++i) needsRow_[i] = type[i] == fluid;
+  search_.build(x, list_, needsRow_);
+  pairs_.offsets.assign(np + 1, 0);
   for (std::size_t i = 0; i < np; ++i) {
-    pairs_.offsets[i] = out;
-    const bool fi = type[i] == fluid;
+    if (!needsRow_[i]) continue;
+    pairs_.offsets[i + 1] += list_.end(i) - list_.begin(i);
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
+      if (!needsRow_[list_.j[k]]) ++pairs_.offsets[list_.j[k] + 1];
+  }
+  for (std::size_t i = 0; i < np; ++i) pairs_.offsets[i + 1] += pairs_.offsets[i];
+  const std::size_t out = pairs_.offsets[np];
+  pairs_.j.resize(out);
+  fill_.assign(pairs_.offsets.begin(), pairs_.offsets.end() - 1);
+  for (std::size_t i = 0; i < np; ++i) {
+    if (!needsRow_[i]) continue;
     for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
       const label j = list_.j[k];
-      if (fi || type[j] == fluid) pairs_.j[out++] = j;
+      pairs_.j[fill_[i]++] = j;
+      if (!needsRow_[j]) pairs_.j[fill_[j]++] = static_cast<label>(i);
     }
   }
-  pairs_.offsets[np] = out;
-  pairs_.j.resize(out);
   // The half list: each pair once, in the row of its lower index.
   half_.offsets.resize(np + 1);
   half_.j.resize(out / 2 + np);
@@ -266,6 +279,9 @@ void WcsphSolver::buildPairs() {
   }
   half_.offsets[np] = h;
   half_.j.resize(h);
+  ctx_.longestRow = 0;
+  for (std::size_t i = 0; i < np; ++i)
+    ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);
   xBuilt_ = x;
   moves_.resize(np);
   evolves_.resize(np);
@@ -358,25 +374,37 @@ scalar WcsphSolver::maxFluidSpeed() const {
   const ParticleSet& p = c_.particles();
   const auto& U = p.field<Vec3>("U");
   const auto& type = p.types();
-  scalar umax = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (type[i] == ctx_.fluid) umax = std::max(umax, U[i].norm());
-  return umax;
+  const std::size_t np = p.size();
+  scalar u2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : u2)
+  for (std::size_t i = 0; i < np; ++i)
+    if (type[i] == ctx_.fluid) u2 = std::max(u2, U[i].squaredNorm());
+  return std::sqrt(u2);
 }
 
 void WcsphSolver::checkDensity() {
   const ParticleSet& p = c_.particles();
   const auto& rho = p.field<scalar>("rho");
   const auto& type = p.types();
-  scalar worst = 0;
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // The largest variation first (in parallel; NaN counts as over any limit),
+  // the particle only when it is needed.
+  const std::size_t np = p.size();
+  scalar largest = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (std::size_t i = 0; i < np; ++i) {
     if (type[i] != ctx_.fluid) continue;
     const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
-    if (e > worst || !std::isfinite(e)) {
+    largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
+  }
+  scalar worst = largest;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < np && largest > 0.01; ++i) {
+    if (type[i] != ctx_.fluid) continue;
+    const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
+    if (e == largest || !std::isfinite(e)) {
       worst = e;
       at = i;
-      if (!std::isfinite(e)) break;
+      break;
     }
   }
   const scalar t = c_.time().value();

@@ -110,6 +110,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   NeighbourSearch search_;
   NeighbourList list_;
   PairIndex pairs_, half_;
+  std::vector<unsigned char> needsRow_;  // of the search: fluid particles
+  std::vector<std::size_t> fill_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
   bool pairsValid_ = false;
   scalar skin_ = 0.1;  // in kernel radii
