@@ -13,6 +13,8 @@
 #     --threads N     OMP_NUM_THREADS (default 2)
 #     --steps N       time steps per case (default 200)
 #     --timeout S     give up on a case after S seconds (default 300)
+#     --repeat N      run each case N times and report the fastest (default 1:
+#                     on a shared machine the spread of single runs is 20-30%)
 #     --keep          keep the temporary case directories
 #
 # Every case runs from rest for the given number of steps with the tutorial's
@@ -20,12 +22,18 @@
 # 0.2 while the column is still slow), and writes only at the end. ms/step is
 # the wall time of the run (first step, checks and the final write included)
 # over the steps; ns/particle-step is that over the particle count.
-# Interactions are the particle pairs within the kernel's support evaluated
-# per second (each evaluation of the rates counts them: symplectic evaluates
-# twice a step), as spumeRun reports them; pairs/p is that per particle and
-# step. kernel, forces and search are the solver's phases in ms per step:
-# kernel values of the Verlet list, the pair loops of all the models, and the
-# neighbour search (with the displacement checks of the Verlet list).
+# Interactions are neighbour relations within the kernel's support served
+# per second: each pair (i, j) inside the support counts twice (j of i, i of
+# j) in every evaluation of the rates (symplectic evaluates twice a step),
+# although the pair loop computes it once for both; as spumeRun reports them.
+# pairs/p is that per particle and step (DualSPHysics counts neighbours per
+# particle once a step: divide by 2 to compare). forces and search are the
+# solver's phases in ms per step: forces the evaluation of the rates (the
+# per-particle passes, equation of state and wall model, and the pair loop
+# with the kernel values), search the Verlet list's rebuilds (a search of
+# the fluid rows), its displacement checks and the reordering by cell every
+# 50 steps. OMP_WAIT_POLICY is left as set (unset: PASSIVE, about 10% slower
+# than ACTIVE here, kinder to a shared machine).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,6 +41,7 @@ build="$repo/build"
 threads=2
 steps=200
 timeoutSeconds=300
+repeat=1
 keep=0
 cases=()
 while [ $# -gt 0 ]; do
@@ -41,6 +50,7 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift ;;
     --steps) steps="$2"; shift ;;
     --timeout) timeoutSeconds="$2"; shift ;;
+    --repeat) repeat="$2"; shift ;;
     --keep) keep=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     [23]D:[0-9]*) cases+=("$1") ;;
@@ -60,9 +70,9 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break, $threads threads, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
-fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s %7s\n"
-printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p kernel forces search
+echo "wcsph dam break, $threads threads (OMP_WAIT_POLICY=$OMP_WAIT_POLICY), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
+printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
 for spec in "${cases[@]}"; do
   dim="${spec%%:*}"
   res="${spec##*:}"
@@ -82,8 +92,30 @@ for spec in "${cases[@]}"; do
   dict -entry endTime -set "$endTime" "$c/system/controlDict"
   dict -entry writeControl -set timeStep "$c/system/controlDict"
   dict -entry writeInterval -set "$steps" "$c/system/controlDict"
-  status=0
-  timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" > "$c/log.spumeRun" 2>&1 || status=$?
+  best=""
+  for ((run = 1; run <= repeat; ++run)); do
+    rm -rf "$c"/[0-9]*[1-9]* "$c"/*.pvd
+    status=0
+    timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" > "$c/log.spumeRun" 2>&1 || status=$?
+    if [ $status -ne 0 ]; then break; fi
+    line=$(awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v dt="$dt" -v fmt="$fmt" '
+      /^ExecutionTime = / { et[++k] = $3 }
+      /^Steps: / { steps = $2 }
+      /^Wall time: / { wall = $3 }
+      /^Particle interactions: / { pairs = $3 }
+      /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
+      END {
+        ms = (k == steps ? et[k] : wall) / steps * 1e3
+        pairsPerStep = pairs / steps
+        printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
+          sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
+          sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])
+      }' "$c/log.spumeRun")
+    ms=$(echo "$line" | awk '{ print $7 }')
+    if [ -z "$best" ] || awk -v a="$ms" -v b="$(echo "$best" | awk '{ print $7 }')" 'BEGIN { exit !(a < b) }'; then
+      best="$line"
+    fi
+  done
   if [ $status -eq 124 ]; then
     printf "%-3s %6s %9s %8s  skipped: more than %s s for %s steps (--timeout)\n" \
       "$dim" "$res" "$n" "$nFluid" "$timeoutSeconds" "$steps"
@@ -94,17 +126,5 @@ for spec in "${cases[@]}"; do
     trap - EXIT
     continue
   fi
-  awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v dt="$dt" -v fmt="$fmt" '
-    /^ExecutionTime = / { et[++k] = $3 }
-    /^Steps: / { steps = $2 }
-    /^Wall time: / { wall = $3 }
-    /^Particle interactions: / { pairs = $3 }
-    /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
-    END {
-      ms = (k == steps ? et[k] : wall) / steps * 1e3
-      pairsPerStep = pairs / steps
-      printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
-        sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
-        sprintf("%.2f", phase["kernel"]), sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])
-    }' "$c/log.spumeRun"
+  printf "%s" "$best"
 done

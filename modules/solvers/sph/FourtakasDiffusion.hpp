@@ -7,6 +7,7 @@
 // fluid particle x_top), is taken out of rho_j - rho_i, so a fluid at rest
 // feels no diffusion and keeps its hydrostatic pressure.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -30,12 +31,29 @@ class FourtakasDiffusion final : public SphDensityDiffusion {
     for (std::size_t i = 0; i < np; ++i)
       if (c.isFluid(i)) top = std::max(top, -g.dot(x[i]));
     const scalar k = c.rho0 / c.B, invGamma = 1 / c.gamma;
+    // (1 + e)^(1/gamma) by its binomial series to e^9 where |e| <= 0.02 (the
+    // usual case: e = gamma g depth / c0^2; the first term left out is below
+    // 0.02^10 = 1e-17), std::pow elsewhere: a power per particle and
+    // evaluation was 7% of a step.
+    std::array<scalar, 10> binomial;
+    binomial[0] = 1;
+    for (int n = 1; n < 10; ++n) binomial[n] = binomial[n - 1] * (invGamma - (n - 1)) / n;
     rhoH_.resize(np);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
-      // Fluid pairs only: walls need none (and no power).
-      const scalar s = 1 + k * (g.dot(x[i]) + top);
-      rhoH_[i] = c.isFluid(i) ? c.rho0 * std::pow(s > 0 ? s : 0, invGamma) : c.rho0;
+      // Fluid pairs only: walls need none.
+      const scalar e = k * (g.dot(x[i]) + top);
+      scalar r = c.rho0;
+      if (c.isFluid(i)) {
+        if (std::abs(e) <= 0.02) {
+          scalar sum = binomial[9];
+          for (int n = 8; n >= 0; --n) sum = sum * e + binomial[n];
+          r = c.rho0 * sum;
+        } else {
+          r = c.rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma);
+        }
+      }
+      rhoH_[i] = r;
     }
     return Term(c, delta_, rhoH_.data());
   }

@@ -101,6 +101,8 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, i
   return {t == 0 ? 0 : at(t), at(t + 1)};
 }
 
+inline constexpr int blocksPerThread = 8;
+
 inline SphRowBuffer& rowBuffer() {
   static thread_local SphRowBuffer b;
   return b;
@@ -221,44 +223,48 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     mine.zero(np);
     sums[t] = &mine;
     scalar *Ax = mine.ax.data(), *Ay = mine.ay.data(), *Az = mine.az.data(), *R = mine.r.data();
-    const auto [lo, hi] = rowBlock(L, t, n);
-    for (std::size_t i = lo; i < hi; ++i) {
-      const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
-      std::size_t m = 0;
-      for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-        const label j = jp[k];
-        const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
-        scalar d2 = ddx * ddx + ddy * ddy;
-        r.j[m] = j;
-        r.dx[m] = ddx;
-        r.dy[m] = ddy;
-        if constexpr (D == 3) {
-          const scalar ddz = zi - x[j].z();
-          d2 += ddz * ddz;
-          r.dz[m] = ddz;
+    // Blocks of rows dealt out in turn (the density of pairs varies over
+    // the domain), fixed by the thread count.
+    for (int block = t; block < n * blocksPerThread; block += n) {
+      const auto [lo, hi] = rowBlock(L, block, n * blocksPerThread);
+      for (std::size_t i = lo; i < hi; ++i) {
+        const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
+        std::size_t m = 0;
+        for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
+          const label j = jp[k];
+          const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
+          scalar d2 = ddx * ddx + ddy * ddy;
+          r.j[m] = j;
+          r.dx[m] = ddx;
+          r.dy[m] = ddy;
+          if constexpr (D == 3) {
+            const scalar ddz = zi - x[j].z();
+            d2 += ddz * ddz;
+            r.dz[m] = ddz;
+          }
+          r.r2[m] = d2;
+          m += d2 < r2max;
         }
-        r.r2[m] = d2;
-        m += d2 < r2max;
+        if (m == 0) continue;
+        c.kernel->values(r.r2, m, nullptr, r.f);
+        inside += m;
+        const auto is = std::make_tuple(terms.load(i)...);
+        SphSums si;
+        for (std::size_t q = 0; q < m; ++q) {
+          const label j = r.j[q];
+          const SphPair p{i, j, r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
+          SphSums sj;
+          std::apply([&](const auto&... iv) { (terms.template pair<D>(iv, p, si, sj), ...); }, is);
+          Ax[j] += sj.ax;
+          Ay[j] += sj.ay;
+          if constexpr (D == 3) Az[j] += sj.az;
+          R[j] += sj.r;
+        }
+        Ax[i] += si.ax;
+        Ay[i] += si.ay;
+        if constexpr (D == 3) Az[i] += si.az;
+        R[i] += si.r;
       }
-      if (m == 0) continue;
-      c.kernel->values(r.r2, m, nullptr, r.f);
-      inside += m;
-      const auto is = std::make_tuple(terms.load(i)...);
-      SphSums si;
-      for (std::size_t q = 0; q < m; ++q) {
-        const label j = r.j[q];
-        const SphPair p{i, j, r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
-        SphSums sj;
-        std::apply([&](const auto&... iv) { (terms.template pair<D>(iv, p, si, sj), ...); }, is);
-        Ax[j] += sj.ax;
-        Ay[j] += sj.ay;
-        if constexpr (D == 3) Az[j] += sj.az;
-        R[j] += sj.r;
-      }
-      Ax[i] += si.ax;
-      Ay[i] += si.ay;
-      if constexpr (D == 3) Az[i] += si.az;
-      R[i] += si.r;
     }
 #pragma omp barrier
     // The sums, in thread order.
