@@ -13,6 +13,8 @@
 #     --threads N     OMP_NUM_THREADS (default 2)
 #     --steps N       time steps per case (default 200)
 #     --timeout S     give up on a case after S seconds (default 300)
+#     --scheme NAME   timeIntegration type (default: the tutorial's, symplectic,
+#                     two evaluations of the rates a step; verlet makes one)
 #     --repeat N      run each case N times and report the fastest (default 1:
 #                     on a shared machine the spread of single runs is 20-30%)
 #     --keep          keep the temporary case directories
@@ -42,6 +44,7 @@ threads=2
 steps=200
 timeoutSeconds=300
 repeat=1
+scheme=""
 keep=0
 cases=()
 while [ $# -gt 0 ]; do
@@ -51,6 +54,7 @@ while [ $# -gt 0 ]; do
     --steps) steps="$2"; shift ;;
     --timeout) timeoutSeconds="$2"; shift ;;
     --repeat) repeat="$2"; shift ;;
+    --scheme) scheme="$2"; shift ;;
     --keep) keep=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     [23]D:[0-9]*) cases+=("$1") ;;
@@ -70,7 +74,7 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break, $threads threads (OMP_WAIT_POLICY=$OMP_WAIT_POLICY), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "wcsph dam break${scheme:+ ($scheme)}, $threads threads (OMP_WAIT_POLICY=$OMP_WAIT_POLICY), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
 fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
 for spec in "${cases[@]}"; do
@@ -88,6 +92,7 @@ for spec in "${cases[@]}"; do
   dt=$(awk -v l="$l0" -v hr="$hRatio" -v u="$umax" 'BEGIN { printf "%.6g", 0.2 * hr * l / (10 * u) }')
   endTime=$(awk -v d="$dt" -v s="$steps" 'BEGIN { printf "%.10g", d * s }')
   dict -entry adjustTimeStep -set no "$c/system/controlDict"
+  [ -z "$scheme" ] || dict -entry timeIntegration/type -set "$scheme" "$c/system/schemes"
   dict -entry deltaT -set "$dt" "$c/system/controlDict"
   dict -entry endTime -set "$endTime" "$c/system/controlDict"
   dict -entry writeControl -set timeStep "$c/system/controlDict"
@@ -126,5 +131,5 @@ for spec in "${cases[@]}"; do
     trap - EXIT
     continue
   fi
-  printf "%s" "$best"
+  printf "%s\n" "$best"
 done
