@@ -34,8 +34,9 @@
 # per-particle passes, equation of state and wall model, and the pair loop
 # with the kernel values), search the Verlet list's rebuilds (a search of
 # the fluid rows), its displacement checks and the reordering by cell every
-# 50 steps. OMP_WAIT_POLICY is left as set (unset: PASSIVE, about 10% slower
-# than ACTIVE here, kinder to a shared machine).
+# 50 steps. OMP_WAIT_POLICY is left as set: unset (libgomp spins a while,
+# then sleeps) and ACTIVE give the same times here, PASSIVE (threads sleep at
+# once: kinder to a shared machine) is 10-20% slower.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -67,14 +68,14 @@ for app in spumeGen spumeRun spumeDictionary; do
   [ -x "$build/bin/$app" ] || { echo "benchmarkSph: no $build/bin/$app (build first, or --build DIR)" >&2; exit 1; }
 done
 
-export OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
+export OMP_NUM_THREADS="$threads"
 export SPUME_PLUGIN_PATH="$build/lib/spume${SPUME_PLUGIN_PATH:+:$SPUME_PLUGIN_PATH}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 [ $keep -eq 1 ] && echo "cases in $work" || trap 'rm -rf "$work"' EXIT
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break${scheme:+ ($scheme)}, $threads threads (OMP_WAIT_POLICY=$OMP_WAIT_POLICY), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "wcsph dam break${scheme:+ ($scheme)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
 fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
 for spec in "${cases[@]}"; do
