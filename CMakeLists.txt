@@ -15,7 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(SPUME_BUILD_TESTS "Build the unit tests and verification cases" ON)
 option(SPUME_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPUME_SANITIZE "Build the parser fuzz test with ASan and UBSan" ON)
-# Off by default: binaries then run on any x86-64. On: about 12% faster wcsph
+# Off by default: binaries then run on any x86-64. On: about 3% faster wcsph
 # steps here (2D dam break, 27 k particles, 2 threads), for this CPU only.
 option(SPUME_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
 if(SPUME_NATIVE)

@@ -190,20 +190,23 @@ TEST(SphRun, RestartGivesTheSameParticlesBitForBit) {
 // The fused pair loop (one pass for the pressure, the viscosity and the
 // density diffusion: SphFusedRates) and a pass per model (fusedPairLoop no,
 // the path a model from another plugin takes) give the same motion, for each
-// pair of models and both wall treatments: the two differ only in the order
-// of the additions, so after 0.05 s (about 1,500 steps) positions, velocities
+// pair of models and both wall treatments, in 2D and 3D: the two differ only
+// in the order of the additions, so after 0.05 s (about 1,500 steps in 2D, 370
+// in the coarse 3D case tests/cases/sphDamBreak3D) positions, velocities
 // and densities agree far below any physical difference. That a physical
 // difference shows: switching the viscosity off moves them by much more.
 TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
   struct Combo {
-    std::string viscosity, diffusion, boundary;
+    std::string viscosity, diffusion, boundary, source;
   };
   const std::vector<Combo> combos{
-      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }"},
-      {"{ type laminar; }", "{ type molteni; delta 0.1; }", "{ type dynamic; }"},
-      {"{ type artificial; alpha 0.05; }", "{ type none; }", "{ type adami; }"}};
+      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
+      {"{ type laminar; }", "{ type molteni; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
+      {"{ type artificial; alpha 0.05; }", "{ type none; }", "{ type adami; }", "sphDamBreak2D"},
+      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak3D"},
+      {"{ type laminar; }", "{ type fourtakas; delta 0.1; }", "{ type adami; }", "sphDamBreak3D"}};
   const auto runWith = [](const Combo& m, const std::string& fused, const std::string& name) {
-    const fs::path c = freshCase("sphDamBreak2D", name);
+    const fs::path c = freshCase(m.source, name);
     setEntry(c / "system/schemes", "viscosity", m.viscosity);
     setEntry(c / "system/schemes", "densityDiffusion", m.diffusion);
     setEntry(c / "system/schemes", "boundary", m.boundary);
@@ -236,15 +239,16 @@ TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
   };
   int k = 0;
   for (const Combo& m : combos) {
-    SCOPED_TRACE(m.viscosity + " " + m.diffusion + " " + m.boundary);
+    SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary);
     const ParticleSet f = runWith(m, "yes", "fused" + std::to_string(k));
     const ParticleSet s = runWith(m, "no", "separate" + std::to_string(k));
     ++k;
     ASSERT_EQ(f.size(), s.size());
     ASSERT_EQ(f.ids(), s.ids());
-    std::cout << m.viscosity << " " << m.diffusion << " " << m.boundary << ": relative differences x "
-              << differ(f.positions(), s.positions()) << ", U " << differ(f.field<Vec3>("U"), s.field<Vec3>("U"))
-              << ", rho " << differ(f.field<scalar>("rho"), s.field<scalar>("rho")) << "\n";
+    std::cout << m.source << " " << m.viscosity << " " << m.diffusion << " " << m.boundary
+              << ": relative differences x " << differ(f.positions(), s.positions()) << ", U "
+              << differ(f.field<Vec3>("U"), s.field<Vec3>("U")) << ", rho "
+              << differ(f.field<scalar>("rho"), s.field<scalar>("rho")) << "\n";
     EXPECT_LT(differ(f.positions(), s.positions()), 1e-9);
     EXPECT_LT(differ(f.field<Vec3>("U"), s.field<Vec3>("U")), 1e-9);
     EXPECT_LT(differ(f.field<scalar>("rho"), s.field<scalar>("rho")), 1e-9);

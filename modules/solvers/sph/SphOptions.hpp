@@ -5,7 +5,11 @@
 //   densityDiffusion  the diffusive term added to the continuity equation
 //   viscosity         the viscous acceleration
 //   timeIntegration   how the rates advance positions, velocities, densities
-// They live in libsphSolver.so, registered like every other model.
+// They live in libsphSolver.so, registered like every other model. A
+// viscosity or density diffusion of this plugin also gives its pair term
+// (SphPairLoop.hpp), which its own pass runs and which SphFusedRates.cpp
+// joins with the pressure term in one pass over the pairs; a model from
+// another plugin needs only add(), and runs as its own pass.
 #include <limits>
 #include <memory>
 

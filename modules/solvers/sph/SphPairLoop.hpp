@@ -28,8 +28,8 @@
 // Verlet list into local arrays (L1-resident): the neighbours j inside the
 // kernel's support (the skin's pairs dropped), x_ij = x_i - x_j component by
 // component, r^2, and the kernel's w (when a term asks for it) and w'/r from
-// one virtual call per row. Then every pair term given to it works through
-// the row, one after the other:
+// one virtual call per row. Then every term given to it works through the
+// row, one after the other:
 //
 //   struct Term {
 //     bool wants(std::size_t i) const;             // does row i concern it?
@@ -37,12 +37,9 @@
 //     template <int D> void row(const SphRow& r);  // sum over r, write for r.i
 //   };
 //
-// Run with several terms (forEachRow(c, a, b, ...)), the pairs are searched,
-// gathered and their kernel values computed once for all of them: that is the
-// fused evaluation of the rates. A term alone is a model's own pass. Terms
-// keep their own sums, so the two give the same rates (up to the order of
-// additions). Rows are split statically over the threads: the result does
-// not depend on the thread count.
+// Each row's sums are its own, so the result does not depend on the thread
+// count. Rows go to the threads in contiguous blocks of about equal pair
+// counts (rowBlock).
 #include <omp.h>
 
 #include <algorithm>
@@ -185,8 +182,9 @@ namespace detail {
 // One thread's j-side sums, structure of arrays.
 struct SphSumArrays {
   std::vector<scalar> ax, ay, az, r;
-  void zero(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &r}) v->assign(n, 0);
+  void zero(std::size_t n, int dim) {
+    for (auto* v : {&ax, &ay, &r}) v->assign(n, 0);
+    if (dim == 3) az.assign(n, 0);
   }
 };
 
@@ -220,7 +218,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     buffer.reserve(c.longestRow);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
-    mine.zero(np);
+    mine.zero(np, D);
     sums[t] = &mine;
     scalar *Ax = mine.ax.data(), *Ay = mine.ay.data(), *Az = mine.az.data(), *R = mine.r.data();
     // Blocks of rows dealt out in turn (the density of pairs varies over
@@ -278,7 +276,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
       Vec3 a = Vec3::Zero();
       scalar rr = 0;
       for (int u = 0; u < n; ++u) {
-        a += Vec3(sums[u]->ax[i], sums[u]->ay[i], sums[u]->az[i]);
+        a += Vec3(sums[u]->ax[i], sums[u]->ay[i], D == 3 ? sums[u]->az[i] : scalar(0));
         rr += sums[u]->r[i];
       }
       if (mode == SphSumsTo::set) {
