@@ -22,15 +22,19 @@ class SymplecticIntegration final : public SphTimeIntegration {
     const auto& evolves = s.evolves();
     const std::size_t np = x.size();
     s.computeRates();
-    x0_ = x;
-    U0_ = U;
-    rho0_ = rho;
+    x0_.resize(np);
+    U0_.resize(np);
+    rho0_.resize(np);
     {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
       const auto& dxdt = s.positionVelocities();
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < np; ++i) {
+        // The state at t^n, kept for the full step (copied here, in parallel).
+        x0_[i] = x[i];
+        U0_[i] = U[i];
+        rho0_[i] = rho[i];
         if (moves[i]) {
           U[i] = U0_[i] + 0.5 * dt * a[i];
           x[i] = x0_[i] + 0.5 * dt * dxdt[i];

@@ -146,11 +146,12 @@ void WcsphSolver::initialise() {
            << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
            << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model") << "\n";
   equationOfState();
+  umax_ = maxFluidSpeed();
 }
 
 void WcsphSolver::preSolve() {
   const scalar dt = c_.time().deltaT();
-  const scalar limit = ctx_.h / (ctx_.c0 + maxFluidSpeed());
+  const scalar limit = ctx_.h / (ctx_.c0 + umax_);
   if (dt > limit) {
     std::ostringstream msg;
     msg << "wcsph: deltaT " << dt << " exceeds the acoustic limit h/(c0 + |u|max) = " << limit
@@ -181,11 +182,12 @@ void WcsphSolver::reorderParticles() {
 void WcsphSolver::renumbered(const std::vector<label>&) { pairsValid_ = false; }
 
 void WcsphSolver::updateNeighbours() {
-  PhaseTimer::Scope scope(timer_, "neighbours");
   interactions_ = 0;
-  if (reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0) reorderParticles();
-  if (pairsValid_ && maxDisplacement() <= 0.5 * skin_ * kernel_->radius()) return;
-  buildPairs();
+  if (reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0) {
+    PhaseTimer::Scope scope(timer_, "neighbours");
+    reorderParticles();
+  }
+  ensurePairs();
 }
 
 std::vector<std::string> WcsphSolver::writeFields() const {
@@ -218,10 +220,14 @@ void WcsphSolver::readState(const Dictionary& d) {
   integration_->readState(d);
 }
 
+// pairsCurrent_: the list was checked (or built) at the present positions.
+// Only the time integrator moves particles, after an evaluation of the rates
+// (computeRates clears it); removals and reorderings clear pairsValid_.
 void WcsphSolver::ensurePairs() {
-  if (pairsValid_ && maxDisplacement() <= 0.5 * skin_ * kernel_->radius()) return;
+  if (pairsValid_ && pairsCurrent_) return;
   PhaseTimer::Scope scope(timer_, "neighbours");
-  buildPairs();
+  if (!pairsValid_ || maxDisplacement() > 0.5 * skin_ * kernel_->radius()) buildPairs();
+  pairsCurrent_ = true;
 }
 
 scalar WcsphSolver::maxDisplacement() const {
@@ -303,6 +309,7 @@ void WcsphSolver::postSolve() {
   ParticleSet& p = c_.particles();
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
   checkDensity();
+  umax_ = maxFluidSpeed();
   ++steps_;
 }
 
@@ -368,6 +375,8 @@ void WcsphSolver::computeRates() {
   }
   if (xsph_) xsph_->add(ctx_, dxdt_);
   maxAcceleration_ = std::sqrt(a2);
+  // The integrator moves the particles next.
+  pairsCurrent_ = false;
 }
 
 scalar WcsphSolver::maxFluidSpeed() const {
@@ -428,7 +437,7 @@ scalar WcsphSolver::stableDeltaT() const {
   const scalar C = c_.time().maxCourant();
   const scalar h = ctx_.h;
   // Acoustic (Tokura eq. 1) and body-force limits (Monaghan 1992).
-  scalar dt = C * h / (ctx_.c0 + maxFluidSpeed());
+  scalar dt = C * h / (ctx_.c0 + umax_);
   if (maxAcceleration_ > 0) dt = std::min(dt, C * std::sqrt(h / maxAcceleration_));
   return std::min(dt, viscosity_->deltaTLimit(ctx_));
 }
@@ -438,7 +447,7 @@ void WcsphSolver::report(std::ostream& os) const {
   timer_.print(os, steps_);
 }
 
-scalar WcsphSolver::courantNumber() const { return maxFluidSpeed() * c_.time().deltaT() / ctx_.l0; }
+scalar WcsphSolver::courantNumber() const { return umax_ * c_.time().deltaT() / ctx_.l0; }
 
 SPUME_REGISTER(ParticleSolver, WcsphSolver, "wcsph",
                "weakly compressible SPH: continuity, Tait equation of state, dt <= C h/(c0 + |u|)")

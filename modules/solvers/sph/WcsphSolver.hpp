@@ -114,7 +114,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<std::size_t> fill_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
   bool pairsValid_ = false;
-  scalar skin_ = 0.1;  // in kernel radii
+  bool pairsCurrent_ = false;  // checked at the present positions (ensurePairs)
+  scalar skin_ = 0.1;          // in kernel radii
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_, invRho_, pOverRho2_;
@@ -124,6 +125,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar maxDensityVariation_ = 0.1;
   bool densityWarned_ = false;
   scalar maxAcceleration_ = 0;
+  scalar umax_ = 0;  // largest fluid speed, at the end of the last step (or the start)
   std::size_t interactions_ = 0;
   long steps_ = 0;
   int reorderInterval_ = 50;
