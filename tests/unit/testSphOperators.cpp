@@ -1,7 +1,8 @@
 // The discrete SPH operators of wcsph on a perfect lattice: the kernel
 // gradient consistency conditions, and the pressure acceleration of a linear
-// pressure field computed by the solver itself (one tiny step through the
-// driver), at interior particles (more than a kernel support from the edge).
+// pressure field and the XSPH velocity of a quadratic velocity field computed
+// by the solver itself (one tiny step through the driver), at interior
+// particles (more than a kernel support from the edge).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -126,5 +127,68 @@ TEST(SphOperators, PressureGradientOfALinearField) {
   }
   EXPECT_GT(checked, 400);
   EXPECT_LT(worst, 0.006) << "relative error of the pressure acceleration";
+  fs::remove_all(c);
+}
+
+// XSPH (xsph { epsilon 0.5; }) on the lattice, through one step of the
+// driver: with u = (A y^2, 0) and a uniform density the particles move with
+//   u_i + epsilon sum_j V (u_j - u_i) W_ij = u_i + epsilon A sum_j V dy^2 W_ij
+// at interior particles (the first moment sum_j V dy W_ij vanishes by
+// symmetry), the lattice's second moment computed here from the kernel.
+// Pressure zero, no viscosity, no gravity: nothing else moves them.
+TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
+  const fs::path c = fs::temp_directory_path() / ("spumeSphXsph_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  const scalar dt = 1e-6, epsilon = 0.5, A = 1;
+  write(c / "system/controlDict",
+        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-6; deltaT 1e-6;\n"
+        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
+  write(c / "system/schemes",
+        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\n"
+        "viscosity { type artificial; alpha 0; }\nxsph { epsilon 0.5; }\n");
+  write(c / "constant/physicalProperties", "rho 1000; g (0 0 0); soundSpeed 100;\n");
+  const scalar l0 = 0.01, L = 0.3;
+  ParticleSet p(2);
+  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
+  p.resize(x.size());
+  p.typeIndex("fluid");
+  p.addField<scalar>("p", 0);
+  auto& U = p.addField<Vec3>("U", Vec3::Zero());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.positions()[i] = x[i];
+    p.ids()[i] = static_cast<globalId>(i);
+    p.types()[i] = 0;
+    U[i] = Vec3(A * x[i].y() * x[i].y(), 0, 0);
+  }
+  Dictionary state;
+  state.add("particleSpacing", "0.01");
+  writeTimeDirectory(c, "0", 0, p, state);
+  {
+    Runner runner(c);
+    runner.run();
+  }
+  Dictionary kd;
+  kd.add("type", "wendlandC2");
+  kd.add("h", "1.5");
+  const auto kernel = Kernel::New(kd, 2, l0);
+  scalar M2 = 0;  // sum_j V dy^2 W over the lattice
+  for (int a = -5; a <= 5; ++a)
+    for (int b = -5; b <= 5; ++b) M2 += l0 * l0 * std::pow(b * l0, 2) * kernel->w(std::hypot(a * l0, b * l0));
+  ASSERT_GT(M2, 0);
+  const auto dirs = listTimeDirectories(c);
+  ASSERT_GE(dirs.size(), 2u);
+  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
+  ASSERT_EQ(q.ids(), p.ids());
+  int checked = 0;
+  scalar worst = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!interior(x[i], L, 3.1 * l0, 2)) continue;
+    const Vec3 moved = (q.positions()[i] - x[i]) / dt;
+    const Vec3 expected(A * x[i].y() * x[i].y() + epsilon * A * M2, 0, 0);
+    worst = std::max(worst, (moved - expected).norm() / (epsilon * A * M2));
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  EXPECT_LT(worst, 1e-4) << "error of the XSPH velocity relative to the correction";
   fs::remove_all(c);
 }
