@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 #include "geometry/Lattice.hpp"
 #include "io/TimeDirectory.hpp"
@@ -190,5 +191,60 @@ TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
   }
   EXPECT_GT(checked, 400);
   EXPECT_LT(worst, 1e-4) << "error of the XSPH velocity relative to the correction";
+  fs::remove_all(c);
+}
+
+// The laminar viscous term (Morris et al. 1997) on the lattice, through one
+// step of the driver: for u = (A y^2, 0) at a uniform density the
+// acceleration is nu lap u = (2 A nu, 0) at interior particles, to the
+// lattice quadrature error of the operator (and the 0.01 h^2 that keeps it
+// finite).
+TEST(SphOperators, LaminarViscosityOfAQuadraticVelocity) {
+  const fs::path c = fs::temp_directory_path() / ("spumeSphLaminar_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  const scalar dt = 1e-6, A = 1, nu = 1e-3;
+  write(c / "system/controlDict",
+        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-6; deltaT 1e-6;\n"
+        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
+  write(c / "system/schemes",
+        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type laminar; }\n");
+  write(c / "constant/physicalProperties", "rho 1000; nu 1e-3; g (0 0 0); soundSpeed 100;\n");
+  const scalar l0 = 0.01, L = 0.3;
+  ParticleSet p(2);
+  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
+  p.resize(x.size());
+  p.typeIndex("fluid");
+  p.addField<scalar>("p", 0);
+  auto& U = p.addField<Vec3>("U", Vec3::Zero());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.positions()[i] = x[i];
+    p.ids()[i] = static_cast<globalId>(i);
+    p.types()[i] = 0;
+    U[i] = Vec3(A * x[i].y() * x[i].y(), 0, 0);
+  }
+  Dictionary state;
+  state.add("particleSpacing", "0.01");
+  writeTimeDirectory(c, "0", 0, p, state);
+  {
+    Runner runner(c);
+    runner.run();
+  }
+  const auto dirs = listTimeDirectories(c);
+  ASSERT_GE(dirs.size(), 2u);
+  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
+  ASSERT_EQ(q.ids(), p.ids());
+  const auto& Unew = q.field<Vec3>("U");
+  int checked = 0;
+  scalar worst = 0;
+  const Vec3 expected(2 * A * nu, 0, 0);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!interior(x[i], L, 3.1 * l0, 2)) continue;
+    const Vec3 a = (Unew[i] - U[i]) / dt;
+    worst = std::max(worst, (a - expected).norm() / expected.norm());
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+  std::cout << "laminar viscosity on the lattice: largest relative error " << worst << "\n";
+  EXPECT_LT(worst, 0.03) << "relative error of nu lap u";
   fs::remove_all(c);
 }
