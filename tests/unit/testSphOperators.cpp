@@ -8,7 +8,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 #include "geometry/Lattice.hpp"
 #include "io/TimeDirectory.hpp"
@@ -31,6 +35,49 @@ bool interior(const Vec3& x, scalar L, scalar margin, int dim) {
 void write(const fs::path& f, const std::string& text) {
   fs::create_directories(f.parent_path());
   std::ofstream(f) << text;
+}
+
+// The fluid lattice [0, L]^2 at l0 = 0.01 (L = 0.3) without walls, its
+// pressure and velocity set by init(x, p, U), through one step of dt with
+// the given system/schemes and constant/physicalProperties; the particles
+// before (`before`) and after the step (returned).
+constexpr scalar latticeL0 = 0.01, latticeL = 0.3;
+ParticleSet latticeStep(const std::string& name, scalar dt, const std::string& schemes, const std::string& properties,
+                        const std::function<void(const Vec3&, scalar&, Vec3&)>& init, ParticleSet& before) {
+  const fs::path c = fs::temp_directory_path() / ("spumeSph" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(c);
+  std::ostringstream cd;
+  cd << std::setprecision(17) << "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime " << dt
+     << "; deltaT " << dt << ";\nadjustTimeStep no; writeControl timeStep; writeInterval 1;\n";
+  write(c / "system/controlDict", cd.str());
+  write(c / "system/schemes", schemes);
+  write(c / "constant/physicalProperties", properties);
+  ParticleSet& p = before;
+  p = ParticleSet(2);
+  const auto x = boxLattice(Vec3::Zero(), Vec3(latticeL, latticeL, 0), latticeL0, 2);
+  p.resize(x.size());
+  p.typeIndex("fluid");
+  auto& pr = p.addField<scalar>("p", 0);
+  auto& U = p.addField<Vec3>("U", Vec3::Zero());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    p.positions()[i] = x[i];
+    p.ids()[i] = static_cast<globalId>(i);
+    p.types()[i] = 0;
+    init(x[i], pr[i], U[i]);
+  }
+  Dictionary state;
+  state.add("particleSpacing", "0.01");
+  writeTimeDirectory(c, "0", 0, p, state);
+  {
+    Runner runner(c);
+    runner.run();
+  }
+  const auto dirs = listTimeDirectories(c);
+  if (dirs.size() < 2) throw std::runtime_error("latticeStep: no time directory written in " + c.string());
+  ParticleSet q = readTimeDirectory(c / dirs.back().name);
+  fs::remove_all(c);
+  if (q.ids() != p.ids()) throw std::runtime_error("latticeStep: particles renumbered");
+  return q;
 }
 
 }  // namespace
@@ -82,39 +129,13 @@ TEST(SphOperators, KernelGradientConsistencyOnALattice) {
 // interior, to the lattice quadrature error of the kernel (0.4% for
 // wendlandC2 at h = 1.5 l0).
 TEST(SphOperators, PressureGradientOfALinearField) {
-  const fs::path c = fs::temp_directory_path() / ("spumeSphGradient_" + std::to_string(getpid()));
-  fs::remove_all(c);
-  write(c / "system/controlDict",
-        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-9; deltaT 1e-9;\n"
-        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
-  write(c / "system/schemes",
-        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type artificial; }\n");
-  write(c / "constant/physicalProperties", "rho 1000; g (0 0 0); soundSpeed 100;\n");
-  const scalar l0 = 0.01, L = 0.3;
   const Vec3 G(2000, -1000, 0);
-  const scalar p0 = 5000;
-  ParticleSet p(2);
-  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
-  p.resize(x.size());
-  p.typeIndex("fluid");
-  auto& pr = p.addField<scalar>("p", 0);
-  p.addField<Vec3>("U", Vec3::Zero());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    p.positions()[i] = x[i];
-    p.ids()[i] = static_cast<globalId>(i);
-    p.types()[i] = 0;
-    pr[i] = p0 + G.dot(x[i]);
-  }
-  Dictionary state;
-  state.add("particleSpacing", "0.01");
-  writeTimeDirectory(c, "0", 0, p, state);
-  {
-    Runner runner(c);
-    runner.run();
-  }
-  const auto dirs = listTimeDirectories(c);
-  ASSERT_GE(dirs.size(), 2u);
-  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
+  const scalar p0 = 5000, l0 = latticeL0, L = latticeL;
+  ParticleSet p;
+  const ParticleSet q = latticeStep(
+      "Gradient", 1e-9,
+      "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type artificial; }\n",
+      "rho 1000; g (0 0 0); soundSpeed 100;\n", [&](const Vec3& x, scalar& pr, Vec3&) { pr = p0 + G.dot(x); }, p);
   const auto& U = q.field<Vec3>("U");
   const auto& rho = q.field<scalar>("rho");
   int checked = 0;
@@ -128,7 +149,6 @@ TEST(SphOperators, PressureGradientOfALinearField) {
   }
   EXPECT_GT(checked, 400);
   EXPECT_LT(worst, 0.006) << "relative error of the pressure acceleration";
-  fs::remove_all(c);
 }
 
 // XSPH (xsph { epsilon 0.5; }) on the lattice, through one step of the
@@ -138,36 +158,15 @@ TEST(SphOperators, PressureGradientOfALinearField) {
 // symmetry), the lattice's second moment computed here from the kernel.
 // Pressure zero, no viscosity, no gravity: nothing else moves them.
 TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
-  const fs::path c = fs::temp_directory_path() / ("spumeSphXsph_" + std::to_string(getpid()));
-  fs::remove_all(c);
-  const scalar dt = 1e-6, epsilon = 0.5, A = 1;
-  write(c / "system/controlDict",
-        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-6; deltaT 1e-6;\n"
-        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
-  write(c / "system/schemes",
-        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\n"
-        "viscosity { type artificial; alpha 0; }\nxsph { epsilon 0.5; }\n");
-  write(c / "constant/physicalProperties", "rho 1000; g (0 0 0); soundSpeed 100;\n");
-  const scalar l0 = 0.01, L = 0.3;
-  ParticleSet p(2);
-  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
-  p.resize(x.size());
-  p.typeIndex("fluid");
-  p.addField<scalar>("p", 0);
-  auto& U = p.addField<Vec3>("U", Vec3::Zero());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    p.positions()[i] = x[i];
-    p.ids()[i] = static_cast<globalId>(i);
-    p.types()[i] = 0;
-    U[i] = Vec3(A * x[i].y() * x[i].y(), 0, 0);
-  }
-  Dictionary state;
-  state.add("particleSpacing", "0.01");
-  writeTimeDirectory(c, "0", 0, p, state);
-  {
-    Runner runner(c);
-    runner.run();
-  }
+  const scalar dt = 1e-6, epsilon = 0.5, A = 1, l0 = latticeL0, L = latticeL;
+  ParticleSet p;
+  const ParticleSet q = latticeStep(
+      "Xsph", dt,
+      "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\n"
+      "viscosity { type artificial; alpha 0; }\nxsph { epsilon 0.5; }\n",
+      "rho 1000; g (0 0 0); soundSpeed 100;\n",
+      [&](const Vec3& x, scalar&, Vec3& U) { U = Vec3(A * x.y() * x.y(), 0, 0); }, p);
+  const auto& x = p.positions();
   Dictionary kd;
   kd.add("type", "wendlandC2");
   kd.add("h", "1.5");
@@ -176,10 +175,6 @@ TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
   for (int a = -5; a <= 5; ++a)
     for (int b = -5; b <= 5; ++b) M2 += l0 * l0 * std::pow(b * l0, 2) * kernel->w(std::hypot(a * l0, b * l0));
   ASSERT_GT(M2, 0);
-  const auto dirs = listTimeDirectories(c);
-  ASSERT_GE(dirs.size(), 2u);
-  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
-  ASSERT_EQ(q.ids(), p.ids());
   int checked = 0;
   scalar worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -191,7 +186,6 @@ TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
   }
   EXPECT_GT(checked, 400);
   EXPECT_LT(worst, 1e-4) << "error of the XSPH velocity relative to the correction";
-  fs::remove_all(c);
 }
 
 // The laminar viscous term (Morris et al. 1997) on the lattice, through one
@@ -200,39 +194,15 @@ TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
 // lattice quadrature error of the operator (and the 0.01 h^2 that keeps it
 // finite).
 TEST(SphOperators, LaminarViscosityOfAQuadraticVelocity) {
-  const fs::path c = fs::temp_directory_path() / ("spumeSphLaminar_" + std::to_string(getpid()));
-  fs::remove_all(c);
-  const scalar dt = 1e-6, A = 1, nu = 1e-3;
-  write(c / "system/controlDict",
-        "solver wcsph; dimensions 2; startFrom startTime; startTime 0; endTime 1e-6; deltaT 1e-6;\n"
-        "adjustTimeStep no; writeControl timeStep; writeInterval 1;\n");
-  write(c / "system/schemes",
-        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type laminar; }\n");
-  write(c / "constant/physicalProperties", "rho 1000; nu 1e-3; g (0 0 0); soundSpeed 100;\n");
-  const scalar l0 = 0.01, L = 0.3;
-  ParticleSet p(2);
-  const auto x = boxLattice(Vec3::Zero(), Vec3(L, L, 0), l0, 2);
-  p.resize(x.size());
-  p.typeIndex("fluid");
-  p.addField<scalar>("p", 0);
-  auto& U = p.addField<Vec3>("U", Vec3::Zero());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    p.positions()[i] = x[i];
-    p.ids()[i] = static_cast<globalId>(i);
-    p.types()[i] = 0;
-    U[i] = Vec3(A * x[i].y() * x[i].y(), 0, 0);
-  }
-  Dictionary state;
-  state.add("particleSpacing", "0.01");
-  writeTimeDirectory(c, "0", 0, p, state);
-  {
-    Runner runner(c);
-    runner.run();
-  }
-  const auto dirs = listTimeDirectories(c);
-  ASSERT_GE(dirs.size(), 2u);
-  const ParticleSet q = readTimeDirectory(c / dirs.back().name);
-  ASSERT_EQ(q.ids(), p.ids());
+  const scalar dt = 1e-6, A = 1, nu = 1e-3, l0 = latticeL0, L = latticeL;
+  ParticleSet p;
+  const ParticleSet q = latticeStep(
+      "Laminar", dt,
+      "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\nviscosity { type laminar; }\n",
+      "rho 1000; nu 1e-3; g (0 0 0); soundSpeed 100;\n",
+      [&](const Vec3& x, scalar&, Vec3& U) { U = Vec3(A * x.y() * x.y(), 0, 0); }, p);
+  const auto& x = p.positions();
+  const auto& U = p.field<Vec3>("U");
   const auto& Unew = q.field<Vec3>("U");
   int checked = 0;
   scalar worst = 0;
@@ -246,5 +216,4 @@ TEST(SphOperators, LaminarViscosityOfAQuadraticVelocity) {
   EXPECT_GT(checked, 400);
   std::cout << "laminar viscosity on the lattice: largest relative error " << worst << "\n";
   EXPECT_LT(worst, 0.03) << "relative error of nu lap u";
-  fs::remove_all(c);
 }

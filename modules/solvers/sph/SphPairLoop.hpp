@@ -100,6 +100,33 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, i
 
 inline constexpr int blocksPerThread = 8;
 
+// The neighbours j in [jb, je) of particle i that lie inside the support,
+// with x_ij and r^2, into r's arrays; returns how many. Every pair is
+// written, the count moves on only inside the support (no branch to
+// mispredict).
+template <int D>
+inline std::size_t gatherRow(const Vec3* x, std::size_t i, const label* jb, const label* je, scalar r2max,
+                             const SphRow& r) {
+  const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
+  std::size_t n = 0;
+  for (const label* k = jb; k < je; ++k) {
+    const label j = *k;
+    const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
+    scalar d2 = ddx * ddx + ddy * ddy;
+    r.j[n] = j;
+    r.dx[n] = ddx;
+    r.dy[n] = ddy;
+    if constexpr (D == 3) {
+      const scalar ddz = zi - x[j].z();
+      d2 += ddz * ddz;
+      r.dz[n] = ddz;
+    }
+    r.r2[n] = d2;
+    n += d2 < r2max;
+  }
+  return n;
+}
+
 inline SphRowBuffer& rowBuffer() {
   static thread_local SphRowBuffer b;
   return b;
@@ -122,25 +149,7 @@ std::size_t forEachRowD(const SphContext& c, Terms&... terms) {
     const auto [lo, hi] = rowBlock(L, omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t i = lo; i < hi; ++i) {
       if (!(terms.wants(i) || ...)) continue;
-      const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
-      // Every pair is written; the count moves on only inside the support
-      // (no branch to mispredict).
-      std::size_t n = 0;
-      for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-        const label j = jp[k];
-        const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
-        scalar d2 = ddx * ddx + ddy * ddy;
-        r.j[n] = j;
-        r.dx[n] = ddx;
-        r.dy[n] = ddy;
-        if constexpr (D == 3) {
-          const scalar ddz = zi - x[j].z();
-          d2 += ddz * ddz;
-          r.dz[n] = ddz;
-        }
-        r.r2[n] = d2;
-        n += d2 < r2max;
-      }
+      const std::size_t n = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
       r.i = i;
       r.n = n;
       c.kernel->values(r.r2, n, needsW ? r.w : nullptr, r.f);
@@ -226,23 +235,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     for (int block = t; block < n * blocksPerThread; block += n) {
       const auto [lo, hi] = rowBlock(L, block, n * blocksPerThread);
       for (std::size_t i = lo; i < hi; ++i) {
-        const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
-        std::size_t m = 0;
-        for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-          const label j = jp[k];
-          const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
-          scalar d2 = ddx * ddx + ddy * ddy;
-          r.j[m] = j;
-          r.dx[m] = ddx;
-          r.dy[m] = ddy;
-          if constexpr (D == 3) {
-            const scalar ddz = zi - x[j].z();
-            d2 += ddz * ddz;
-            r.dz[m] = ddz;
-          }
-          r.r2[m] = d2;
-          m += d2 < r2max;
-        }
+        const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
         if (m == 0) continue;
         c.kernel->values(r.r2, m, nullptr, r.f);
         inside += m;
