@@ -190,11 +190,10 @@ namespace detail {
 
 // One thread's j-side sums, structure of arrays.
 struct SphSumArrays {
-  std::vector<scalar> ax, ay, az, r;
-  void zero(std::size_t n, int dim) {
-    for (auto* v : {&ax, &ay, &r}) v->assign(n, 0);
-    if (dim == 3) az.assign(n, 0);
-  }
+  // Per particle: the sums of the rates (the acceleration's components, the
+  // density rate's r), side by side: one cache line a neighbour.
+  std::vector<SphSums> s;
+  void zero(std::size_t n) { s.assign(n, SphSums{}); }
 };
 
 inline SphSumArrays& threadSums() {
@@ -227,9 +226,9 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     buffer.reserve(c.longestRow);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
-    mine.zero(np, D);
+    mine.zero(np);
     sums[t] = &mine;
-    scalar *Ax = mine.ax.data(), *Ay = mine.ay.data(), *Az = mine.az.data(), *R = mine.r.data();
+    SphSums* S = mine.s.data();
     // Blocks of rows dealt out in turn (the density of pairs varies over
     // the domain), fixed by the thread count.
     for (int block = t; block < n * blocksPerThread; block += n) {
@@ -246,15 +245,17 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
           const SphPair p{i, j, r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
           SphSums sj;
           std::apply([&](const auto&... iv) { (terms.template pair<D>(iv, p, si, sj), ...); }, is);
-          Ax[j] += sj.ax;
-          Ay[j] += sj.ay;
-          if constexpr (D == 3) Az[j] += sj.az;
-          R[j] += sj.r;
+          SphSums& t = S[j];
+          t.ax += sj.ax;
+          t.ay += sj.ay;
+          if constexpr (D == 3) t.az += sj.az;
+          t.r += sj.r;
         }
-        Ax[i] += si.ax;
-        Ay[i] += si.ay;
-        if constexpr (D == 3) Az[i] += si.az;
-        R[i] += si.r;
+        SphSums& t = S[i];
+        t.ax += si.ax;
+        t.ay += si.ay;
+        if constexpr (D == 3) t.az += si.az;
+        t.r += si.r;
       }
     }
 #pragma omp barrier
@@ -269,8 +270,9 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
       Vec3 a = Vec3::Zero();
       scalar rr = 0;
       for (int u = 0; u < n; ++u) {
-        a += Vec3(sums[u]->ax[i], sums[u]->ay[i], D == 3 ? sums[u]->az[i] : scalar(0));
-        rr += sums[u]->r[i];
+        const SphSums& t = sums[u]->s[i];
+        a += Vec3(t.ax, t.ay, t.az);
+        rr += t.r;
       }
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
