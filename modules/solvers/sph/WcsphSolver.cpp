@@ -80,7 +80,7 @@ WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimensio
   xsph_ = XsphCorrection::New(schemes);
   maxDensityVariation_ =
       positive(schemes, "maxDensityVariation", schemes.getOrDefault<scalar>("maxDensityVariation", 0.1));
-  skin_ = schemes.getOrDefault<scalar>("neighbourSkin", 0.1);
+  skin_ = schemes.getOrDefault<scalar>("neighbourSkin", 0.2);
   if (!(skin_ >= 0 && skin_ <= 1)) {
     const Entry& e = schemes.lookupEntry("neighbourSkin");
     throw FatalIOError("wcsph: neighbourSkin must lie in [0, 1] (kernel radii)", e.file(), e.line());
@@ -103,7 +103,7 @@ std::vector<KeywordInfo> WcsphSolver::keywords() {
       {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
       {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
       {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
-      {"neighbourSkin", "0.1", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
+      {"neighbourSkin", "0.2", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
       {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};
 }
 

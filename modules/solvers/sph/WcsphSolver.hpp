@@ -25,15 +25,17 @@
 //   xsph             off;                            or { epsilon 0.5; }
 //   timeIntegration  { type symplectic; }            symplectic | verlet
 //   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
-//   neighbourSkin    0.1;                            Verlet skin, in kernel radii
+//   neighbourSkin    0.2;                            Verlet skin, in kernel radii
 //   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
 // radius plus a skin and its list serves until some particle has moved half
-// the skin since (then no pair inside the support can be missing). At the
-// acoustic time step a particle moves about 0.02 h a step, so with the
-// default skin the search runs every 5 to 10 steps; the pair loops drop the
-// skin's pairs (about 20% in 2D, 33% in 3D) before any kernel value.
+// the skin since (then no pair inside the support can be missing). In the
+// dam-break tutorials the search then runs every 18 (2D) to 24 (3D) steps;
+// the pair loops read 44% (2D) to 73% (3D) more pairs than lie inside the
+// support and drop them before any kernel value. Against a skin of 0.1
+// (every 9-10 steps): sph/damBreak3D 19-20 s against 22 s, 2D the same within
+// the noise; 0.3 was slower again. The sums do not depend on the skin.
 //
 // The rates come from one pass over the half list (each pair once, adding
 // to both particles: SphPairLoop.hpp) that does the pressure, the
@@ -115,7 +117,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<Vec3> xBuilt_;  // positions at the last build
   bool pairsValid_ = false;
   bool pairsCurrent_ = false;  // checked at the present positions (ensurePairs)
-  scalar skin_ = 0.1;          // in kernel radii
+  scalar skin_ = 0.2;          // in kernel radii
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_, invRho_, pOverRho2_;
