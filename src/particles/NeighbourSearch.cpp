@@ -133,12 +133,15 @@ void NeighbourSearch::buildDim(const std::vector<Vec3>& x, NeighbourList& list, 
     list.rij.clear();
     list.dist.clear();
     list.j.reserve(cap);
-    list.rij.reserve(cap);
-    list.dist.reserve(cap);
+    if (geometry_) {
+      list.rij.reserve(cap);
+      list.dist.reserve(cap);
+    }
   }
   list.j.resize(total);
-  list.rij.resize(total);
-  list.dist.resize(total);
+  // Without the geometry the list holds the indices only.
+  list.rij.resize(geometry_ ? total : 0);
+  list.dist.resize(geometry_ ? total : 0);
   if (minImage)
     fillPass<D, true>(list);
   else
@@ -484,6 +487,7 @@ inline void writePair(const PairGeometry& g, label k, label m, const Range& rg, 
     d2 += dz * dz;
   }
   J[t] = j;
+  if (!R) return;  // indices only (NeighbourSearch::setGeometry(false))
   R[3 * t] = dx;
   R[3 * t + 1] = dy;
   R[3 * t + 2] = dz;
@@ -504,8 +508,8 @@ SPUME_PAIR_LOOP std::size_t writeRows(const PairGeometry& g, label b, label e, c
     const label* fk = found + used;
     used += nb;
     label* __restrict J = out.j + p;
-    scalar* __restrict R = out.rij + 3 * p;
-    scalar* __restrict Dist = out.dist + p;
+    scalar* __restrict R = out.rij ? out.rij + 3 * p : nullptr;
+    scalar* __restrict Dist = out.dist ? out.dist + p : nullptr;
     int r = 0;
     if (out.identity) {
       for (label t = 0; t < nb; ++t) {
@@ -607,8 +611,12 @@ template <int D, bool MinImage>
 void NeighbourSearch::fillPass(NeighbourList& list) {
   const long nChunks = static_cast<long>(chunkCell_.size()) - 1;
   const PairGeometry g = geometry(px_, py_, pz_, radius_, period_, minImage_);
-  const RowOutput out{list.offsets.data(), list.j.data(),  list.rij.empty() ? nullptr : list.rij[0].data(),
-                      list.dist.data(),    sorted_.data(), identity_};
+  const RowOutput out{list.offsets.data(),
+                      list.j.data(),
+                      list.rij.empty() ? nullptr : list.rij[0].data(),
+                      list.dist.empty() ? nullptr : list.dist.data(),
+                      sorted_.data(),
+                      identity_};
 #pragma omp parallel
   {
     Scratch& s = scratch_[omp_get_thread_num()];

@@ -32,6 +32,9 @@ class NeighbourSearch {
   // need a box; positions are wrapped into it for binning.
   void setBox(const SearchBox& box);
   void setOutsidePolicy(OutsidePolicy p) { outsidePolicy_ = p; }
+  // Off: the list gets j only, rij and dist stay empty (for solvers that take
+  // the separations from the present positions, as a Verlet list does).
+  void setGeometry(bool on) { geometry_ = on; }
 
   // All pairs with |x_j - x_i| < radius. A non-finite position always throws a
   // FatalError naming the particle; OutsidePolicy::Error throws one naming the
@@ -75,6 +78,7 @@ class NeighbourSearch {
   bool haveBox_ = false;
   SearchBox box_;
   OutsidePolicy outsidePolicy_ = OutsidePolicy::Error;
+  bool geometry_ = true;
 
   // Cell structure of the last build.
   std::array<long, 3> nCells_{1, 1, 1};

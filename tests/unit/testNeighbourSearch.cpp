@@ -457,6 +457,50 @@ TEST_P(Dimensions, RowMaskMatchesBruteForce) {
     }
 }
 
+// setGeometry(false): the same rows (j, offsets), masked or not, periodic or
+// not, in cell order or not, with rij and dist left empty.
+TEST_P(Dimensions, IndicesOnlyGiveTheSameRows) {
+  const int dim = GetParam();
+  const scalar radius = dim == 2 ? 0.06 : 0.15;
+  SearchBox box;
+  box.max = Vec3(1, 0.8, dim == 3 ? 0.9 : 0);
+  box.periodic = {true, false, dim == 3};
+  const auto random = randomParticles(dim == 2 ? 3000 : 2500, dim, box.min, box.max, 23);
+  std::vector<unsigned char> mask(random.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = i % 3 != 0;
+  for (const bool periodic : {false, true})
+    for (const bool masked : {false, true}) {
+      SCOPED_TRACE(std::string(periodic ? "periodic" : "bounded") + (masked ? ", masked" : ""));
+      NeighbourSearch withGeometry(dim, radius), indicesOnly(dim, radius);
+      indicesOnly.setGeometry(false);
+      if (periodic) {
+        withGeometry.setBox(box);
+        indicesOnly.setBox(box);
+      }
+      NeighbourList a, b;
+      for (int pass = 0; pass < 2; ++pass) {  // the second: in cell order
+        std::vector<Vec3> x = random;
+        if (pass == 1) {
+          const auto perm = withGeometry.cellOrder();
+          for (std::size_t k = 0; k < perm.size(); ++k) x[k] = random[perm[k]];
+        }
+        if (masked) {
+          withGeometry.build(x, a, mask);
+          indicesOnly.build(x, b, mask);
+        } else {
+          withGeometry.build(x, a);
+          indicesOnly.build(x, b);
+        }
+        EXPECT_GT(a.pairs(), x.size());
+        EXPECT_EQ(a.offsets, b.offsets);
+        EXPECT_EQ(a.j, b.j);
+        EXPECT_EQ(a.rij.size(), a.pairs());
+        EXPECT_TRUE(b.rij.empty());
+        EXPECT_TRUE(b.dist.empty());
+      }
+    }
+}
+
 TEST_P(Dimensions, RowMaskSameOnOneAndTwoThreads) {
   const int dim = GetParam();
   const int saved = omp_get_max_threads();

@@ -126,6 +126,7 @@ void WcsphSolver::initialise() {
   p.typeIndex("wall");
   p.typeIndex("dummy");
   search_ = NeighbourSearch(ctx_.dim, (1 + skin_) * kernel_->radius());
+  search_.setGeometry(false);  // the pair loops take x_ij from the present positions
 
   p.addField<Vec3>("U", Vec3::Zero());
   auto& pr = p.addField<scalar>("p", 0);
