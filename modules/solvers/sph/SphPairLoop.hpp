@@ -217,7 +217,10 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   // In add mode an empty vector takes no sums.
   const bool toU = dUdt.size() == np, toRho = drhodt.size() == np;
   const int nt = omp_get_max_threads();
-  std::vector<SphSumArrays*> sums(nt, nullptr);
+  // The threads' sums, found by thread number (kept: no allocation a call).
+  static thread_local std::vector<SphSumArrays*> table;
+  table.assign(nt, nullptr);
+  SphSumArrays** sums = table.data();  // the calling thread's table, for all threads
   std::size_t inside = 0;
 #pragma omp parallel num_threads(nt) reduction(+ : inside)
   {
