@@ -6,7 +6,7 @@
 // u_ij = u_i - u_j, x_ij = x_i - x_j, rho_ij the mean density. Boundary
 // particles take part with the velocity of the wall model.
 #include "SphOptions.hpp"
-#include "SphPairLoop.hpp"
+#include "SphViscousTerm.hpp"
 
 namespace Spume {
 
@@ -20,14 +20,8 @@ class ArtificialViscosity final : public SphViscosity {
   }
 
   // The pair term (forEachPair), for this pass and for fused ones.
-  struct Term {
-    scalar k, eta2;
-    const scalar* Uv;  // x, y, z of each particle's viscous velocity
-    const scalar* rho;
-    struct I {
-      scalar ux, uy, uz, rho;
-    };
-    I load(std::size_t i) const { return {Uv[3 * i], Uv[3 * i + 1], Uv[3 * i + 2], rho[i]}; }
+  struct Term : SphViscousTerm {
+    using SphViscousTerm::SphViscousTerm;
     template <int D>
     void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
       const label j = p.j;
@@ -47,9 +41,7 @@ class ArtificialViscosity final : public SphViscosity {
       }
     }
   };
-  Term term(const SphContext& c) const {
-    return {2 * alpha_ * c.c0 * c.h * c.mass, 0.01 * c.h * c.h, c.Uv->data()->data(), c.rho->data()};
-  }
+  Term term(const SphContext& c) const { return Term(c, 2 * alpha_ * c.c0 * c.h * c.mass); }
   void add(const SphContext& c, std::vector<Vec3>& a) const override {
     if (alpha_ == 0) return;
     std::vector<scalar> none;

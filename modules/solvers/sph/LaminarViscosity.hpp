@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "SphOptions.hpp"
-#include "SphPairLoop.hpp"
+#include "SphViscousTerm.hpp"
 
 namespace Spume {
 
@@ -16,14 +16,8 @@ class LaminarViscosity final : public SphViscosity {
   explicit LaminarViscosity(const Dictionary&) {}
 
   // The pair term (forEachPair), for this pass and for fused ones.
-  struct Term {
-    scalar k, eta2;
-    const scalar* Uv;
-    const scalar* rho;
-    struct I {
-      scalar ux, uy, uz, rho;
-    };
-    I load(std::size_t i) const { return {Uv[3 * i], Uv[3 * i + 1], Uv[3 * i + 2], rho[i]}; }
+  struct Term : SphViscousTerm {
+    using SphViscousTerm::SphViscousTerm;
     template <int D>
     void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
       const label j = p.j;
@@ -42,9 +36,7 @@ class LaminarViscosity final : public SphViscosity {
       }
     }
   };
-  Term term(const SphContext& c) const {
-    return {c.mass * c.nu, 0.01 * c.h * c.h, c.Uv->data()->data(), c.rho->data()};
-  }
+  Term term(const SphContext& c) const { return Term(c, c.mass * c.nu); }
   void add(const SphContext& c, std::vector<Vec3>& a) const override {
     if (c.nu == 0) return;
     std::vector<scalar> none;
