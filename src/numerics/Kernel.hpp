@@ -40,11 +40,6 @@ class Kernel {
 
   virtual void weights(const NeighbourList& list, std::vector<scalar>& w) const = 0;
   virtual void gradients(const NeighbourList& list, std::vector<Vec3>& gradW) const = 0;
-  // For the pairs (i, j) of `pairs` at positions x: w[k] = w(r) and
-  // f[k] = w'(r)/r, so that grad_i W = f[k] (x_i - x_j); both 0 at r = 0 and
-  // beyond the support. Returns the number of pairs inside the support.
-  virtual std::size_t pairValues(const std::vector<Vec3>& x, const PairIndex& pairs, std::vector<scalar>& w,
-                                 std::vector<scalar>& f) const = 0;
   // From n squared distances r2[k]: w[k] = w(r) and f[k] = w'(r)/r, both 0
   // beyond the support; at r = 0, f is 0 or its limit (grad_i W = f x_ij
   // vanishes either way). w may be null. For pair loops that gather a row
@@ -81,42 +76,6 @@ class KernelBase : public Kernel {
       const scalar r = list.dist[k];
       out[k] = r > 0 ? Vec3(-self().dwdrImpl(r) / r * list.rij[k]) : Vec3::Zero();
     }
-  }
-  std::size_t pairValues(const std::vector<Vec3>& x, const PairIndex& pairs, std::vector<scalar>& w,
-                         std::vector<scalar>& f) const override {
-    const std::size_t n = pairs.particles();
-    w.resize(pairs.pairs());
-    f.resize(pairs.pairs());
-    const scalar r2max = radius_ * radius_;
-    const scalar w0 = self().wImpl(0);
-    // Raw pointers: the stores through w and f cannot then make the compiler
-    // reload the vectors' data pointers every pair.
-    const Vec3* xp = x.data();
-    const std::size_t* off = pairs.offsets.data();
-    const label* jp = pairs.j.data();
-    scalar* wp = w.data();
-    scalar* fp = f.data();
-    std::size_t inside = 0;
-#pragma omp parallel for schedule(static) reduction(+ : inside)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3 xi = xp[i];
-      for (std::size_t k = off[i]; k < off[i + 1]; ++k) {
-        const scalar r2 = (xi - xp[jp[k]]).squaredNorm();
-        if (r2 >= r2max) {
-          wp[k] = fp[k] = 0;
-        } else if (r2 > 0) {
-          const scalar r = std::sqrt(r2);
-          wp[k] = self().wImpl(r);
-          fp[k] = dwdrOverR(r);
-          ++inside;
-        } else {
-          wp[k] = w0;
-          fp[k] = 0;
-          ++inside;
-        }
-      }
-    }
-    return inside;
   }
   void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
     if (w)

@@ -93,54 +93,6 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
   }
 }
 
-// pairValues (the Verlet-list call of wcsph): on a list searched with a skin
-// beyond the support, w and f = w'/r are the single evaluations inside the
-// support, zero outside it and for a coincident pair's gradient, and f x_ij
-// is the gradient of the list call.
-TEST(Kernels, PairValuesMatchTheListCallsWithASkin) {
-  std::vector<Vec3> x;
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      x.emplace_back(0.1 * i + 0.013 * std::sin(7.0 * i + j), 0.1 * j + 0.01 * std::cos(3.0 * j - i), 0);
-  x.push_back(x[33]);  // a coincident pair
-  for (const char* type : sphKernels) {
-    SCOPED_TRACE(type);
-    auto k = makeKernel(type, 2, 0.1);
-    NeighbourSearch search(2, 1.2 * k->radius());
-    NeighbourList list;
-    search.build(x, list);
-    PairIndex pairs{list.offsets, list.j};
-    std::vector<scalar> w, f;
-    const std::size_t inside = k->pairValues(x, pairs, w, f);
-    std::vector<Vec3> gw;
-    k->gradients(list, gw);
-    ASSERT_EQ(w.size(), list.pairs());
-    std::size_t expectedInside = 0, outside = 0;
-    for (std::size_t i = 0; i < list.particles(); ++i)
-      for (std::size_t a = list.begin(i); a < list.end(i); ++a) {
-        const scalar r = list.dist[a];
-        if (r < k->radius()) {
-          ++expectedInside;
-          EXPECT_NEAR(w[a], k->w(r), 1e-12 * k->w(0));
-          if (r > 0) {
-            EXPECT_NEAR(f[a], k->dwdr(r) / r, 1e-9 * std::abs(k->dwdr(r) / r) + 1e-12);
-          }
-          const Vec3 g = f[a] * (x[i] - x[list.j[a]]);
-          EXPECT_NEAR((g - gw[a]).norm(), 0.0, 1e-9 * gw[a].norm() + 1e-12);
-        } else {
-          ++outside;
-          EXPECT_EQ(w[a], 0.0);
-          EXPECT_EQ(f[a], 0.0);
-        }
-        if (r == 0) {
-          EXPECT_EQ(f[a], 0.0);
-        }
-      }
-    EXPECT_EQ(inside, expectedInside);
-    EXPECT_GT(outside, 0u) << "the skin adds pairs beyond the support";
-  }
-}
-
 // values (the row call of wcsph's pair loops): from squared distances
 // inside, at and beyond the support, in 2D and 3D, w and f = w'/r are the
 // single evaluations (the kernels' own branch-free forms included), zero
