@@ -16,7 +16,8 @@ namespace Spume {
 struct FamilyInfo;
 
 // Bumped whenever a core interface a plugin uses changes incompatibly.
-inline constexpr int pluginAbiVersion = 4;  // 2: Kernel::pairValues, 3: Kernel::values, 4: NeighbourSearch::setGeometry, no pairValues
+inline constexpr int pluginAbiVersion =
+    4;  // 2: Kernel::pairValues, 3: Kernel::values, 4: NeighbourSearch::setGeometry, no pairValues
 
 class PluginLoader {
  public:
