@@ -16,8 +16,9 @@ namespace Spume {
 struct FamilyInfo;
 
 // Bumped whenever a core interface a plugin uses changes incompatibly.
-inline constexpr int pluginAbiVersion =
-    4;  // 2: Kernel::pairValues, 3: Kernel::values, 4: NeighbourSearch::setGeometry, no pairValues
+// 2: Kernel::pairValues; 3: Kernel::values; 4: NeighbourSearch::setGeometry,
+// Kernel::pairValues gone.
+inline constexpr int pluginAbiVersion = 4;
 
 class PluginLoader {
  public:
