@@ -10,12 +10,6 @@
 
 namespace Spume {
 
-inline scalar densityDiffusionDelta(const Dictionary& d) {
-  const scalar delta = d.getOrDefault<scalar>("delta", 0.1);
-  if (!(delta >= 0 && delta <= 1)) throw FatalIOError("densityDiffusion: delta must lie in [0, 1]", d.file(), d.line());
-  return delta;
-}
-
 // The pair term (forEachPair); Hydrostatic: rhoH is given. In the units of
 // the sums (drho/dt over m rho_i) the term is antisymmetric:
 //   r_i += 2 delta h c0 (rho_i - rho_j + rhoH_j - rhoH_i) f r^2 / (rho_i rho_j (r^2 + 0.01 h^2)),
@@ -51,6 +45,26 @@ struct DensityDiffusionTerm {
     si.r -= t;
     sj.r += t;
   }
+};
+
+// The delta-SPH models (molteni, fourtakas): the coefficient delta and their
+// own pass; Derived gives term(c), the pair term above.
+template <class Derived>
+class DeltaSphDiffusion : public SphDensityDiffusion {
+ public:
+  explicit DeltaSphDiffusion(const Dictionary& d) : delta_(d.getOrDefault<scalar>("delta", 0.1)) {
+    if (!(delta_ >= 0 && delta_ <= 1))
+      throw FatalIOError("densityDiffusion: delta must lie in [0, 1]", d.file(), d.line());
+  }
+  static std::vector<KeywordInfo> keywords() { return {{"delta", "0.1", "-", "diffusion coefficient"}}; }
+  void add(const SphContext& c, std::vector<scalar>& drho) const override {
+    if (delta_ == 0) return;
+    std::vector<Vec3> none;
+    forEachPair(c, SphSumsTo::add, none, drho, static_cast<const Derived&>(*this).term(c));
+  }
+
+ protected:
+  scalar delta_;
 };
 
 }  // namespace Spume

@@ -15,10 +15,9 @@
 
 namespace Spume {
 
-class FourtakasDiffusion final : public SphDensityDiffusion {
+class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
  public:
-  explicit FourtakasDiffusion(const Dictionary& d) : delta_(densityDiffusionDelta(d)) {}
-  static std::vector<KeywordInfo> keywords() { return {{"delta", "0.1", "-", "diffusion coefficient"}}; }
+  using DeltaSphDiffusion::DeltaSphDiffusion;
   using Term = DensityDiffusionTerm<true>;
   // The hydrostatic density of each particle below the highest fluid
   // particle: one power per particle, not per pair.
@@ -57,14 +56,8 @@ class FourtakasDiffusion final : public SphDensityDiffusion {
     }
     return Term(c, delta_, rhoH_.data());
   }
-  void add(const SphContext& c, std::vector<scalar>& drho) const override {
-    if (delta_ == 0) return;
-    std::vector<Vec3> none;
-    forEachPair(c, SphSumsTo::add, none, drho, term(c));
-  }
 
  private:
-  scalar delta_;
   mutable std::vector<scalar> rhoH_;
 };
 

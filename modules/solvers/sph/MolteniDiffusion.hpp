@@ -7,20 +7,11 @@
 
 namespace Spume {
 
-class MolteniDiffusion final : public SphDensityDiffusion {
+class MolteniDiffusion final : public DeltaSphDiffusion<MolteniDiffusion> {
  public:
-  explicit MolteniDiffusion(const Dictionary& d) : delta_(densityDiffusionDelta(d)) {}
-  static std::vector<KeywordInfo> keywords() { return {{"delta", "0.1", "-", "diffusion coefficient"}}; }
+  using DeltaSphDiffusion::DeltaSphDiffusion;
   using Term = DensityDiffusionTerm<false>;
   Term term(const SphContext& c) const { return Term(c, delta_, nullptr); }
-  void add(const SphContext& c, std::vector<scalar>& drho) const override {
-    if (delta_ == 0) return;
-    std::vector<Vec3> none;
-    forEachPair(c, SphSumsTo::add, none, drho, term(c));
-  }
-
- private:
-  scalar delta_;
 };
 
 }  // namespace Spume
