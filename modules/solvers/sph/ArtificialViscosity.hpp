@@ -5,6 +5,8 @@
 //   mu_ij = h u_ij . x_ij / (|x_ij|^2 + 0.01 h^2)  when u_ij . x_ij < 0,
 // u_ij = u_i - u_j, x_ij = x_i - x_j, rho_ij the mean density. Boundary
 // particles take part with the velocity of the wall model.
+#include <type_traits>
+
 #include "SphOptions.hpp"
 #include "SphViscousTerm.hpp"
 
@@ -22,15 +24,19 @@ class ArtificialViscosity final : public SphViscosity {
   // The pair term (forEachPair), for this pass and for fused ones.
   struct Term : SphViscousTerm {
     using SphViscousTerm::SphViscousTerm;
-    template <int D>
-    void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
-      const label j = p.j;
-      scalar vr = (a.ux - Uv[3 * j]) * p.dx + (a.uy - Uv[3 * j + 1]) * p.dy;
-      if constexpr (D == 3) vr += (a.uz - Uv[3 * j + 2]) * p.dz;
+    template <int D, class T>
+    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p,
+                                     SphSumsT<T>& si, SphSumsT<T>& sj) const {
+      T vr = (a.vx - b.vx) * p.dx + (a.vy - b.vy) * p.dy;
+      if constexpr (D == 3) vr += (a.vz - b.vz) * p.dz;
       // Approaching pairs only; -m Pi grad W with Pi = -alpha c0 h mu / rho_ij,
-      // rho_ij = (rho_i + rho_j)/2. The same for j, with x_ji = -x_ij.
-      if (vr >= 0) return;
-      const scalar s = k * vr * p.f / ((p.r2 + eta2) * (a.rho + rho[j]));
+      // rho_ij = (rho_i + rho_j)/2. The same for j, with x_ji = -x_ij. One
+      // pair at a time, a receding pair skips its division; in SIMD lanes
+      // it is masked.
+      const T zero{};
+      if constexpr (std::is_same_v<T, scalar>)
+        if (vr >= 0) return;
+      const T s = sphSelect(vr < zero, T(k * vr * p.f / ((p.r2 + eta2) * (a.rho + b.rho))), zero);
       si.ax += s * p.dx;
       si.ay += s * p.dy;
       sj.ax -= s * p.dx;

@@ -3,3 +3,7 @@
 # by name.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 spume_add_plugin(sphSolver SOURCES ${sources})
+# The pair terms select with `?:` rather than branch (vr < 0 of the artificial
+# viscosity); without trapping math the compiler may compute both sides, so
+# their loop vectorises (SphPairLoop.hpp). No code here reads FP exceptions.
+target_compile_options(sphSolver PRIVATE -fno-trapping-math)

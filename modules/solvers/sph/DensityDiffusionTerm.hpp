@@ -17,31 +17,17 @@ namespace Spume {
 template <bool Hydrostatic>
 struct DensityDiffusionTerm {
   scalar coeff, eta2;
-  const scalar* rho;
-  const scalar* rhoH;
-  const label* type;
-  label fluid;
+  const scalar* rhoH;  // per particle (forEachPair gathers it into SphSide::rhoH)
   DensityDiffusionTerm(const SphContext& c, scalar delta, const scalar* hydrostatic)
-      : coeff(2 * delta * c.h * c.c0),
-        eta2(0.01 * c.h * c.h),
-        rho(c.rho->data()),
-        rhoH(hydrostatic),
-        type(c.type->data()),
-        fluid(c.fluid) {}
-  struct I {
-    scalar rho, rhoH;
-    bool fluid;
-  };
-  I load(std::size_t i) const { return {rho[i], Hydrostatic ? rhoH[i] : 0, type[i] == fluid}; }
-  template <int D>
-  void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
-    const label j = p.j;
-    // Fluid pairs only.
-    if (!a.fluid || type[j] != fluid) return;
-    scalar d = rho[j] - a.rho;
-    if constexpr (Hydrostatic) d -= rhoH[j] - a.rhoH;
-    // r_ij . grad_i W = -f |x_ij|^2 (positive)
-    const scalar t = coeff * d * p.f * p.r2 / (a.rho * rho[j] * (p.r2 + eta2));
+      : coeff(2 * delta * c.h * c.c0), eta2(0.01 * c.h * c.h), rhoH(hydrostatic) {}
+  template <int D, class T>
+  [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p, SphSumsT<T>& si,
+                                   SphSumsT<T>& sj) const {
+    T d = b.rho - a.rho;
+    if constexpr (Hydrostatic) d -= b.rhoH - a.rhoH;
+    // r_ij . grad_i W = -f |x_ij|^2 (positive); fluid pairs only (the
+    // fluid flags are 1 or 0: no branch).
+    const T t = coeff * d * p.f * p.r2 * a.invRho * b.invRho / (p.r2 + eta2) * (a.fluid * b.fluid);
     si.r -= t;
     sj.r += t;
   }

@@ -18,19 +18,19 @@ class LaminarViscosity final : public SphViscosity {
   // The pair term (forEachPair), for this pass and for fused ones.
   struct Term : SphViscousTerm {
     using SphViscousTerm::SphViscousTerm;
-    template <int D>
-    void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
-      const label j = p.j;
+    template <int D, class T>
+    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p,
+                                     SphSumsT<T>& si, SphSumsT<T>& sj) const {
       // x_ij . grad_i W = f |x_ij|^2 (negative); symmetric in i and j, the
-      // velocity difference antisymmetric.
-      const scalar s = k * (a.rho + rho[j]) / (a.rho * rho[j]) * p.f * p.r2 / (p.r2 + eta2);
-      const scalar ux = s * (a.ux - Uv[3 * j]), uy = s * (a.uy - Uv[3 * j + 1]);
+      // velocity difference antisymmetric. (rho_i + rho_j)/(rho_i rho_j).
+      const T s = k * (a.rho + b.rho) * a.invRho * b.invRho * p.f * p.r2 / (p.r2 + eta2);
+      const T ux = s * (a.vx - b.vx), uy = s * (a.vy - b.vy);
       si.ax += ux;
       si.ay += uy;
       sj.ax -= ux;
       sj.ay -= uy;
       if constexpr (D == 3) {
-        const scalar uz = s * (a.uz - Uv[3 * j + 2]);
+        const T uz = s * (a.vz - b.vz);
         si.az += uz;
         sj.az -= uz;
       }

@@ -10,10 +10,8 @@ class NoDensityDiffusion final : public SphDensityDiffusion {
   explicit NoDensityDiffusion(const Dictionary&) {}
   // A term that adds nothing: fused evaluations without diffusion.
   struct Term {
-    struct I {};
-    I load(std::size_t) const { return {}; }
-    template <int D>
-    void pair(const I&, const SphPair&, SphSums&, SphSums&) const {}
+    template <int D, class T>
+    void pair(const SphSideT<T>&, const SphSideT<T>&, const SphPairT<T>&, SphSumsT<T>&, SphSumsT<T>&) const {}
   };
   Term term(const SphContext&) const { return {}; }
   void add(const SphContext&, std::vector<scalar>&) const override {}

@@ -169,17 +169,36 @@ std::size_t forEachRow(const SphContext& c, Terms&... terms) {
   return c.dim == 3 ? detail::forEachRowD<3>(c, terms...) : detail::forEachRowD<2>(c, terms...);
 }
 
-// One pair of the half list: i < j, x_ij = x_i - x_j, f = w'(r)/r.
-struct SphPair {
-  std::size_t i;
-  label j;
-  scalar dx, dy, dz, r2, f;
+// What a pair term sees of a pair (i < j, T = scalar, or a SIMD vector of
+// pairs): x_ij = x_i - x_j, r^2, f = w'(r)/r,
+template <class T>
+struct SphPairT {
+  T dx, dy, dz, r2, f;
 };
+// of each particle: velocity, viscous velocity (walls: the wall model's),
+// density, 1/rho, m p/rho^2, the hydrostatic density of the fourtakas
+// diffusion (rho0 where no term gives one), and 1 for fluid, 0 for the rest,
+template <class T>
+struct SphSideT {
+  T ux, uy, uz, vx, vy, vz, rho, invRho, P, rhoH, fluid;
+};
+// and what it adds up for a particle: acceleration and density rate over m rho.
+template <class T>
+struct SphSumsT {
+  T ax{}, ay{}, az{}, r{};
+};
+using SphPair = SphPairT<scalar>;
+using SphSide = SphSideT<scalar>;
+// One cache line holds two; the AVX-512 loop adds a pair's four sums to j
+// in one 32-byte operation.
+struct alignas(32) SphSums : SphSumsT<scalar> {};
+static_assert(sizeof(SphSums) == 4 * sizeof(scalar));
 
-// What the pair terms add up for one particle (see forEachPair).
-struct SphSums {
-  scalar ax = 0, ay = 0, az = 0, r = 0;
-};
+// a where the mask holds, b elsewhere (a SIMD lane mask, or a bool).
+template <class M, class T>
+inline T sphSelect(const M& mask, const T& a, const T& b) {
+  return mask ? a : b;
+}
 
 // How forEachPair's sums land in dUdt and drhodt: set (the first pass of an
 // evaluation: moving particles get the sums plus g, the rest zero; evolving
@@ -188,10 +207,10 @@ enum class SphSumsTo { set, add };
 
 namespace detail {
 
-// One thread's j-side sums, structure of arrays.
+// One thread's j-side sums.
 struct SphSumArrays {
   // Per particle: the sums of the rates (the acceleration's components, the
-  // density rate's r), side by side: one cache line a neighbour.
+  // density rate's r), side by side: two particles a cache line.
   std::vector<SphSums> s;
   void zero(std::size_t n) { s.assign(n, SphSums{}); }
 };
@@ -201,21 +220,100 @@ inline SphSumArrays& threadSums() {
   return s;
 }
 
+// The hydrostatic densities some term reads (fourtakas), or null.
+template <class Term>
+const scalar* hydrostaticOf(const Term& t) {
+  if constexpr (requires { t.rhoH; })
+    return t.rhoH;
+  else
+    return nullptr;
+}
+
+// The particle state the pair terms read, as forEachPair finds it.
+struct SphState {
+  const scalar *U, *Uv, *rho, *invRho, *P, *rhoH;
+  const label* type;
+  label fluid;
+  scalar rho0;
+  SphState(const SphContext& c, const scalar* hydrostatic)
+      : U(c.U->data()->data()),
+        Uv(c.Uv->data()->data()),
+        rho(c.rho->data()),
+        invRho(c.invRho->data()),
+        P(c.P->data()),
+        rhoH(hydrostatic),
+        type(c.type->data()),
+        fluid(c.fluid),
+        rho0(c.rho0) {}
+  SphSide side(std::size_t k) const {
+    return {U[3 * k],  U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1],          Uv[3 * k + 2],
+            rho[k],    invRho[k],    P[k],         rhoH ? rhoH[k] : rho0, type[k] == fluid ? scalar(1) : scalar(0)};
+  }
+};
+
+// The rows [lo, hi) of the half list through the terms, one pair at a time;
+// the j sums into S, the i sums too. Returns the pairs inside the support.
+template <int D, class... Terms>
+std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t lo, std::size_t hi, SphRow& r,
+                           SphSums* S, const Terms&... terms) {
+  const PairIndex& L = *c.halfPairs;
+  const Vec3* x = c.x->data();
+  const std::size_t* off = L.offsets.data();
+  const label* jp = L.j.data();
+  const scalar r2max = c.kernel->radius() * c.kernel->radius();
+  std::size_t inside = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
+    if (m == 0) continue;
+    c.kernel->values(r.r2, m, nullptr, r.f);
+    inside += m;
+    const SphSide a = st.side(i);
+    SphSumsT<scalar> si;
+    for (std::size_t q = 0; q < m; ++q) {
+      const label j = r.j[q];
+      const SphPair p{r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
+      const SphSide b = st.side(static_cast<std::size_t>(j));
+      SphSumsT<scalar> sj;
+      (terms.template pair<D>(a, b, p, si, sj), ...);
+      SphSums& t = S[j];
+      t.ax += sj.ax;
+      t.ay += sj.ay;
+      if constexpr (D == 3) t.az += sj.az;
+      t.r += sj.r;
+    }
+    SphSums& t = S[i];
+    t.ax += si.ax;
+    t.ay += si.ay;
+    if constexpr (D == 3) t.az += si.az;
+    t.r += si.r;
+  }
+  return inside;
+}
+
+}  // namespace detail
+}  // namespace Spume
+
+#include "SphPairSimd.hpp"
+
+namespace Spume {
+namespace detail {
+
 template <int D, class... Terms>
 std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
                          const Terms&... terms) {
   const PairIndex& L = *c.halfPairs;
   const std::size_t np = L.particles();
-  const Vec3* x = c.x->data();
-  const std::size_t* off = L.offsets.data();
-  const label* jp = L.j.data();
-  const scalar r2max = c.kernel->radius() * c.kernel->radius();
   if (mode == SphSumsTo::set) {
     dUdt.resize(np);
     drhodt.resize(np);
   }
   // In add mode an empty vector takes no sums.
   const bool toU = dUdt.size() == np, toRho = drhodt.size() == np;
+  const scalar* rhoH = nullptr;
+  ((rhoH = rhoH ? rhoH : hydrostaticOf(terms)), ...);
+  const SphState st(c, rhoH);
+  const bool simd = simdPairs();
+  if (simd) simdRecords(c, st);
   const int nt = omp_get_max_threads();
   // The threads' sums, found by thread number (kept: no allocation a call).
   static thread_local std::vector<SphSumArrays*> table;
@@ -226,7 +324,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   {
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(c.longestRow);
+    buffer.reserve(c.longestRow + simdLanes);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
     mine.zero(np);
@@ -236,30 +334,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     // the domain), fixed by the thread count.
     for (int block = t; block < n * blocksPerThread; block += n) {
       const auto [lo, hi] = rowBlock(L, block, n * blocksPerThread);
-      for (std::size_t i = lo; i < hi; ++i) {
-        const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
-        if (m == 0) continue;
-        c.kernel->values(r.r2, m, nullptr, r.f);
-        inside += m;
-        const auto is = std::make_tuple(terms.load(i)...);
-        SphSums si;
-        for (std::size_t q = 0; q < m; ++q) {
-          const label j = r.j[q];
-          const SphPair p{i, j, r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
-          SphSums sj;
-          std::apply([&](const auto&... iv) { (terms.template pair<D>(iv, p, si, sj), ...); }, is);
-          SphSums& t = S[j];
-          t.ax += sj.ax;
-          t.ay += sj.ay;
-          if constexpr (D == 3) t.az += sj.az;
-          t.r += sj.r;
-        }
-        SphSums& t = S[i];
-        t.ax += si.ax;
-        t.ay += si.ay;
-        if constexpr (D == 3) t.az += si.az;
-        t.r += si.r;
-      }
+      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
     }
 #pragma omp barrier
     // The sums, in thread order.
@@ -273,9 +348,9 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
       Vec3 a = Vec3::Zero();
       scalar rr = 0;
       for (int u = 0; u < n; ++u) {
-        const SphSums& t = sums[u]->s[i];
-        a += Vec3(t.ax, t.ay, t.az);
-        rr += t.r;
+        const SphSums& s = sums[u]->s[i];
+        a += Vec3(s.ax, s.ay, s.az);
+        rr += s.r;
       }
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();

@@ -12,31 +12,24 @@
 namespace Spume {
 
 struct PressureContinuityTerm {
-  const scalar* U;       // x, y, z of each velocity
-  const scalar* invRho;  // 1/rho
-  const scalar* P;       // m p/rho^2
-  struct I {
-    scalar ux, uy, uz, P, invRho;
-  };
-  I load(std::size_t i) const { return {U[3 * i], U[3 * i + 1], U[3 * i + 2], P[i], invRho[i]}; }
-  template <int D>
-  void pair(const I& a, const SphPair& p, SphSums& si, SphSums& sj) const {
-    const label j = p.j;
-    const scalar fx = p.f * p.dx, fy = p.f * p.dy;
-    scalar d = (a.ux - U[3 * j]) * fx + (a.uy - U[3 * j + 1]) * fy;
-    const scalar pp = a.P + P[j];
+  template <int D, class T>
+  [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p, SphSumsT<T>& si,
+                                   SphSumsT<T>& sj) const {
+    const T fx = p.f * p.dx, fy = p.f * p.dy;
+    T d = (a.ux - b.ux) * fx + (a.uy - b.uy) * fy;
+    const T pp = a.P + b.P;
     si.ax -= pp * fx;
     si.ay -= pp * fy;
     sj.ax += pp * fx;
     sj.ay += pp * fy;
     if constexpr (D == 3) {
-      const scalar fz = p.f * p.dz;
-      d += (a.uz - U[3 * j + 2]) * fz;
+      const T fz = p.f * p.dz;
+      d += (a.uz - b.uz) * fz;
       si.az -= pp * fz;
       sj.az += pp * fz;
     }
     // (u_j - u_i) . grad_j W_ji = (u_i - u_j) . grad_i W_ij
-    si.r += invRho[j] * d;
+    si.r += b.invRho * d;
     sj.r += a.invRho * d;
   }
 };

@@ -359,7 +359,9 @@ void WcsphSolver::computeRates() {
     invRho_[i] = 1 / rho[i];
     pOverRho2_[i] = m * pr[i] * invRho_[i] * invRho_[i];
   }
-  const PressureContinuityTerm own{U.data()->data(), invRho_.data(), pOverRho2_.data()};
+  ctx_.invRho = &invRho_;
+  ctx_.P = &pOverRho2_;
+  const PressureContinuityTerm own;
   if (fused_) {
     interactions_ += fused_->evaluate(ctx_, own, dUdt_, drhodt_);
   } else {
