@@ -21,9 +21,10 @@ using namespace Spume::test;
 namespace {
 
 // stdout and stderr together: the solver's messages in the order written.
-RunResult run(const std::string& cmd, const fs::path& caseDir) {
+RunResult run(const std::string& cmd, const fs::path& caseDir, const std::string& env = "") {
   RunOptions o;
   o.mergeStderr = true;
+  o.env = env;
   return runInCase(cmd, caseDir, o);
 }
 
@@ -195,47 +196,67 @@ TEST(SphRun, RestartGivesTheSameParticlesBitForBit) {
 // in the coarse 3D case tests/cases/sphDamBreak3D) positions, velocities
 // and densities agree far below any physical difference. That a physical
 // difference shows: switching the viscosity off moves them by much more.
-TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
-  struct Combo {
-    std::string viscosity, diffusion, boundary, source;
-  };
-  const std::vector<Combo> combos{
-      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
-      {"{ type laminar; }", "{ type molteni; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
-      {"{ type artificial; alpha 0.05; }", "{ type none; }", "{ type adami; }", "sphDamBreak2D"},
-      {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak3D"},
-      {"{ type laminar; }", "{ type fourtakas; delta 0.1; }", "{ type adami; }", "sphDamBreak3D"}};
-  const auto runWith = [](const Combo& m, const std::string& fused, const std::string& name) {
-    const fs::path c = freshCase(m.source, name);
-    setEntry(c / "system/schemes", "viscosity", m.viscosity);
-    setEntry(c / "system/schemes", "densityDiffusion", m.diffusion);
-    setEntry(c / "system/schemes", "boundary", m.boundary);
-    std::ofstream(c / "system/schemes", std::ios::app) << "fusedPairLoop " << fused << ";\n";
-    setEntry(c / "system/controlDict", "endTime", "0.05");
-    setEntry(c / "system/controlDict", "writeInterval", "0.05");
-    setEntry(c / "constant/physicalProperties", "nu", "1e-4");
-    EXPECT_EQ(run(bin + "spumeGen", c).code, 0);
-    const RunResult r = run(bin + "spumeRun", c);
-    EXPECT_EQ(r.code, 0) << r.out;
-    const bool saysFused = r.out.find("one pass over the pairs") != std::string::npos;
-    EXPECT_EQ(saysFused, fused == "yes") << r.out;
-    ParticleSet p = readTimeDirectory(c / "0.05");
-    fs::remove_all(c);
-    return p;
-  };
-  // Largest difference of a field over its largest magnitude.
-  const auto differ = [](const auto& a, const auto& b) {
-    scalar d = 0, s = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(a[i])>, Vec3>) {
-        d = std::max(d, (a[i] - b[i]).norm());
-        s = std::max(s, a[i].norm());
-      } else {
-        d = std::max(d, std::abs(a[i] - b[i]));
-        s = std::max(s, std::abs(a[i] - 1000));
-      }
+namespace {
+
+struct Combo {
+  std::string viscosity, diffusion, boundary, source;
+};
+
+// Each pair of models of the plugin with both wall treatments, 2D and 3D.
+const std::vector<Combo> combos{
+    {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
+    {"{ type laminar; }", "{ type molteni; delta 0.1; }", "{ type dynamic; }", "sphDamBreak2D"},
+    {"{ type artificial; alpha 0.05; }", "{ type none; }", "{ type adami; }", "sphDamBreak2D"},
+    {"{ type artificial; alpha 0.02; }", "{ type fourtakas; delta 0.1; }", "{ type dynamic; }", "sphDamBreak3D"},
+    {"{ type laminar; }", "{ type fourtakas; delta 0.1; }", "{ type adami; }", "sphDamBreak3D"}};
+
+// The state after 0.05 s with the models of m, the pair loop fused or not,
+// in the environment env; log receives spumeRun's output.
+ParticleSet runWith(const Combo& m, const std::string& fused, const std::string& name, const std::string& env,
+                    std::string& log) {
+  const fs::path c = freshCase(m.source, name);
+  setEntry(c / "system/schemes", "viscosity", m.viscosity);
+  setEntry(c / "system/schemes", "densityDiffusion", m.diffusion);
+  setEntry(c / "system/schemes", "boundary", m.boundary);
+  std::ofstream(c / "system/schemes", std::ios::app) << "fusedPairLoop " << fused << ";\n";
+  setEntry(c / "system/controlDict", "endTime", "0.05");
+  setEntry(c / "system/controlDict", "writeInterval", "0.05");
+  setEntry(c / "constant/physicalProperties", "nu", "1e-4");
+  EXPECT_EQ(run(bin + "spumeGen", c).code, 0);
+  const RunResult r = run(bin + "spumeRun", c, env);
+  EXPECT_EQ(r.code, 0) << r.out;
+  log = r.out;
+  ParticleSet p = readTimeDirectory(c / "0.05");
+  fs::remove_all(c);
+  return p;
+}
+
+// Largest difference of a field over its largest magnitude (densities: of
+// their departure from 1000).
+template <class Field>
+scalar differ(const Field& a, const Field& b) {
+  scalar d = 0, s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(a[i])>, Vec3>) {
+      d = std::max(d, (a[i] - b[i]).norm());
+      s = std::max(s, a[i].norm());
+    } else {
+      d = std::max(d, std::abs(a[i] - b[i]));
+      s = std::max(s, std::abs(a[i] - 1000));
     }
-    return d / s;
+  }
+  return d / s;
+}
+
+}  // namespace
+
+TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
+  const auto runWith = [](const Combo& m, const std::string& fused, const std::string& name) {
+    std::string log;
+    ParticleSet p = ::runWith(m, fused, name, "", log);
+    const bool saysFused = log.find("one pass over the pairs") != std::string::npos;
+    EXPECT_EQ(saysFused, fused == "yes") << log;
+    return p;
   };
   int k = 0;
   for (const Combo& m : combos) {
@@ -258,6 +279,37 @@ TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
       const ParticleSet v = runWith(inviscid, "yes", "inviscid");
       std::cout << "without viscosity: U differs by " << differ(f.field<Vec3>("U"), v.field<Vec3>("U")) << "\n";
       EXPECT_GT(differ(f.field<Vec3>("U"), v.field<Vec3>("U")), 1e-4);
+    }
+  }
+}
+
+// The AVX-512 build of the pair loop (SphPairSimd.hpp: eight pairs a vector,
+// records transposed in registers, padded rows) and the scalar one
+// (SPUME_SIMD=off) give the same motion for every combination of models, fused
+// or a pass per model: they differ in the order of the additions (and fused
+// multiply-adds) only. Skipped on a CPU without AVX-512, where only the
+// scalar build runs.
+TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
+  std::string log;
+  int k = 0;
+  for (const Combo& m : combos) {
+    for (const std::string fused : {"yes", "no"}) {
+      SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " fused " + fused);
+      const ParticleSet s = runWith(m, fused, "scalar" + std::to_string(k), "SPUME_SIMD=off", log);
+      EXPECT_NE(log.find("pairs one at a time"), std::string::npos) << log;
+      const ParticleSet v = runWith(m, fused, "avx512" + std::to_string(k), "", log);
+      ++k;
+      if (log.find("pairs eight at a time (AVX-512)") == std::string::npos)
+        GTEST_SKIP() << "no AVX-512 on this CPU: only the scalar build runs";
+      ASSERT_EQ(v.size(), s.size());
+      ASSERT_EQ(v.ids(), s.ids());
+      std::cout << m.source << " " << m.viscosity << " " << m.diffusion << " " << m.boundary << " fused " << fused
+                << ": relative differences x " << differ(v.positions(), s.positions()) << ", U "
+                << differ(v.field<Vec3>("U"), s.field<Vec3>("U")) << ", rho "
+                << differ(v.field<scalar>("rho"), s.field<scalar>("rho")) << "\n";
+      EXPECT_LT(differ(v.positions(), s.positions()), 1e-9);
+      EXPECT_LT(differ(v.field<Vec3>("U"), s.field<Vec3>("U")), 1e-9);
+      EXPECT_LT(differ(v.field<scalar>("rho"), s.field<scalar>("rho")), 1e-9);
     }
   }
 }

@@ -22,11 +22,10 @@
 #include <vector>
 
 #include "SphContext.hpp"
+#include "core/simd.hpp"
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef SPUME_AVX512_BUILD
 #include <immintrin.h>
-#define SPUME_SPH_AVX512 1
-#define SPUME_AVX512_TARGET __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma,bmi,bmi2")))
 #endif
 
 namespace Spume::detail {
@@ -34,9 +33,8 @@ namespace Spume::detail {
 // Pairs a vector of the AVX-512 rows, and the padding of every row.
 inline constexpr std::size_t simdLanes = 8;
 
-// Whether the rows go through the AVX-512 build: the CPU has it and the
-// environment does not say SPUME_SIMD=off (SphSimd.cpp).
-bool simdPairs();
+// Whether the rows go through the AVX-512 build (core/simd.hpp).
+inline bool simdPairs() { return useAvx512(); }
 
 struct alignas(64) SphRecordA {
   scalar v[8];  // ux uy uz vx vy vz rho P
@@ -69,7 +67,7 @@ void simdRecords(const SphContext& c, const State& st) {
   }
 }
 
-#ifdef SPUME_SPH_AVX512
+#ifdef SPUME_AVX512_BUILD
 
 // In-register transpositions: rows of records in, a vector per field out.
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline void transpose8(__m512d r[8]) {

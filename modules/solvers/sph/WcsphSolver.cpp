@@ -145,7 +145,8 @@ void WcsphSolver::initialise() {
   c_.log() << "wcsph: " << p.size() << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0
            << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
            << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
-           << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model") << "\n";
+           << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model")
+           << (detail::simdPairs() ? ", pairs eight at a time (AVX-512)" : ", pairs one at a time") << "\n";
   equationOfState();
   umax_ = maxFluidSpeed();
 }
