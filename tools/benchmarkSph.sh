@@ -22,8 +22,11 @@
 # Every case runs from rest for the given number of steps with the tutorial's
 # settings and a fixed time step, 0.2 h / c0 (the acoustic limit at maxCourant
 # 0.2 while the column is still slow), and writes only at the end. ms/step is
-# the wall time of the run (first step, checks and the final write included)
-# over the steps; ns/particle-step is that over the particle count.
+# the time a step takes in the time loop: the ExecutionTime spumeRun prints
+# after step 1 and after step N-1, their difference over the N-2 steps
+# between (start-up, the first step's allocations and the final write
+# left out, as a long run amortises them; 0.01 s resolution, about 1% here);
+# ns/particle-step is that over the particle count.
 # Interactions are neighbour relations within the kernel's support served
 # per second: each pair (i, j) inside the support counts twice (j of i, i of
 # j) in every evaluation of the rates (symplectic evaluates twice a step),
@@ -111,7 +114,7 @@ for spec in "${cases[@]}"; do
       /^Particle interactions: / { pairs = $3 }
       /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
       END {
-        ms = (k == steps ? et[k] : wall) / steps * 1e3
+        ms = (k == steps && steps > 2 ? (et[k - 1] - et[1]) / (steps - 2) : wall / steps) * 1e3
         pairsPerStep = pairs / steps
         printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
           sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),

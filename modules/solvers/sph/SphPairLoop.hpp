@@ -324,7 +324,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   {
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(c.longestRow + simdLanes);
+    buffer.reserve(simdBatch + c.longestRow + simdLanes);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
     mine.zero(np);

@@ -32,6 +32,9 @@ namespace Spume::detail {
 
 // Pairs a vector of the AVX-512 rows, and the padding of every row.
 inline constexpr std::size_t simdLanes = 8;
+// A batch of rows holds at most simdBatchRows rows and ends once it has
+// simdBatch pairs or more (its buffer: simdBatch plus the longest padded row).
+inline constexpr std::size_t simdBatch = 256, simdBatchRows = 64;
 
 // Whether the rows go through the AVX-512 build (core/simd.hpp).
 inline bool simdPairs() { return useAvx512(); }
@@ -144,47 +147,67 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
   const SphRecordA* A = R.a.data();
   const SphRecordB* B = R.b.data();
   std::size_t inside = 0;
-  for (std::size_t i = lo; i < hi; ++i) {
-    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
-    if (m == 0) continue;
-    inside += m;
-    const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
-    for (std::size_t q = m; q < mp; ++q) {
-      r.j[q] = static_cast<label>(i);
-      r.dx[q] = r.dy[q] = r.dz[q] = r.r2[q] = 0;
-    }
-    c.kernel->values(r.r2, mp, nullptr, r.f);
-    const scalar* ai = A[i].v;
-    const scalar* bi = B[i].v;
-    const SphSideT<V> a{_mm512_set1_pd(ai[0]), _mm512_set1_pd(ai[1]), _mm512_set1_pd(ai[2]),
-                        _mm512_set1_pd(ai[3]), _mm512_set1_pd(ai[4]), _mm512_set1_pd(ai[5]),
-                        _mm512_set1_pd(ai[6]), _mm512_set1_pd(bi[0]), _mm512_set1_pd(ai[7]),
-                        _mm512_set1_pd(bi[1]), _mm512_set1_pd(bi[2])};
-    SphSumsT<V> si{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
-    for (std::size_t q = 0; q < mp; q += simdLanes) {
-      const label* j = r.j + q;
-      V ra[8];
-      __m256d rb[8];
-      for (int l = 0; l < 8; ++l) {
-        ra[l] = _mm512_load_pd(A[j[l]].v);
-        rb[l] = _mm256_load_pd(B[j[l]].v);
+  // Rows go in batches of about simdBatch pairs: their pairs side by side,
+  // each row padded, then one call of the kernel for the batch (a long
+  // vector loop instead of a short one a row), then the terms row by row.
+  std::size_t rowStart[simdBatchRows + 1];
+  for (std::size_t i0 = lo; i0 < hi;) {
+    std::size_t rows = 0, o = 0, i = i0;
+    for (; i < hi && rows < simdBatchRows && o < simdBatch; ++i) {
+      SphRow at = r;
+      at.j += o;
+      at.dx += o;
+      at.dy += o;
+      at.dz += o;
+      at.r2 += o;
+      const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, at);
+      inside += m;
+      const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
+      for (std::size_t q = m; q < mp; ++q) {
+        at.j[q] = static_cast<label>(i);
+        at.dx[q] = at.dy[q] = at.dz[q] = at.r2[q] = 0;
       }
-      transpose8(ra);
-      V fb[4];
-      transpose4(rb, fb);
-      const SphSideT<V> b{ra[0], ra[1], ra[2], ra[3], ra[4], ra[5], ra[6], fb[0], ra[7], fb[1], fb[2]};
-      const SphPairT<V> p{_mm512_loadu_pd(r.dx + q), _mm512_loadu_pd(r.dy + q),
-                          D == 3 ? _mm512_loadu_pd(r.dz + q) : _mm512_setzero_pd(), _mm512_loadu_pd(r.r2 + q),
-                          _mm512_loadu_pd(r.f + q)};
-      SphSumsT<V> sj{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
-      (terms.template pair<D>(a, b, p, si, sj), ...);
-      addSums(S, j, sj.ax, sj.ay, sj.az, sj.r);
+      rowStart[rows++] = o;
+      o += mp;
     }
-    SphSums& t = S[i];
-    t.ax += _mm512_reduce_add_pd(si.ax);
-    t.ay += _mm512_reduce_add_pd(si.ay);
-    if constexpr (D == 3) t.az += _mm512_reduce_add_pd(si.az);
-    t.r += _mm512_reduce_add_pd(si.r);
+    rowStart[rows] = o;
+    c.kernel->values(r.r2, o, nullptr, r.f);
+    for (std::size_t k = 0; k < rows; ++k) {
+      const std::size_t row = i0 + k;
+      if (rowStart[k] == rowStart[k + 1]) continue;
+      const scalar* ai = A[row].v;
+      const scalar* bi = B[row].v;
+      const SphSideT<V> a{_mm512_set1_pd(ai[0]), _mm512_set1_pd(ai[1]), _mm512_set1_pd(ai[2]),
+                          _mm512_set1_pd(ai[3]), _mm512_set1_pd(ai[4]), _mm512_set1_pd(ai[5]),
+                          _mm512_set1_pd(ai[6]), _mm512_set1_pd(bi[0]), _mm512_set1_pd(ai[7]),
+                          _mm512_set1_pd(bi[1]), _mm512_set1_pd(bi[2])};
+      SphSumsT<V> si{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
+      for (std::size_t q = rowStart[k]; q < rowStart[k + 1]; q += simdLanes) {
+        const label* j = r.j + q;
+        V ra[8];
+        __m256d rb[8];
+        for (int l = 0; l < 8; ++l) {
+          ra[l] = _mm512_load_pd(A[j[l]].v);
+          rb[l] = _mm256_load_pd(B[j[l]].v);
+        }
+        transpose8(ra);
+        V fb[4];
+        transpose4(rb, fb);
+        const SphSideT<V> b{ra[0], ra[1], ra[2], ra[3], ra[4], ra[5], ra[6], fb[0], ra[7], fb[1], fb[2]};
+        const SphPairT<V> p{_mm512_loadu_pd(r.dx + q), _mm512_loadu_pd(r.dy + q),
+                            D == 3 ? _mm512_loadu_pd(r.dz + q) : _mm512_setzero_pd(), _mm512_loadu_pd(r.r2 + q),
+                            _mm512_loadu_pd(r.f + q)};
+        SphSumsT<V> sj{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
+        (terms.template pair<D>(a, b, p, si, sj), ...);
+        addSums(S, j, sj.ax, sj.ay, sj.az, sj.r);
+      }
+      SphSums& t = S[row];
+      t.ax += _mm512_reduce_add_pd(si.ax);
+      t.ay += _mm512_reduce_add_pd(si.ay);
+      if constexpr (D == 3) t.az += _mm512_reduce_add_pd(si.az);
+      t.r += _mm512_reduce_add_pd(si.r);
+    }
+    i0 = i;
   }
   return inside;
 }
