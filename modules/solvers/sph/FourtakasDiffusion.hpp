@@ -25,34 +25,46 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     const auto& x = *c.x;
     const std::size_t np = x.size();
     const Vec3 g = c.g;
-    scalar top = -std::numeric_limits<scalar>::max();
-#pragma omp parallel for schedule(static) reduction(max : top)
+    // The highest and the lowest fluid particle along -g.
+    scalar top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
+#pragma omp parallel for schedule(static) reduction(max : top) reduction(min : bottom)
     for (std::size_t i = 0; i < np; ++i)
-      if (c.isFluid(i)) top = std::max(top, -g.dot(x[i]));
+      if (c.isFluid(i)) {
+        const scalar h = -g.dot(x[i]);
+        top = std::max(top, h);
+        bottom = std::min(bottom, h);
+      }
     const scalar k = c.rho0 / c.B, invGamma = 1 / c.gamma;
-    // (1 + e)^(1/gamma) by its binomial series to e^9 where |e| <= 0.02 (the
+    rhoH_.resize(np);
+    const scalar rho0 = c.rho0;
+    const label* type = c.type->data();
+    const label fluid = c.fluid;
+    const scalar gx = g.x(), gy = g.y(), gz = g.z();
+    const scalar* xs = x.data()->data();
+    // (1 + e)^(1/gamma), e = k g . (x - x_top) in [k g . (x_bottom - x_top), 0]:
+    // by its binomial series to e^9 when |e| <= 0.02 for every particle (the
     // usual case: e = gamma g depth / c0^2; the first term left out is below
-    // 0.02^10 = 1e-17), std::pow elsewhere: a power per particle and
-    // evaluation was 7% of a step.
+    // 0.02^10 = 1e-17), in one branch-free loop that vectorises; with
+    // std::pow otherwise. A power per particle and evaluation was 7% of a step.
+    if (!(k * (top - bottom) <= 0.02)) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < np; ++i) {
+        const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
+        rhoH_[i] = type[i] == fluid ? rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma) : rho0;
+      }
+      return Term(c, delta_, rhoH_.data());
+    }
     std::array<scalar, 10> binomial;
     binomial[0] = 1;
     for (int n = 1; n < 10; ++n) binomial[n] = binomial[n - 1] * (invGamma - (n - 1)) / n;
-    rhoH_.resize(np);
+    scalar* out = rhoH_.data();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       // Fluid pairs only: walls need none.
-      const scalar e = k * (g.dot(x[i]) + top);
-      scalar r = c.rho0;
-      if (c.isFluid(i)) {
-        if (std::abs(e) <= 0.02) {
-          scalar sum = binomial[9];
-          for (int n = 8; n >= 0; --n) sum = sum * e + binomial[n];
-          r = c.rho0 * sum;
-        } else {
-          r = c.rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma);
-        }
-      }
-      rhoH_[i] = r;
+      const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
+      scalar sum = binomial[9];
+      for (int n = 8; n >= 0; --n) sum = sum * e + binomial[n];
+      out[i] = type[i] == fluid ? rho0 * sum : rho0;
     }
     return Term(c, delta_, rhoH_.data());
   }

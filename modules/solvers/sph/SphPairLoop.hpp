@@ -212,7 +212,13 @@ struct SphSumArrays {
   // Per particle: the sums of the rates (the acceleration's components, the
   // density rate's r), side by side: two particles a cache line.
   std::vector<SphSums> s;
-  void zero(std::size_t n) { s.assign(n, SphSums{}); }
+  // The reduction that reads the sums leaves zeros behind (clean): the next
+  // call then need not clear them.
+  bool clean = false;
+  void zero(std::size_t n) {
+    if (clean && s.size() == n) return;
+    s.assign(n, SphSums{});
+  }
 };
 
 inline SphSumArrays& threadSums() {
@@ -328,6 +334,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
     mine.zero(np);
+    mine.clean = false;
     sums[t] = &mine;
     SphSums* S = mine.s.data();
     // Blocks of rows dealt out in turn (the density of pairs varies over
@@ -348,9 +355,10 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
       Vec3 a = Vec3::Zero();
       scalar rr = 0;
       for (int u = 0; u < n; ++u) {
-        const SphSums& s = sums[u]->s[i];
+        SphSums& s = sums[u]->s[i];
         a += Vec3(s.ax, s.ay, s.az);
         rr += s.r;
+        s = SphSums{};
       }
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
@@ -360,6 +368,8 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
         if (toRho && evolves[i]) drhodt[i] += mass * rho[i] * rr;
       }
     }
+    // Every thread's sums are zero again (the loop above cleared them all).
+    mine.clean = true;
   }
   // Each pair is two neighbour relations (i of j and j of i).
   return 2 * inside;

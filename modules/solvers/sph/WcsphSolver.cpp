@@ -315,16 +315,22 @@ void WcsphSolver::postSolve() {
   ++steps_;
 }
 
-void WcsphSolver::equationOfState() {
+void WcsphSolver::equationOfState(bool viscousVelocity) {
   ParticleSet& p = c_.particles();
   const auto& rho = p.field<scalar>("rho");
   auto& pr = p.field<scalar>("p");
+  const auto& U = p.field<Vec3>("U");
   const auto& type = p.types();
   const std::size_t np = p.size();
   const bool boundaryDensity = boundary_->evolvesDensity();
+  Uv_.resize(np);
+  // The viscous velocity starts as the velocity (the wall model then sets
+  // its walls'): in the same pass.
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i)
+  for (std::size_t i = 0; i < np; ++i) {
     if (type[i] == ctx_.fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+    if (viscousVelocity) Uv_[i] = U[i];
+  }
   ctx_.pairs = &pairs_;
   ctx_.halfPairs = &half_;
   ctx_.moves = &moves_;
@@ -335,7 +341,6 @@ void WcsphSolver::equationOfState() {
   ctx_.U = &p.field<Vec3>("U");
   ctx_.rho = &rho;
   ctx_.p = &pr;
-  Uv_.resize(np);
   ctx_.Uv = &Uv_;
 }
 
@@ -343,13 +348,11 @@ void WcsphSolver::computeRates() {
   ensurePairs();
   PhaseTimer::Scope scope(timer_, "forces");
   ParticleSet& p = c_.particles();
-  equationOfState();
+  equationOfState(true);
   const auto& U = p.field<Vec3>("U");
   const auto& rho = p.field<scalar>("rho");
   const auto& pr = p.field<scalar>("p");
   const std::size_t np = p.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) Uv_[i] = U[i];
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
   // Per particle once, not per pair: 1/rho and m p/rho^2.
   invRho_.resize(np);

@@ -94,7 +94,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   void ensurePairs();
   void buildPairs();
   scalar maxDisplacement() const;
-  void equationOfState();
+  // p from rho (Tait); with viscousVelocity, Uv = U as well.
+  void equationOfState(bool viscousVelocity = false);
   void checkDensity();
   scalar maxFluidSpeed() const;
   void reorderParticles();
