@@ -93,7 +93,12 @@ void ParticleSet::reorder(const std::vector<label>& perm) {
   for (auto& [name, data] : fields_) {
     std::visit(
         [&](auto& v) {
-          std::decay_t<decltype(v)> tmp(perm.size());
+          // The scratch keeps the storage a field had before: reordered
+          // every few dozen steps, the fields then swap between two
+          // allocations instead of touching fresh pages (a page fault
+          // each) every time.
+          static thread_local std::decay_t<decltype(v)> tmp;
+          tmp.resize(perm.size());
           for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = v[perm[i]];
           v.swap(tmp);
         },
