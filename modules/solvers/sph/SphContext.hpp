@@ -45,8 +45,6 @@ struct SphContext {
   const std::vector<Vec3>* Uv = nullptr;  // velocity seen by the viscous terms (boundaries: wall model's)
   const std::vector<scalar>* rho = nullptr;
   const std::vector<scalar>* p = nullptr;
-  const std::vector<scalar>* invRho = nullptr;  // 1/rho
-  const std::vector<scalar>* P = nullptr;       // m p/rho^2 (the pressure term's)
 
   bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
 

@@ -235,22 +235,38 @@ const scalar* hydrostaticOf(const Term& t) {
     return nullptr;
 }
 
-// The particle state the pair terms read, as forEachPair finds it.
+// The particle state the pair terms read, as forEachPair finds it; 1/rho
+// and m p/rho^2 once a particle, not once a pair (into arrays of the calling
+// thread for the scalar loop; the AVX-512 one puts them in its records).
 struct SphState {
-  const scalar *U, *Uv, *rho, *invRho, *P, *rhoH;
+  const scalar *U, *Uv, *rho, *p, *rhoH;
   const label* type;
   label fluid;
-  scalar rho0;
+  scalar rho0, mass;
+  const scalar *invRho = nullptr, *P = nullptr;
   SphState(const SphContext& c, const scalar* hydrostatic)
       : U(c.U->data()->data()),
         Uv(c.Uv->data()->data()),
         rho(c.rho->data()),
-        invRho(c.invRho->data()),
-        P(c.P->data()),
+        p(c.p->data()),
         rhoH(hydrostatic),
         type(c.type->data()),
         fluid(c.fluid),
-        rho0(c.rho0) {}
+        rho0(c.rho0),
+        mass(c.mass) {}
+  void perParticle(std::size_t np) {
+    static thread_local std::vector<scalar> a, b;
+    a.resize(np);
+    b.resize(np);
+    scalar *ir = a.data(), *pp = b.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < np; ++k) {
+      ir[k] = 1 / rho[k];
+      pp[k] = mass * p[k] * ir[k] * ir[k];
+    }
+    invRho = ir;
+    P = pp;
+  }
   SphSide side(std::size_t k) const {
     return {U[3 * k],  U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1],          Uv[3 * k + 2],
             rho[k],    invRho[k],    P[k],         rhoH ? rhoH[k] : rho0, type[k] == fluid ? scalar(1) : scalar(0)};
@@ -317,9 +333,12 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   const bool toU = dUdt.size() == np, toRho = drhodt.size() == np;
   const scalar* rhoH = nullptr;
   ((rhoH = rhoH ? rhoH : hydrostaticOf(terms)), ...);
-  const SphState st(c, rhoH);
+  SphState st(c, rhoH);
   const bool simd = simdPairs();
-  if (simd) simdRecords(c, st);
+  if (simd)
+    simdRecords<D>(c, st);
+  else
+    st.perParticle(np);
   const int nt = omp_get_max_threads();
   // The threads' sums, found by thread number (kept: no allocation a call).
   static thread_local std::vector<SphSumArrays*> table;
@@ -330,7 +349,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   {
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(simdBatch + c.longestRow + simdLanes);
+    buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
     SphRow r = buffer.row();
     SphSumArrays& mine = threadSums();
     mine.zero(np);

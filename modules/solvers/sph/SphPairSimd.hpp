@@ -39,11 +39,15 @@ inline constexpr std::size_t simdBatch = 256, simdBatchRows = 64;
 // Whether the rows go through the AVX-512 build (core/simd.hpp).
 inline bool simdPairs() { return useAvx512(); }
 
+// A particle's state in records: in 3D A = (ux uy uz vx vy vz rho P) and
+// B = (1/rho rhoH fluid 0); in 2D A alone, (ux uy vx vy rho P 1/rho rhoH'),
+// rhoH' = rhoH for fluid, -1 for the rest (densities are positive: the sign
+// is the fluid flag). P = m p/rho^2. Positions are read where they are.
 struct alignas(64) SphRecordA {
-  scalar v[8];  // ux uy uz vx vy vz rho P
+  scalar v[8];
 };
 struct alignas(32) SphRecordB {
-  scalar v[4];  // 1/rho rhoH fluid 0
+  scalar v[4];
 };
 struct SphRecords {
   std::vector<SphRecordA> a;
@@ -56,17 +60,28 @@ inline SphRecords& simdRecordStore() {
 }
 
 // The records of every particle from the state the terms read.
-template <class State>
+template <int D, class State>
 void simdRecords(const SphContext& c, const State& st) {
   SphRecords& R = simdRecordStore();
   const std::size_t np = c.x->size();
   R.a.resize(np);
-  R.b.resize(np);
+  R.b.resize(D == 3 ? np : 0);
+  SphRecordA* A = R.a.data();
+  SphRecordB* B = R.b.data();
+  const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho, *p = st.p, *rhoH = st.rhoH;
+  const label* type = st.type;
+  const label fluid = st.fluid;
+  const scalar rho0 = st.rho0, mass = st.mass;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < np; ++k) {
-    const auto s = st.side(k);
-    R.a[k] = {{s.ux, s.uy, s.uz, s.vx, s.vy, s.vz, s.rho, s.P}};
-    R.b[k] = {{s.invRho, s.rhoH, s.fluid, 0}};
+    const scalar ir = 1 / rho[k], P = mass * p[k] * ir * ir, h = rhoH ? rhoH[k] : rho0;
+    const bool f = type[k] == fluid;
+    if constexpr (D == 3) {
+      A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], P}};
+      B[k] = {{ir, h, f ? scalar(1) : scalar(0), 0}};
+    } else {
+      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], rho[k], P, ir, f ? h : scalar(-1)}};
+    }
   }
 }
 
@@ -131,6 +146,88 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const
   }
 }
 
+// gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions from
+// the records, transposed; the pairs inside the support compressed into r's
+// arrays (which have room for eight past the row). Returns how many.
+template <int D>
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i,
+                                                                        const label* jb, const label* je,
+                                                                        scalar r2max, const SphRow& r) {
+  const __m512d xi = _mm512_set1_pd(X[i].x()), yi = _mm512_set1_pd(X[i].y()), zi = _mm512_set1_pd(X[i].z());
+  const __m512d limit = _mm512_set1_pd(r2max);
+  std::size_t n = 0;
+  label tail[8];
+  for (const label* k = jb; k < je; k += 8) {
+    const std::size_t left = static_cast<std::size_t>(je - k);
+    const label* jj = k;
+    __mmask8 valid = 0xFF;
+    if (left < 8) {
+      // The last lanes: i itself (a valid index), masked out.
+      for (std::size_t l = 0; l < 8; ++l) tail[l] = l < left ? k[l] : static_cast<label>(i);
+      jj = tail;
+      valid = static_cast<__mmask8>((1u << left) - 1);
+    }
+    __m256d xr[8];
+    // x y z of each (a masked load: the last particle's fourth double is
+    // not read).
+    for (int l = 0; l < 8; ++l) xr[l] = _mm256_maskz_loadu_pd(0x7, X[jj[l]].data());
+    __m512d f[4];
+    transpose4(xr, f);
+    const __m512d dx = _mm512_sub_pd(xi, f[0]), dy = _mm512_sub_pd(yi, f[1]);
+    __m512d d2 = _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx));
+    __m512d dz = _mm512_setzero_pd();
+    if constexpr (D == 3) {
+      dz = _mm512_sub_pd(zi, f[2]);
+      d2 = _mm512_fmadd_pd(dz, dz, d2);
+    }
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, d2, limit, _CMP_LT_OQ);
+    const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jj));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(r.j + n), _mm256_maskz_compress_epi32(in, jv));
+    _mm512_storeu_pd(r.dx + n, _mm512_maskz_compress_pd(in, dx));
+    _mm512_storeu_pd(r.dy + n, _mm512_maskz_compress_pd(in, dy));
+    if constexpr (D == 3) _mm512_storeu_pd(r.dz + n, _mm512_maskz_compress_pd(in, dz));
+    _mm512_storeu_pd(r.r2 + n, _mm512_maskz_compress_pd(in, d2));
+    n += static_cast<std::size_t>(__builtin_popcount(in));
+  }
+  return n;
+}
+
+// The side of particle i in every lane.
+template <int D>
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> broadcastSide(const SphRecordA& a,
+                                                                                const SphRecordB* b) {
+  const scalar* v = a.v;
+#define SPUME_ALL(s) _mm512_set1_pd(s)
+  if constexpr (D == 3)
+    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]),    SPUME_ALL(v[2]), SPUME_ALL(v[3]),    SPUME_ALL(v[4]),   SPUME_ALL(v[5]),
+            SPUME_ALL(v[6]), SPUME_ALL(b->v[0]), SPUME_ALL(v[7]), SPUME_ALL(b->v[1]), SPUME_ALL(b->v[2])};
+  else
+    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]), _mm512_setzero_pd(), SPUME_ALL(v[2]),
+            SPUME_ALL(v[3]), _mm512_setzero_pd(), SPUME_ALL(v[4]), SPUME_ALL(v[6]),
+            SPUME_ALL(v[5]), SPUME_ALL(v[7]), SPUME_ALL(v[7] > 0 ? 1.0 : 0.0)};
+#undef SPUME_ALL
+}
+
+// The sides of particles j[0..7], one a lane.
+template <int D>
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> loadSides(const SphRecordA* A,
+                                                                            const SphRecordB* B, const label* j) {
+  __m512d a[8];
+  for (int l = 0; l < 8; ++l) a[l] = _mm512_load_pd(A[j[l]].v);
+  transpose8(a);
+  if constexpr (D == 3) {
+    __m256d rb[8];
+    for (int l = 0; l < 8; ++l) rb[l] = _mm256_load_pd(B[j[l]].v);
+    __m512d b[4];
+    transpose4(rb, b);
+    return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], b[0], a[7], b[1], b[2]};
+  } else {
+    const __mmask8 fluid = _mm512_cmp_pd_mask(a[7], _mm512_setzero_pd(), _CMP_GT_OQ);
+    return {a[0], a[1], _mm512_setzero_pd(), a[2], a[3], _mm512_setzero_pd(),
+            a[4], a[6], a[5], a[7], _mm512_maskz_mov_pd(fluid, _mm512_set1_pd(1.0))};
+  }
+}
+
 // The rows [lo, hi) of the half list through the terms, eight pairs at a
 // time; the j sums into S, the i sums too. Returns the pairs inside the
 // support.
@@ -139,13 +236,13 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
                                                SphSums* S, const Terms&... terms) {
   using V = __m512d;
   const PairIndex& L = *c.halfPairs;
-  const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
   const SphRecords& R = simdRecordStore();
   const SphRecordA* A = R.a.data();
   const SphRecordB* B = R.b.data();
+  const Vec3* X = c.x->data();
   std::size_t inside = 0;
   // Rows go in batches of about simdBatch pairs: their pairs side by side,
   // each row padded, then one call of the kernel for the batch (a long
@@ -160,7 +257,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
       at.dy += o;
       at.dz += o;
       at.r2 += o;
-      const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, at);
+      const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], r2max, at);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
       for (std::size_t q = m; q < mp; ++q) {
@@ -175,25 +272,11 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
     for (std::size_t k = 0; k < rows; ++k) {
       const std::size_t row = i0 + k;
       if (rowStart[k] == rowStart[k + 1]) continue;
-      const scalar* ai = A[row].v;
-      const scalar* bi = B[row].v;
-      const SphSideT<V> a{_mm512_set1_pd(ai[0]), _mm512_set1_pd(ai[1]), _mm512_set1_pd(ai[2]),
-                          _mm512_set1_pd(ai[3]), _mm512_set1_pd(ai[4]), _mm512_set1_pd(ai[5]),
-                          _mm512_set1_pd(ai[6]), _mm512_set1_pd(bi[0]), _mm512_set1_pd(ai[7]),
-                          _mm512_set1_pd(bi[1]), _mm512_set1_pd(bi[2])};
+      const SphSideT<V> a = broadcastSide<D>(A[row], B + (D == 3 ? row : 0));
       SphSumsT<V> si{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
       for (std::size_t q = rowStart[k]; q < rowStart[k + 1]; q += simdLanes) {
         const label* j = r.j + q;
-        V ra[8];
-        __m256d rb[8];
-        for (int l = 0; l < 8; ++l) {
-          ra[l] = _mm512_load_pd(A[j[l]].v);
-          rb[l] = _mm256_load_pd(B[j[l]].v);
-        }
-        transpose8(ra);
-        V fb[4];
-        transpose4(rb, fb);
-        const SphSideT<V> b{ra[0], ra[1], ra[2], ra[3], ra[4], ra[5], ra[6], fb[0], ra[7], fb[1], fb[2]};
+        const SphSideT<V> b = loadSides<D>(A, B, j);
         const SphPairT<V> p{_mm512_loadu_pd(r.dx + q), _mm512_loadu_pd(r.dy + q),
                             D == 3 ? _mm512_loadu_pd(r.dz + q) : _mm512_setzero_pd(), _mm512_loadu_pd(r.r2 + q),
                             _mm512_loadu_pd(r.f + q)};

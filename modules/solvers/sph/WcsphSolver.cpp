@@ -362,21 +362,8 @@ void WcsphSolver::computeRates() {
   ParticleSet& p = c_.particles();
   equationOfState(true);
   const auto& U = p.field<Vec3>("U");
-  const auto& rho = p.field<scalar>("rho");
-  const auto& pr = p.field<scalar>("p");
   const std::size_t np = p.size();
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
-  // Per particle once, not per pair: 1/rho and m p/rho^2.
-  invRho_.resize(np);
-  pOverRho2_.resize(np);
-  const scalar m = ctx_.mass;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    invRho_[i] = 1 / rho[i];
-    pOverRho2_[i] = m * pr[i] * invRho_[i] * invRho_[i];
-  }
-  ctx_.invRho = &invRho_;
-  ctx_.P = &pOverRho2_;
   const PressureContinuityTerm own;
   if (fused_) {
     interactions_ += fused_->evaluate(ctx_, own, dUdt_, drhodt_);

@@ -121,7 +121,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar skin_ = 0.2;          // in kernel radii
   long builds_ = 0;
   bool restarted_ = false;
-  std::vector<scalar> drhodt_, invRho_, pOverRho2_;
+  std::vector<scalar> drhodt_;
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;
