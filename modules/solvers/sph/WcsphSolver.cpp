@@ -317,13 +317,30 @@ void WcsphSolver::buildPairs() {
 void WcsphSolver::explicitStep() { integration_->step(*this, c_.time().deltaT()); }
 
 void WcsphSolver::postSolve() {
-  // The written pressure goes with the final density.
-  equationOfState();
-  ensurePairs();
+  // The written pressure goes with the final density; in the same pass the
+  // largest density variation and the fastest fluid particle.
   ParticleSet& p = c_.particles();
-  boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
-  checkDensity();
-  umax_ = maxFluidSpeed();
+  const auto& rho = p.field<scalar>("rho");
+  auto& pr = p.field<scalar>("p");
+  const auto& U = p.field<Vec3>("U");
+  const auto& type = p.types();
+  const std::size_t np = p.size();
+  const bool boundaryDensity = boundary_->evolvesDensity();
+  scalar largest = 0, u2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest, u2)
+  for (std::size_t i = 0; i < np; ++i) {
+    const bool fluid = type[i] == ctx_.fluid;
+    if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+    if (!fluid) continue;
+    // NaN counts as over any limit.
+    const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
+    largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
+    u2 = std::max(u2, U[i].squaredNorm());
+  }
+  ensurePairs();
+  boundary_->update(ctx_, p.field<scalar>("rho"), pr, Uv_);
+  checkDensity(largest);
+  umax_ = std::sqrt(u2);
   ++steps_;
 }
 
@@ -397,20 +414,13 @@ scalar WcsphSolver::maxFluidSpeed() const {
   return std::sqrt(u2);
 }
 
-void WcsphSolver::checkDensity() {
+// largest: the largest |rho/rho0 - 1| over the fluid (postSolve's pass);
+// the particle is looked for only when it is needed.
+void WcsphSolver::checkDensity(scalar largest) {
   const ParticleSet& p = c_.particles();
   const auto& rho = p.field<scalar>("rho");
   const auto& type = p.types();
-  // The largest variation first (in parallel; NaN counts as over any limit),
-  // the particle only when it is needed.
   const std::size_t np = p.size();
-  scalar largest = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (type[i] != ctx_.fluid) continue;
-    const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
-    largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
-  }
   scalar worst = largest;
   std::size_t at = 0;
   for (std::size_t i = 0; i < np && largest > 0.01; ++i) {

@@ -96,7 +96,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar maxDisplacement() const;
   // p from rho (Tait); with viscousVelocity, Uv = U as well.
   void equationOfState(bool viscousVelocity = false);
-  void checkDensity();
+  void checkDensity(scalar largestVariation);
   scalar maxFluidSpeed() const;
   void reorderParticles();
 
