@@ -7,3 +7,7 @@ spume_add_plugin(sphSolver SOURCES ${sources})
 # viscosity); without trapping math the compiler may compute both sides, so
 # their loop vectorises (SphPairLoop.hpp). No code here reads FP exceptions.
 target_compile_options(sphSolver PRIVATE -fno-trapping-math)
+# GCC notes that a function returning an AVX-512 vector outside an AVX-512
+# function changes the ABI: the pair terms are templates inlined into the
+# AVX-512 rows (SphPairSimd.hpp) and never cross a library boundary.
+target_compile_options(sphSolver PRIVATE -Wno-psabi)

@@ -1,6 +1,6 @@
 #pragma once
 // The AVX-512 build of forEachPair's rows (SphPairLoop.hpp): eight pairs of
-// a row at a time through the same pair terms, instantiated with T = __m512d.
+// a row at a time through the same pair terms, instantiated with T = eight doubles (SphV8).
 //
 // Why not let the compiler vectorise the scalar loop: the j data would come
 // through gathers, which on this kind of CPU load no faster than one element
@@ -25,10 +25,21 @@
 #include "core/simd.hpp"
 
 #ifdef SPUME_AVX512_BUILD
+// GCC 12's AVX-512 header warns of its own _mm512_undefined_pd at every use
+// (GCC bug 105593): not ours to fix, and silenced for the header alone.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 #endif
 
 namespace Spume::detail {
+
+#ifdef SPUME_AVX512_BUILD
+// Eight doubles: the lanes of the terms (__m512d without its may_alias
+// attribute, which a template argument drops).
+typedef double SphV8 __attribute__((vector_size(64)));
+#endif
 
 // Pairs a vector of the AVX-512 rows, and the padding of every row.
 inline constexpr std::size_t simdLanes = 8;
@@ -194,7 +205,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
 
 // The side of particle i in every lane.
 template <int D>
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> broadcastSide(const SphRecordA& a,
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(const SphRecordA& a,
                                                                                 const SphRecordB* b) {
   const scalar* v = a.v;
 #define SPUME_ALL(s) _mm512_set1_pd(s)
@@ -210,7 +221,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> broadcastSid
 
 // The sides of particles j[0..7], one a lane.
 template <int D>
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> loadSides(const SphRecordA* A,
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(const SphRecordA* A,
                                                                             const SphRecordB* B, const label* j) {
   __m512d a[8];
   for (int l = 0; l < 8; ++l) a[l] = _mm512_load_pd(A[j[l]].v);
@@ -234,7 +245,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<__m512d> loadSides(co
 template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r,
                                                SphSums* S, const Terms&... terms) {
-  using V = __m512d;
+  using V = SphV8;
   const PairIndex& L = *c.halfPairs;
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
