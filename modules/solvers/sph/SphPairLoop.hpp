@@ -84,18 +84,21 @@ struct SphRowBuffer {
   }
 };
 
-// The rows of thread t of n: a contiguous block holding about 1/n of the
-// pairs (rows differ in length: those of wall particles are short), fixed by
-// the thread count.
-inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, int n) {
-  const std::size_t np = L.particles(), total = L.pairs();
+// The rows of block t of n: a contiguous block holding about 1/n of the
+// work, fixed by the block count. work[i] is the work of the rows before i
+// (np + 1 entries, increasing): by default the pairs (the row offsets; rows
+// differ in length: those of wall particles are short).
+inline std::pair<std::size_t, std::size_t> rowBlock(const std::size_t* work, std::size_t np, int t, int n) {
+  const std::size_t total = work[np];
   const auto at = [&](int u) {
     if (u >= n) return np;
     const std::size_t target = total * static_cast<std::size_t>(u) / static_cast<std::size_t>(n);
-    return static_cast<std::size_t>(std::lower_bound(L.offsets.begin(), L.offsets.begin() + np, target) -
-                                    L.offsets.begin());
+    return static_cast<std::size_t>(std::lower_bound(work, work + np, target) - work);
   };
   return {t == 0 ? 0 : at(t), at(t + 1)};
+}
+inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, int n) {
+  return rowBlock(L.offsets.data(), L.particles(), t, n);
 }
 
 inline constexpr int blocksPerThread = 8;
@@ -359,7 +362,8 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     // Blocks of rows dealt out in turn (the density of pairs varies over
     // the domain), fixed by the thread count.
     for (int block = t; block < n * blocksPerThread; block += n) {
-      const auto [lo, hi] = rowBlock(L, block, n * blocksPerThread);
+      const auto [lo, hi] = c.halfWork ? rowBlock(c.halfWork->data(), np, block, n * blocksPerThread)
+                                       : rowBlock(L, block, n * blocksPerThread);
       inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
     }
 #pragma omp barrier

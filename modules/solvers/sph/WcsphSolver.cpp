@@ -299,6 +299,15 @@ void WcsphSolver::buildPairs() {
   }
   half_.offsets[np] = h;
   half_.j.resize(h);
+  // A row costs about as much as eight pairs besides its pairs (its set-up
+  // and the sums of i): the measure by which rows go to the threads.
+  halfWork_.resize(np + 1);
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < np; ++i) {
+    halfWork_[i] = half_.offsets[i] + 8 * rows;
+    rows += half_.offsets[i + 1] > half_.offsets[i];
+  }
+  halfWork_[np] = h + 8 * rows;
   ctx_.longestRow = 0;
   for (std::size_t i = 0; i < np; ++i)
     ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);
@@ -362,6 +371,7 @@ void WcsphSolver::equationOfState(bool viscousVelocity) {
   }
   ctx_.pairs = &pairs_;
   ctx_.halfPairs = &half_;
+  ctx_.halfWork = &halfWork_;
   ctx_.moves = &moves_;
   ctx_.evolves = &evolves_;
   ctx_.kernel = kernel_.get();

@@ -122,6 +122,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
+  std::vector<std::size_t> halfWork_;  // SphContext::halfWork
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;
