@@ -26,14 +26,7 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     const std::size_t np = x.size();
     const Vec3 g = c.g;
     // The highest and the lowest fluid particle along -g.
-    scalar top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
-#pragma omp parallel for schedule(static) reduction(max : top) reduction(min : bottom)
-    for (std::size_t i = 0; i < np; ++i)
-      if (c.isFluid(i)) {
-        const scalar h = -g.dot(x[i]);
-        top = std::max(top, h);
-        bottom = std::min(bottom, h);
-      }
+    const scalar top = c.fluidTop, bottom = c.fluidBottom;
     const scalar k = c.rho0 / c.B, invGamma = 1 / c.gamma;
     rhoH_.resize(np);
     const scalar rho0 = c.rho0;

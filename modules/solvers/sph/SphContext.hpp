@@ -30,6 +30,9 @@ struct SphContext {
   scalar mass = 0;   // rho0 l0^d, the same for every particle
   scalar nu = 0;     // kinematic viscosity
   Vec3 g = Vec3::Zero();
+  // The highest and the lowest fluid particle along -g (-g . x), at the
+  // present positions.
+  scalar fluidTop = 0, fluidBottom = 0;
 
   const PairIndex* pairs = nullptr;            // full rows: j in the row of i and i in that of j
   const PairIndex* halfPairs = nullptr;        // each pair once, in the row of the lower index

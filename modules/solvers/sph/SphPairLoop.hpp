@@ -5,13 +5,20 @@
 // its terms adding to both particles: what they add to i (si) and to j (sj)
 // follows from the symmetry of the pair (grad_j W_ji = -grad_i W_ij), so each
 // pair's separation, kernel value and term is computed once for both. A pair
-// term of this loop:
+// term of this loop reads only what the loop gives it, the two particles'
+// state (SphSide: velocity, viscous velocity, rho, 1/rho, m p/rho^2, the
+// fourtakas rhoH, the fluid flag) and the pair (SphPair: x_ij, r^2, w'/r),
+// and is written once for a scalar pair and for a vector of pairs:
 //
 //   struct Term {
-//     struct I { ... };                  // what it reads of i, once a row
-//     I load(std::size_t i) const;
-//     template <int D> void pair(const I&, const SphPair&, SphSums& si, SphSums& sj) const;
+//     template <int D, class T>   // T: scalar, or eight in SIMD lanes
+//     void pair(const SphSideT<T>& i, const SphSideT<T>& j, const SphPairT<T>& p,
+//               SphSumsT<T>& si, SphSumsT<T>& sj) const;
 //   };
+//
+// so it may branch on T = scalar only, and selects (sphSelect) otherwise. A
+// term with a member rhoH (per-particle hydrostatic densities) has them
+// gathered too.
 //
 // The sums are accelerations (ax, ay, az) and density rates over m rho (r):
 // dU_i/dt = sum a (+ g), drho_i/dt = m rho_i sum r. Each thread adds the j
@@ -21,6 +28,11 @@
 // a viscosity and a density diffusion: SphFusedRates), the pairs are gathered
 // once for all: the fused evaluation of the rates. One term alone is a
 // model's own pass.
+//
+// Two builds of the rows: one pair at a time (pairRowsScalar, any CPU), and
+// eight at a time in AVX-512 (pairRowsAvx512, SphPairSimd.hpp), taken at run
+// time where the CPU has it (core/simd.hpp; SPUME_SIMD=off keeps the first).
+// They differ in the order of additions only (SphRun.Avx512PairsEqualTheScalarPairs).
 //
 // forEachRow: every row whole (the full list, each pair in both rows), for
 // models that read the kernel's w or work on one side only (XSPH, the wall
@@ -38,8 +50,8 @@
 //   };
 //
 // Each row's sums are its own, so the result does not depend on the thread
-// count. Rows go to the threads in contiguous blocks of about equal pair
-// counts (rowBlock).
+// count. Rows go to the threads in contiguous blocks of about equal work
+// (rowBlock).
 #include <omp.h>
 
 #include <algorithm>

@@ -244,6 +244,15 @@ void WcsphSolver::ensurePairs() {
   pairsCurrent_ = true;
 }
 
+// As ensurePairs, with the largest squared displacement of a fluid particle
+// since the list was built already known (from a pass of the caller's).
+void WcsphSolver::ensurePairs(scalar d2) {
+  if (pairsValid_ && pairsCurrent_) return;
+  PhaseTimer::Scope scope(timer_, "neighbours");
+  if (!pairsValid_ || std::sqrt(d2) > 0.5 * skin_ * kernel_->radius()) buildPairs();
+  pairsCurrent_ = true;
+}
+
 scalar WcsphSolver::maxDisplacement() const {
   const auto& x = c_.particles().positions();
   const std::size_t np = x.size();
@@ -327,7 +336,8 @@ void WcsphSolver::explicitStep() { integration_->step(*this, c_.time().deltaT())
 
 void WcsphSolver::postSolve() {
   // The written pressure goes with the final density; in the same pass the
-  // largest density variation and the fastest fluid particle.
+  // largest density variation, the fastest fluid particle and the largest
+  // displacement since the pair list was built.
   ParticleSet& p = c_.particles();
   const auto& rho = p.field<scalar>("rho");
   auto& pr = p.field<scalar>("p");
@@ -335,8 +345,10 @@ void WcsphSolver::postSolve() {
   const auto& type = p.types();
   const std::size_t np = p.size();
   const bool boundaryDensity = boundary_->evolvesDensity();
-  scalar largest = 0, u2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest, u2)
+  const auto& x = p.positions();
+  const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
+  scalar largest = 0, u2 = 0, d2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : largest, u2, d2)
   for (std::size_t i = 0; i < np; ++i) {
     const bool fluid = type[i] == ctx_.fluid;
     if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
@@ -345,51 +357,83 @@ void WcsphSolver::postSolve() {
     const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
     largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
     u2 = std::max(u2, U[i].squaredNorm());
+    if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
   }
-  ensurePairs();
+  ensurePairs(d2);
   boundary_->update(ctx_, p.field<scalar>("rho"), pr, Uv_);
   checkDensity(largest);
   umax_ = std::sqrt(u2);
   ++steps_;
 }
 
-void WcsphSolver::equationOfState(bool viscousVelocity) {
+void WcsphSolver::equationOfState() {
   ParticleSet& p = c_.particles();
   const auto& rho = p.field<scalar>("rho");
   auto& pr = p.field<scalar>("p");
-  const auto& U = p.field<Vec3>("U");
   const auto& type = p.types();
   const std::size_t np = p.size();
   const bool boundaryDensity = boundary_->evolvesDensity();
-  Uv_.resize(np);
-  // The viscous velocity starts as the velocity (the wall model then sets
-  // its walls'): in the same pass.
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
+  for (std::size_t i = 0; i < np; ++i)
     if (type[i] == ctx_.fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
-    if (viscousVelocity) Uv_[i] = U[i];
-  }
+  bindContext();
+}
+
+void WcsphSolver::bindContext() {
+  ParticleSet& p = c_.particles();
+  Uv_.resize(p.size());
   ctx_.pairs = &pairs_;
   ctx_.halfPairs = &half_;
   ctx_.halfWork = &halfWork_;
   ctx_.moves = &moves_;
   ctx_.evolves = &evolves_;
   ctx_.kernel = kernel_.get();
-  ctx_.type = &type;
+  ctx_.type = &p.types();
   ctx_.x = &p.positions();
   ctx_.U = &p.field<Vec3>("U");
-  ctx_.rho = &rho;
-  ctx_.p = &pr;
+  ctx_.rho = &p.field<scalar>("rho");
+  ctx_.p = &p.field<scalar>("p");
   ctx_.Uv = &Uv_;
 }
 
 void WcsphSolver::computeRates() {
-  ensurePairs();
-  PhaseTimer::Scope scope(timer_, "forces");
   ParticleSet& p = c_.particles();
-  equationOfState(true);
-  const auto& U = p.field<Vec3>("U");
   const std::size_t np = p.size();
+  const auto& U = p.field<Vec3>("U");
+  // One pass over the particles before the pairs: the equation of state,
+  // the viscous velocity and the position velocity start as the velocity,
+  // the fluid's extent along g, and how far a fluid particle has moved since
+  // the pair list was built (when that is to be checked).
+  scalar d2 = 0, top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
+  {
+    PhaseTimer::Scope scope(timer_, "forces");
+    const auto& rho = p.field<scalar>("rho");
+    auto& pr = p.field<scalar>("p");
+    const auto& x = p.positions();
+    const auto& type = p.types();
+    const bool boundaryDensity = boundary_->evolvesDensity();
+    const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
+    const Vec3 g = ctx_.g;
+    Uv_.resize(np);
+    dxdt_.resize(np);
+#pragma omp parallel for schedule(static) reduction(max : d2, top) reduction(min : bottom)
+    for (std::size_t i = 0; i < np; ++i) {
+      const bool fluid = type[i] == ctx_.fluid;
+      if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+      Uv_[i] = U[i];
+      dxdt_[i] = fluid ? U[i] : Vec3::Zero();
+      if (!fluid) continue;
+      const scalar h = -g.dot(x[i]);
+      top = std::max(top, h);
+      bottom = std::min(bottom, h);
+      if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+    }
+  }
+  ensurePairs(d2);
+  PhaseTimer::Scope scope(timer_, "forces");
+  bindContext();
+  ctx_.fluidTop = top;
+  ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
   const PressureContinuityTerm own;
   if (fused_) {
@@ -399,13 +443,10 @@ void WcsphSolver::computeRates() {
     viscosity_->add(ctx_, dUdt_);
     diffusion_->add(ctx_, drhodt_);
   }
-  dxdt_.resize(np);
   scalar a2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : a2)
-  for (std::size_t i = 0; i < np; ++i) {
-    dxdt_[i] = moves_[i] ? U[i] : Vec3::Zero();
+  for (std::size_t i = 0; i < np; ++i)
     if (moves_[i]) a2 = std::max(a2, dUdt_[i].squaredNorm());
-  }
   if (xsph_) xsph_->add(ctx_, dxdt_);
   maxAcceleration_ = std::sqrt(a2);
   // The integrator moves the particles next.

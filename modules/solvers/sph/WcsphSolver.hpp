@@ -94,8 +94,11 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   void ensurePairs();
   void buildPairs();
   scalar maxDisplacement() const;
-  // p from rho (Tait); with viscousVelocity, Uv = U as well.
-  void equationOfState(bool viscousVelocity = false);
+  // p from rho (Tait), then bindContext().
+  void equationOfState();
+  // The context's pointers to the present fields and lists.
+  void bindContext();
+  void ensurePairs(scalar maxDisplacement2);
   void checkDensity(scalar largestVariation);
   scalar maxFluidSpeed() const;
   void reorderParticles();
