@@ -18,7 +18,7 @@ class FusedRates final : public SphFusedRates {
  public:
   FusedRates(const SphViscosity& v, const SphDensityDiffusion& d)
       : v_(dynamic_cast<const Viscosity&>(v)), d_(dynamic_cast<const Diffusion&>(d)) {}
-  std::size_t evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
+  SphPassResult evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
                        std::vector<scalar>& drhodt) const override {
     return forEachPair(c, SphSumsTo::set, dUdt, drhodt, own, v_.term(c), d_.term(c));
   }

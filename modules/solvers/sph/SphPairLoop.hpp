@@ -220,6 +220,15 @@ inline T sphSelect(const M& mask, const T& a, const T& b) {
 // densities m rho r, the rest zero) or add (the sums added where they apply).
 enum class SphSumsTo { set, add };
 
+// What a pass of forEachPair reports: the neighbour relations inside the
+// support (twice the pairs: the interactions, counted as the full list would)
+// and, after a set pass, the largest |dU/dt|^2 of a moving particle (what
+// later passes add is not in it).
+struct SphPassResult {
+  std::size_t interactions = 0;
+  scalar maxAcceleration2 = 0;
+};
+
 namespace detail {
 
 // One thread's j-side sums.
@@ -336,8 +345,8 @@ namespace Spume {
 namespace detail {
 
 template <int D, class... Terms>
-std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
-                         const Terms&... terms) {
+SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
+                           const Terms&... terms) {
   const PairIndex& L = *c.halfPairs;
   const std::size_t np = L.particles();
   if (mode == SphSumsTo::set) {
@@ -360,7 +369,8 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
   table.assign(nt, nullptr);
   SphSumArrays** sums = table.data();  // the calling thread's table, for all threads
   std::size_t inside = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : inside)
+  scalar a2 = 0;
+#pragma omp parallel num_threads(nt) reduction(+ : inside) reduction(max : a2)
   {
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
@@ -397,6 +407,7 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
       }
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
+        if (moves[i]) a2 = std::max(a2, dUdt[i].squaredNorm());
         drhodt[i] = evolves[i] ? mass * rho[i] * rr : 0;
       } else {
         if (toU && moves[i]) dUdt[i] += a;
@@ -407,16 +418,15 @@ std::size_t forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>&
     mine.clean = true;
   }
   // Each pair is two neighbour relations (i of j and j of i).
-  return 2 * inside;
+  return {2 * inside, a2};
 }
 
 }  // namespace detail
 
 // Runs the pair terms over the half list; the sums go to dUdt and drhodt as
-// `mode` says. Returns the neighbour relations inside the support (twice the
-// pairs): the interactions, counted as the full list would.
+// `mode` says (SphPassResult: what it reports).
 template <class... Terms>
-std::size_t forEachPair(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
+SphPassResult forEachPair(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
                         const Terms&... terms) {
   return c.dim == 3 ? detail::forEachPairD<3>(c, mode, dUdt, drhodt, terms...)
                     : detail::forEachPairD<2>(c, mode, dUdt, drhodt, terms...);

@@ -44,8 +44,8 @@ class SphFusedRates {
   static constexpr const char* pluginName = "sphSolver";
   using Table = RunTimeSelectionTable<SphFusedRates, const SphViscosity&, const SphDensityDiffusion&>;
   virtual ~SphFusedRates() = default;
-  // Sets dUdt and drhodt; returns the interactions (forEachPair).
-  virtual std::size_t evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
+  // Sets dUdt and drhodt (forEachPair's set pass).
+  virtual SphPassResult evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
                                std::vector<scalar>& drhodt) const = 0;
 };
 

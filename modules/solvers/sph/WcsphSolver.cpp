@@ -436,17 +436,20 @@ void WcsphSolver::computeRates() {
   ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
   const PressureContinuityTerm own;
+  scalar a2 = 0;
   if (fused_) {
-    interactions_ += fused_->evaluate(ctx_, own, dUdt_, drhodt_);
+    const SphPassResult r = fused_->evaluate(ctx_, own, dUdt_, drhodt_);
+    interactions_ += r.interactions;
+    a2 = r.maxAcceleration2;
   } else {
-    interactions_ += forEachPair(ctx_, SphSumsTo::set, dUdt_, drhodt_, own);
+    interactions_ += forEachPair(ctx_, SphSumsTo::set, dUdt_, drhodt_, own).interactions;
     viscosity_->add(ctx_, dUdt_);
     diffusion_->add(ctx_, drhodt_);
-  }
-  scalar a2 = 0;
+    // The largest acceleration once the models have added theirs.
 #pragma omp parallel for schedule(static) reduction(max : a2)
-  for (std::size_t i = 0; i < np; ++i)
-    if (moves_[i]) a2 = std::max(a2, dUdt_[i].squaredNorm());
+    for (std::size_t i = 0; i < np; ++i)
+      if (moves_[i]) a2 = std::max(a2, dUdt_[i].squaredNorm());
+  }
   if (xsph_) xsph_->add(ctx_, dxdt_);
   maxAcceleration_ = std::sqrt(a2);
   // The integrator moves the particles next.
