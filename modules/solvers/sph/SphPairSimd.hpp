@@ -157,6 +157,19 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const
   }
 }
 
+// Adds (sum of ax's lanes, of ay's, of az's, of rr's) to the sums at t: the
+// four reductions in one (eight operations, not four times six).
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, __m512d ax, __m512d ay, __m512d az,
+                                                                  __m512d rr) {
+  const __m512d a = _mm512_add_pd(_mm512_unpacklo_pd(ax, ay), _mm512_unpackhi_pd(ax, ay));
+  const __m512d b = _mm512_add_pd(_mm512_unpacklo_pd(az, rr), _mm512_unpackhi_pd(az, rr));
+  const __m512d c = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), b);
+  const __m512d d = _mm512_permutex2var_pd(a, _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15), b);
+  const __m512d e = _mm512_add_pd(c, d);
+  const __m256d f = _mm256_add_pd(_mm512_castpd512_pd256(e), _mm512_extractf64x4_pd(e, 1));
+  _mm256_store_pd(&t.ax, _mm256_add_pd(_mm256_load_pd(&t.ax), f));
+}
+
 // gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions from
 // the records, transposed; the pairs inside the support compressed into r's
 // arrays (which have room for eight past the row). Returns how many.
@@ -295,11 +308,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
         (terms.template pair<D>(a, b, p, si, sj), ...);
         addSums(S, j, sj.ax, sj.ay, sj.az, sj.r);
       }
-      SphSums& t = S[row];
-      t.ax += _mm512_reduce_add_pd(si.ax);
-      t.ay += _mm512_reduce_add_pd(si.ay);
-      if constexpr (D == 3) t.az += _mm512_reduce_add_pd(si.az);
-      t.r += _mm512_reduce_add_pd(si.r);
+      addLaneSums(S[row], si.ax, si.ay, si.az, si.r);
     }
     i0 = i;
   }
