@@ -15,8 +15,10 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(SPUME_BUILD_TESTS "Build the unit tests and verification cases" ON)
 option(SPUME_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPUME_SANITIZE "Build the parser fuzz test with ASan and UBSan" ON)
-# Off by default: binaries then run on any x86-64. On: about 3% faster wcsph
-# steps here (2D dam break, 27 k particles, 2 threads), for this CPU only.
+# Off by default: binaries then run on any x86-64, and the hot loops that
+# have an AVX-512 build of their own (wcsph's pair rows, the SPH kernels'
+# row values: core/simd.hpp) take it at run time where the CPU has it. On:
+# the rest of the code for this CPU only too; binaries then need this CPU.
 option(SPUME_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
 if(SPUME_NATIVE)
   add_compile_options(-march=native)

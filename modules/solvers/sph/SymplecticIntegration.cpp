@@ -22,24 +22,24 @@ class SymplecticIntegration final : public SphTimeIntegration {
     const auto& evolves = s.evolves();
     const std::size_t np = x.size();
     s.computeRates();
-    x0_.resize(np);
-    U0_.resize(np);
-    rho0_.resize(np);
+    // The state at t^n is kept for the full step: the fields' storage moves
+    // to x0_, U0_, rho0_ (a swap, no copy) and the half step is written into
+    // the storage they held, every particle.
+    x0_.swap(x);
+    U0_.swap(U);
+    rho0_.swap(rho);
+    x.resize(np);
+    U.resize(np);
+    rho.resize(np);
     {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
       const auto& dxdt = s.positionVelocities();
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < np; ++i) {
-        // The state at t^n, kept for the full step (copied here, in parallel).
-        x0_[i] = x[i];
-        U0_[i] = U[i];
-        rho0_[i] = rho[i];
-        if (moves[i]) {
-          U[i] = U0_[i] + 0.5 * dt * a[i];
-          x[i] = x0_[i] + 0.5 * dt * dxdt[i];
-        }
-        if (evolves[i]) rho[i] = rho0_[i] + 0.5 * dt * drho[i];
+        U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
+        x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * dxdt[i]) : x0_[i];
+        rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
       }
     }
     s.computeRates();
