@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/simd.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
 
@@ -96,32 +97,37 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
 // values (the row call of wcsph's pair loops): from squared distances
 // inside, at and beyond the support, in 2D and 3D, w and f = w'/r are the
 // single evaluations (the kernels' own branch-free forms included), zero
-// beyond the support; at r = 0, f is finite (0 or its limit).
+// beyond the support; at r = 0, f is finite (0 or its limit). Both builds of
+// the row call: the AVX-512 one where the CPU has it (the default) and the
+// baseline one (allowAvx512(false)).
 TEST(Kernels, RowValuesMatchTheSingleEvaluations) {
-  for (const char* type : sphKernels)
-    for (int dim : {2, 3}) {
-      SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D");
-      auto k = makeKernel(type, dim, 0.1);
-      const scalar R = k->radius();
-      std::vector<scalar> r2;
-      for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * R, 2));  // 0 to 1.3 R, R itself included
-      std::vector<scalar> w(r2.size(), -1), f(r2.size(), -1), f2(r2.size(), -1);
-      k->values(r2.data(), r2.size(), w.data(), f.data());
-      k->values(r2.data(), r2.size(), nullptr, f2.data());
-      for (std::size_t a = 0; a < r2.size(); ++a) {
-        const scalar r = std::sqrt(r2[a]);
-        EXPECT_NEAR(w[a], k->w(r), 1e-12 * k->w(0)) << "r/R = " << r / R;
-        EXPECT_EQ(f[a], f2[a]);
-        if (r >= R) {
-          EXPECT_EQ(w[a], 0.0);
-          EXPECT_EQ(f[a], 0.0);
-        } else if (r > 0) {
-          EXPECT_NEAR(f[a], k->dwdr(r) / r, 1e-9 * std::abs(k->dwdr(r) / r) + 1e-12) << "r/R = " << r / R;
-        } else {
-          EXPECT_TRUE(std::isfinite(f[a]));
+  for (const bool avx512 : {true, false})
+    for (const char* type : sphKernels)
+      for (int dim : {2, 3}) {
+        allowAvx512(avx512);
+        SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
+        auto k = makeKernel(type, dim, 0.1);
+        const scalar R = k->radius();
+        std::vector<scalar> r2;
+        for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * R, 2));  // 0 to 1.3 R, R itself included
+        std::vector<scalar> w(r2.size(), -1), f(r2.size(), -1), f2(r2.size(), -1);
+        k->values(r2.data(), r2.size(), w.data(), f.data());
+        k->values(r2.data(), r2.size(), nullptr, f2.data());
+        for (std::size_t a = 0; a < r2.size(); ++a) {
+          const scalar r = std::sqrt(r2[a]);
+          EXPECT_NEAR(w[a], k->w(r), 1e-12 * k->w(0)) << "r/R = " << r / R;
+          EXPECT_EQ(f[a], f2[a]);
+          if (r >= R) {
+            EXPECT_EQ(w[a], 0.0);
+            EXPECT_EQ(f[a], 0.0);
+          } else if (r > 0) {
+            EXPECT_NEAR(f[a], k->dwdr(r) / r, 1e-9 * std::abs(k->dwdr(r) / r) + 1e-12) << "r/R = " << r / R;
+          } else {
+            EXPECT_TRUE(std::isfinite(f[a]));
+          }
         }
+        allowAvx512(true);
       }
-    }
 }
 
 TEST(Kernels, MpsKernelIsFiniteAtZeroDistance) {
