@@ -25,8 +25,8 @@ class ArtificialViscosity final : public SphViscosity {
   struct Term : SphViscousTerm {
     using SphViscousTerm::SphViscousTerm;
     template <int D, class T>
-    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p,
-                                     SphSumsT<T>& si, SphSumsT<T>& sj) const {
+    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p, SphSumsT<T>& si,
+                                     SphSumsT<T>& sj) const {
       T vr = (a.vx - b.vx) * p.dx + (a.vy - b.vy) * p.dy;
       if constexpr (D == 3) vr += (a.vz - b.vz) * p.dz;
       // Approaching pairs only; -m Pi grad W with Pi = -alpha c0 h mu / rho_ij,

@@ -19,8 +19,8 @@ class LaminarViscosity final : public SphViscosity {
   struct Term : SphViscousTerm {
     using SphViscousTerm::SphViscousTerm;
     template <int D, class T>
-    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p,
-                                     SphSumsT<T>& si, SphSumsT<T>& sj) const {
+    [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p, SphSumsT<T>& si,
+                                     SphSumsT<T>& sj) const {
       // x_ij . grad_i W = f |x_ij|^2 (negative); symmetric in i and j, the
       // velocity difference antisymmetric. (rho_i + rho_j)/(rho_i rho_j).
       const T s = k * (a.rho + b.rho) * a.invRho * b.invRho * p.f * p.r2 / (p.r2 + eta2);

@@ -34,8 +34,8 @@ struct SphContext {
   // present positions.
   scalar fluidTop = 0, fluidBottom = 0;
 
-  const PairIndex* pairs = nullptr;            // full rows: j in the row of i and i in that of j
-  const PairIndex* halfPairs = nullptr;        // each pair once, in the row of the lower index
+  const PairIndex* pairs = nullptr;      // full rows: j in the row of i and i in that of j
+  const PairIndex* halfPairs = nullptr;  // each pair once, in the row of the lower index
   // The work of the half list's rows before each row (its pairs and a fixed
   // cost a row that has any), for sharing rows out; null: the pairs alone.
   const std::vector<std::size_t>* halfWork = nullptr;

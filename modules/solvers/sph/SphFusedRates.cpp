@@ -19,7 +19,7 @@ class FusedRates final : public SphFusedRates {
   FusedRates(const SphViscosity& v, const SphDensityDiffusion& d)
       : v_(dynamic_cast<const Viscosity&>(v)), d_(dynamic_cast<const Diffusion&>(d)) {}
   SphPassResult evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
-                       std::vector<scalar>& drhodt) const override {
+                         std::vector<scalar>& drhodt) const override {
     return forEachPair(c, SphSumsTo::set, dUdt, drhodt, own, v_.term(c), d_.term(c));
   }
 

@@ -292,8 +292,17 @@ struct SphState {
     P = pp;
   }
   SphSide side(std::size_t k) const {
-    return {U[3 * k],  U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1],          Uv[3 * k + 2],
-            rho[k],    invRho[k],    P[k],         rhoH ? rhoH[k] : rho0, type[k] == fluid ? scalar(1) : scalar(0)};
+    return {U[3 * k],
+            U[3 * k + 1],
+            U[3 * k + 2],
+            Uv[3 * k],
+            Uv[3 * k + 1],
+            Uv[3 * k + 2],
+            rho[k],
+            invRho[k],
+            P[k],
+            rhoH ? rhoH[k] : rho0,
+            type[k] == fluid ? scalar(1) : scalar(0)};
   }
 };
 
@@ -427,7 +436,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
 // `mode` says (SphPassResult: what it reports).
 template <class... Terms>
 SphPassResult forEachPair(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
-                        const Terms&... terms) {
+                          const Terms&... terms) {
   return c.dim == 3 ? detail::forEachPairD<3>(c, mode, dUdt, drhodt, terms...)
                     : detail::forEachPairD<2>(c, mode, dUdt, drhodt, terms...);
 }

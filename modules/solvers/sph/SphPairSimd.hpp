@@ -138,7 +138,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void transpose4(const __m256d 
 
 // Adds lane l of (ax, ay, az, r) to S[j[l]], lanes in order.
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const label* j, __m512d ax, __m512d ay,
-                                                              __m512d az, __m512d rr) {
+                                                               __m512d az, __m512d rr) {
   const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
   const __m512d t0 = _mm512_unpacklo_pd(ax, ay), t1 = _mm512_unpackhi_pd(ax, ay);
@@ -147,10 +147,9 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const
   const __m512d w1 = _mm512_permutex2var_pd(t0, hi, t2);  // lanes 2 | 6
   const __m512d w2 = _mm512_permutex2var_pd(t1, lo, t3);  // lanes 1 | 5
   const __m512d w3 = _mm512_permutex2var_pd(t1, hi, t3);  // lanes 3 | 7
-  const __m256d s[8] = {_mm512_castpd512_pd256(w0),       _mm512_castpd512_pd256(w2),
-                        _mm512_castpd512_pd256(w1),       _mm512_castpd512_pd256(w3),
-                        _mm512_extractf64x4_pd(w0, 1),    _mm512_extractf64x4_pd(w2, 1),
-                        _mm512_extractf64x4_pd(w1, 1),    _mm512_extractf64x4_pd(w3, 1)};
+  const __m256d s[8] = {_mm512_castpd512_pd256(w0),    _mm512_castpd512_pd256(w2),    _mm512_castpd512_pd256(w1),
+                        _mm512_castpd512_pd256(w3),    _mm512_extractf64x4_pd(w0, 1), _mm512_extractf64x4_pd(w2, 1),
+                        _mm512_extractf64x4_pd(w1, 1), _mm512_extractf64x4_pd(w3, 1)};
   for (int l = 0; l < 8; ++l) {
     scalar* t = &S[j[l]].ax;
     _mm256_store_pd(t, _mm256_add_pd(_mm256_load_pd(t), s[l]));
@@ -160,7 +159,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const
 // Adds (sum of ax's lanes, of ay's, of az's, of rr's) to the sums at t: the
 // four reductions in one (eight operations, not four times six).
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, __m512d ax, __m512d ay, __m512d az,
-                                                                  __m512d rr) {
+                                                                   __m512d rr) {
   const __m512d a = _mm512_add_pd(_mm512_unpacklo_pd(ax, ay), _mm512_unpackhi_pd(ax, ay));
   const __m512d b = _mm512_add_pd(_mm512_unpacklo_pd(az, rr), _mm512_unpackhi_pd(az, rr));
   const __m512d c = _mm512_permutex2var_pd(a, _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), b);
@@ -174,9 +173,9 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
 // the records, transposed; the pairs inside the support compressed into r's
 // arrays (which have room for eight past the row). Returns how many.
 template <int D>
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i,
-                                                                        const label* jb, const label* je,
-                                                                        scalar r2max, const SphRow& r) {
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i, const label* jb,
+                                                                          const label* je, scalar r2max,
+                                                                          const SphRow& r) {
   const __m512d xi = _mm512_set1_pd(X[i].x()), yi = _mm512_set1_pd(X[i].y()), zi = _mm512_set1_pd(X[i].z());
   const __m512d limit = _mm512_set1_pd(r2max);
   std::size_t n = 0;
@@ -223,19 +222,28 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(
   const scalar* v = a.v;
 #define SPUME_ALL(s) _mm512_set1_pd(s)
   if constexpr (D == 3)
-    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]),    SPUME_ALL(v[2]), SPUME_ALL(v[3]),    SPUME_ALL(v[4]),   SPUME_ALL(v[5]),
-            SPUME_ALL(v[6]), SPUME_ALL(b->v[0]), SPUME_ALL(v[7]), SPUME_ALL(b->v[1]), SPUME_ALL(b->v[2])};
+    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]),    SPUME_ALL(v[2]),   SPUME_ALL(v[3]),
+            SPUME_ALL(v[4]), SPUME_ALL(v[5]),    SPUME_ALL(v[6]),   SPUME_ALL(b->v[0]),
+            SPUME_ALL(v[7]), SPUME_ALL(b->v[1]), SPUME_ALL(b->v[2])};
   else
-    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]), _mm512_setzero_pd(), SPUME_ALL(v[2]),
-            SPUME_ALL(v[3]), _mm512_setzero_pd(), SPUME_ALL(v[4]), SPUME_ALL(v[6]),
-            SPUME_ALL(v[5]), SPUME_ALL(v[7]), SPUME_ALL(v[7] > 0 ? 1.0 : 0.0)};
+    return {SPUME_ALL(v[0]),
+            SPUME_ALL(v[1]),
+            _mm512_setzero_pd(),
+            SPUME_ALL(v[2]),
+            SPUME_ALL(v[3]),
+            _mm512_setzero_pd(),
+            SPUME_ALL(v[4]),
+            SPUME_ALL(v[6]),
+            SPUME_ALL(v[5]),
+            SPUME_ALL(v[7]),
+            SPUME_ALL(v[7] > 0 ? 1.0 : 0.0)};
 #undef SPUME_ALL
 }
 
 // The sides of particles j[0..7], one a lane.
 template <int D>
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(const SphRecordA* A,
-                                                                            const SphRecordB* B, const label* j) {
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(const SphRecordA* A, const SphRecordB* B,
+                                                                            const label* j) {
   __m512d a[8];
   for (int l = 0; l < 8; ++l) a[l] = _mm512_load_pd(A[j[l]].v);
   transpose8(a);
@@ -247,8 +255,17 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
     return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], b[0], a[7], b[1], b[2]};
   } else {
     const __mmask8 fluid = _mm512_cmp_pd_mask(a[7], _mm512_setzero_pd(), _CMP_GT_OQ);
-    return {a[0], a[1], _mm512_setzero_pd(), a[2], a[3], _mm512_setzero_pd(),
-            a[4], a[6], a[5], a[7], _mm512_maskz_mov_pd(fluid, _mm512_set1_pd(1.0))};
+    return {a[0],
+            a[1],
+            _mm512_setzero_pd(),
+            a[2],
+            a[3],
+            _mm512_setzero_pd(),
+            a[4],
+            a[6],
+            a[5],
+            a[7],
+            _mm512_maskz_mov_pd(fluid, _mm512_set1_pd(1.0))};
   }
 }
 

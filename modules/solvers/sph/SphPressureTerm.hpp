@@ -46,7 +46,7 @@ class SphFusedRates {
   virtual ~SphFusedRates() = default;
   // Sets dUdt and drhodt (forEachPair's set pass).
   virtual SphPassResult evaluate(const SphContext& c, const PressureContinuityTerm& own, std::vector<Vec3>& dUdt,
-                               std::vector<scalar>& drhodt) const = 0;
+                                 std::vector<scalar>& drhodt) const = 0;
 };
 
 }  // namespace Spume
