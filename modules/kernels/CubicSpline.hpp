@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/simd.hpp"
 #include "numerics/Kernel.hpp"
 
 namespace Spume {
@@ -35,17 +34,6 @@ class CubicSpline final : public KernelBase<CubicSpline> {
   // at q = 0 the numerator is exactly 0 and q is replaced by a tiny number,
   // so f = 0 there. An AVX-512 build of it runs where the CPU has that
   // (core/simd.hpp).
-  void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
-#ifdef SPUME_AVX512_BUILD
-    if (useAvx512()) return valuesAvx512(r2, n, w, f);
-#endif
-    rowValues(r2, n, w, f);
-  }
-
- private:
-  SPUME_AVX512_TARGET void valuesAvx512(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
-    rowValues(r2, n, w, f);
-  }
   [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
     const scalar invH = invH_, sigma = sigma_, cf = sigma_ * invH_ * invH_;
     if (w) {
@@ -64,6 +52,7 @@ class CubicSpline final : public KernelBase<CubicSpline> {
     }
   }
 
+ private:
   scalar invH_, sigma_;
 };
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/simd.hpp"
 #include "numerics/Kernel.hpp"
 
 namespace Spume {
@@ -39,17 +38,6 @@ class WendlandC2 final : public KernelBase<WendlandC2> {
   // pair loops of wcsph spend their kernel time here): a = max(1 - q/2, 0) as
   // (t + |t|)/2, exact; at r = 0, f is its limit -5 sigma/h^2. An AVX-512
   // build of it runs where the CPU has that (core/simd.hpp).
-  void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
-#ifdef SPUME_AVX512_BUILD
-    if (useAvx512()) return valuesAvx512(r2, n, w, f);
-#endif
-    rowValues(r2, n, w, f);
-  }
-
- private:
-  SPUME_AVX512_TARGET void valuesAvx512(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
-    rowValues(r2, n, w, f);
-  }
   [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
     const scalar cf = -5 * sigma_ * invH_ * invH_, invH = invH_, sigma = sigma_;
     if (w) {
@@ -66,6 +54,7 @@ class WendlandC2 final : public KernelBase<WendlandC2> {
     }
   }
 
+ private:
   scalar invH_, sigma_;
 };
 

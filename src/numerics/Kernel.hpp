@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/simd.hpp"
 #include "particles/NeighbourList.hpp"
 #include "registry/RunTimeSelectionTable.hpp"
 
@@ -77,16 +78,31 @@ class KernelBase : public Kernel {
       out[k] = r > 0 ? Vec3(-self().dwdrImpl(r) / r * list.rij[k]) : Vec3::Zero();
     }
   }
+  // A kernel may give the row call as a branch-free loop of its own,
+  //   [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const;
+  // (public), which the compiler vectorises; it then runs in an AVX-512
+  // build too where the CPU has that (core/simd.hpp). Otherwise the row is
+  // the single evaluations one by one.
   void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
-    if (w)
-      for (std::size_t k = 0; k < n; ++k) w[k] = self().wImpl(std::sqrt(r2[k]));
-    for (std::size_t k = 0; k < n; ++k) {
-      const scalar r = std::sqrt(r2[k]);
-      f[k] = r > 0 ? dwdrOverR(r) : 0;
+    if constexpr (requires { self().rowValues(r2, n, w, f); }) {
+#ifdef SPUME_AVX512_BUILD
+      if (useAvx512()) return valuesAvx512(r2, n, w, f);
+#endif
+      self().rowValues(r2, n, w, f);
+    } else {
+      if (w)
+        for (std::size_t k = 0; k < n; ++k) w[k] = self().wImpl(std::sqrt(r2[k]));
+      for (std::size_t k = 0; k < n; ++k) {
+        const scalar r = std::sqrt(r2[k]);
+        f[k] = r > 0 ? dwdrOverR(r) : 0;
+      }
     }
   }
 
  private:
+  SPUME_AVX512_TARGET void valuesAvx512(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
+    if constexpr (requires { self().rowValues(r2, n, w, f); }) self().rowValues(r2, n, w, f);
+  }
   const Derived& self() const { return static_cast<const Derived&>(*this); }
   // w'(r)/r: a kernel may give it without the division (fImpl).
   scalar dwdrOverR(scalar r) const {
