@@ -12,16 +12,16 @@ class DynamicBoundary final : public SphBoundary {
  public:
   explicit DynamicBoundary(const Dictionary&) {}
   bool evolvesDensity() const override { return true; }
+  // Walls at rest with their own (zero) velocity in the viscous terms.
+  bool viscousVelocityIsVelocity() const override { return true; }
   void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
-              std::vector<Vec3>& Uv) const override {
-    const auto& U = *c.U;
+              std::vector<Vec3>&) const override {
     const std::size_t np = rho.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if (c.isFluid(i)) continue;
       if (rho[i] < c.rho0) rho[i] = c.rho0;
       p[i] = c.pressure(rho[i]);
-      Uv[i] = U[i];
     }
   }
 };

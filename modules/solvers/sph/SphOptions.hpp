@@ -28,6 +28,10 @@ class SphBoundary {
   // True when boundary particles carry their own density through the
   // continuity equation (dynamic boundary particles).
   virtual bool evolvesDensity() const = 0;
+  // True when the viscous terms see every particle's own velocity (Uv = U):
+  // the solver then gives them U itself and keeps no copy, and update()
+  // leaves Uv alone.
+  virtual bool viscousVelocityIsVelocity() const { return false; }
   // Set rho, p and the viscous velocity Uv of every boundary particle from
   // the present state (fluid p already follows from its density).
   virtual void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,

@@ -381,7 +381,8 @@ void WcsphSolver::equationOfState() {
 
 void WcsphSolver::bindContext() {
   ParticleSet& p = c_.particles();
-  Uv_.resize(p.size());
+  const bool own = boundary_->viscousVelocityIsVelocity();
+  Uv_.resize(own ? 0 : p.size());
   ctx_.pairs = &pairs_;
   ctx_.halfPairs = &half_;
   ctx_.halfWork = &halfWork_;
@@ -393,7 +394,7 @@ void WcsphSolver::bindContext() {
   ctx_.U = &p.field<Vec3>("U");
   ctx_.rho = &p.field<scalar>("rho");
   ctx_.p = &p.field<scalar>("p");
-  ctx_.Uv = &Uv_;
+  ctx_.Uv = own ? &p.field<Vec3>("U") : &Uv_;
 }
 
 void WcsphSolver::computeRates() {
@@ -413,14 +414,15 @@ void WcsphSolver::computeRates() {
     const auto& type = p.types();
     const bool boundaryDensity = boundary_->evolvesDensity();
     const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
+    const bool copyU = !boundary_->viscousVelocityIsVelocity();
     const Vec3 g = ctx_.g;
-    Uv_.resize(np);
+    Uv_.resize(copyU ? np : 0);
     dxdt_.resize(np);
 #pragma omp parallel for schedule(static) reduction(max : d2, top) reduction(min : bottom)
     for (std::size_t i = 0; i < np; ++i) {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
-      Uv_[i] = U[i];
+      if (copyU) Uv_[i] = U[i];
       dxdt_[i] = fluid ? U[i] : Vec3::Zero();
       if (!fluid) continue;
       const scalar h = -g.dot(x[i]);
