@@ -32,12 +32,16 @@
 # j) in every evaluation of the rates (symplectic evaluates twice a step),
 # although the pair loop computes it once for both; as spumeRun reports them.
 # pairs/p is that per particle and step (DualSPHysics counts neighbours per
-# particle once a step: divide by 2 to compare). forces and search are the
-# solver's phases in ms per step: forces the evaluation of the rates (the
-# per-particle passes, equation of state and wall model, and the pair loop
-# with the kernel values), search the Verlet list's rebuilds (a search of
-# the fluid rows), its displacement checks and the reordering by cell every
-# 50 steps. OMP_WAIT_POLICY is left as set: unset (libgomp spins a while,
+# particle once a step: with symplectic that is half of ours, with verlet
+# the same). forces and search are the solver's phases in ms per step,
+# averaged over all steps, the first included (its first search and first
+# touch of fresh memory: about 0.2 ms a step of search here): forces the
+# evaluation of the rates (the per-particle passes, equation of state and
+# wall model, and the pair loop with the kernel values), search the Verlet
+# list's rebuilds (a search of the fluid rows), its displacement checks and
+# the reordering by cell every 50 steps. The pair loop is the AVX-512 one
+# where the CPU has it; SPUME_SIMD=off in the environment runs the scalar
+# one. OMP_WAIT_POLICY is left as set: unset (libgomp spins a while,
 # then sleeps) and ACTIVE give the same times here, PASSIVE (threads sleep at
 # once: kinder to a shared machine) is 10-20% slower.
 set -euo pipefail
