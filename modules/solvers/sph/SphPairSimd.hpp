@@ -1,20 +1,22 @@
 #pragma once
-// The AVX-512 build of forEachPair's rows (SphPairLoop.hpp): eight pairs of
-// a row at a time through the same pair terms, instantiated with T = eight doubles (SphV8).
+// The AVX-512 build of forEachPair's rows (SphPairLoop.hpp, which includes
+// this file): eight pairs of a row at a time through the same pair terms,
+// instantiated with T = eight doubles (SphV8).
 //
 // Why not let the compiler vectorise the scalar loop: the j data would come
 // through gathers, which on this kind of CPU load no faster than one element
-// a cycle, and a row has 10-20 pairs. Here each particle's state is one
-// 64-byte record (ux uy uz vx vy vz rho P) and one 32-byte record (1/rho
-// rhoH fluid 0), written once an evaluation; eight records load as eight
-// vectors and a transposition in registers turns them into eight lanes of
-// each field. The j sums go back the same way: four fields transposed into
-// eight 32-byte sums, each added to its particle (in lane order, so lanes
-// that share a particle add up correctly).
+// every two cycles, and a row has 10-20 pairs. Here each particle's state is
+// written once an evaluation into records (SphRecordA, B below); eight
+// records load as eight vectors and a transposition in registers turns them
+// into eight lanes of each field. The j sums go back the same way: four
+// fields transposed into eight 32-byte sums, each added to its particle (in
+// lane order, so lanes that share a particle add up correctly).
 //
 // A row is padded to a multiple of eight with pairs of i with itself at zero
 // separation (j = i, x_ij = 0, r^2 = 0): every term carries x_ij, r^2 or
-// u_i - u_i, so they add exactly zero.
+// u_i - u_i, so they add exactly zero. The rows of a batch are compacted
+// (inside the support) side by side and the kernel evaluated for the batch
+// in one call.
 //
 // The functions carry the target attribute; the CPU is asked at run time
 // (simdPairs), so a build runs on any x86-64 and takes AVX-512 where it is.
@@ -52,8 +54,8 @@ inline bool simdPairs() { return useAvx512(); }
 
 // A particle's state in records: in 3D A = (ux uy uz vx vy vz rho P) and
 // B = (1/rho rhoH fluid 0); in 2D A alone, (ux uy vx vy rho P 1/rho rhoH'),
-// rhoH' = rhoH for fluid, -1 for the rest (densities are positive: the sign
-// is the fluid flag). P = m p/rho^2. Positions are read where they are.
+// rhoH' = rhoH for fluid, -1 for the rest (a density is never negative: the
+// sign is the fluid flag). P = m p/rho^2. Positions are read where they are.
 struct alignas(64) SphRecordA {
   scalar v[8];
 };
@@ -169,8 +171,8 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
   _mm256_store_pd(&t.ax, _mm256_add_pd(_mm256_load_pd(&t.ax), f));
 }
 
-// gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions from
-// the records, transposed; the pairs inside the support compressed into r's
+// gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions by
+// masked loads, transposed; the pairs inside the support compressed into r's
 // arrays (which have room for eight past the row). Returns how many.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i, const label* jb,
@@ -236,7 +238,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(
             SPUME_ALL(v[6]),
             SPUME_ALL(v[5]),
             SPUME_ALL(v[7]),
-            SPUME_ALL(v[7] > 0 ? 1.0 : 0.0)};
+            SPUME_ALL(v[7] >= 0 ? 1.0 : 0.0)};
 #undef SPUME_ALL
 }
 
@@ -254,7 +256,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
     transpose4(rb, b);
     return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], b[0], a[7], b[1], b[2]};
   } else {
-    const __mmask8 fluid = _mm512_cmp_pd_mask(a[7], _mm512_setzero_pd(), _CMP_GT_OQ);
+    const __mmask8 fluid = _mm512_cmp_pd_mask(a[7], _mm512_setzero_pd(), _CMP_GE_OQ);
     return {a[0],
             a[1],
             _mm512_setzero_pd(),
