@@ -187,10 +187,11 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
     const label* jj = k;
     __mmask8 valid = 0xFF;
     if (left < 8) {
-      // The last lanes: i itself (a valid index), masked out.
-      for (std::size_t l = 0; l < 8; ++l) tail[l] = l < left ? k[l] : static_cast<label>(i);
-      jj = tail;
+      // The last lanes: particle 0 (a valid index: the list is not read past
+      // its end), masked out.
       valid = static_cast<__mmask8>((1u << left) - 1);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(tail), _mm256_maskz_loadu_epi32(valid, k));
+      jj = tail;
     }
     __m256d xr[8];
     // x y z of each (a masked load: the last particle's fourth double is
