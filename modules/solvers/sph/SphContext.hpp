@@ -47,8 +47,10 @@ struct SphContext {
   const std::vector<label>* type = nullptr;
   label fluid = 0;
   const std::vector<Vec3>* x = nullptr;
-  const std::vector<Vec3>* U = nullptr;   // velocity (boundaries: their own, zero when fixed)
-  const std::vector<Vec3>* Uv = nullptr;  // velocity seen by the viscous terms (boundaries: wall model's)
+  const std::vector<Vec3>* U = nullptr;  // velocity (boundaries: their own, zero when fixed)
+  // Velocity seen by the viscous terms (boundaries: the wall model's; U
+  // itself when the wall model says they are the same).
+  const std::vector<Vec3>* Uv = nullptr;
   const std::vector<scalar>* rho = nullptr;
   const std::vector<scalar>* p = nullptr;
 

@@ -32,8 +32,9 @@ class SphBoundary {
   // the solver then gives them U itself and keeps no copy, and update()
   // leaves Uv alone.
   virtual bool viscousVelocityIsVelocity() const { return false; }
-  // Set rho, p and the viscous velocity Uv of every boundary particle from
-  // the present state (fluid p already follows from its density).
+  // Set rho, p and (unless viscousVelocityIsVelocity) the viscous velocity
+  // Uv of every boundary particle from the present state (fluid p already
+  // follows from its density).
   virtual void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
                       std::vector<Vec3>& Uv) const = 0;
 };
