@@ -313,3 +313,26 @@ TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
     }
   }
 }
+
+// The pair loop's row blocks go to whichever thread is free, and their sums
+// are added up in block order (SphBlocks.hpp): the motion is the same to the
+// last bit whatever the thread count, for both builds of the rows and both
+// wall treatments, 2D and 3D.
+TEST(SphRun, ResultsDoNotDependOnTheThreadCount) {
+  std::string log;
+  int k = 0;
+  for (const std::size_t c : {std::size_t{0}, std::size_t{2}, std::size_t{4}}) {
+    for (const std::string simd : {"", "SPUME_SIMD=off "}) {
+      const Combo& m = combos[c];
+      SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " " + simd);
+      const ParticleSet one = runWith(m, "yes", "threads1_" + std::to_string(k), simd + "OMP_NUM_THREADS=1", log);
+      const ParticleSet three = runWith(m, "yes", "threads3_" + std::to_string(k), simd + "OMP_NUM_THREADS=3", log);
+      ++k;
+      ASSERT_EQ(one.size(), three.size());
+      EXPECT_EQ(one.ids(), three.ids());
+      EXPECT_EQ(one.positions(), three.positions());
+      EXPECT_EQ(one.field<Vec3>("U"), three.field<Vec3>("U"));
+      EXPECT_EQ(one.field<scalar>("rho"), three.field<scalar>("rho"));
+    }
+  }
+}

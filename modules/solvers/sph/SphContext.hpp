@@ -13,6 +13,7 @@
 #include <cmath>
 #include <vector>
 
+#include "SphBlocks.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourList.hpp"
 
@@ -36,9 +37,9 @@ struct SphContext {
 
   const PairIndex* pairs = nullptr;      // full rows: j in the row of i and i in that of j
   const PairIndex* halfPairs = nullptr;  // each pair once, in the row of the lower index
-  // The work of the half list's rows before each row (its pairs and a fixed
-  // cost a row that has any), for sharing rows out; null: the pairs alone.
-  const std::vector<std::size_t>* halfWork = nullptr;
+  // The half list's rows in blocks, and the slots of their sums
+  // (forEachPair).
+  const SphBlocks* blocks = nullptr;
   std::size_t longestRow = 0;                  // of either list
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances

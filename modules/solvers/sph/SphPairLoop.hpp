@@ -59,6 +59,7 @@
 #include <tuple>
 #include <vector>
 
+#include "SphBlocks.hpp"
 #include "SphContext.hpp"
 #include "numerics/Kernel.hpp"
 
@@ -69,6 +70,7 @@ struct SphRow {
   std::size_t n = 0;  // pairs inside the support
   // Per pair k < n: neighbour, x_ij components (z only in 3D), r^2, w, w'/r.
   label* j = nullptr;
+  label* slot = nullptr;  // forEachPair's AVX-512 rows: where j's sums go
   scalar *dx = nullptr, *dy = nullptr, *dz = nullptr, *r2 = nullptr, *w = nullptr, *f = nullptr;
 };
 
@@ -76,16 +78,18 @@ namespace detail {
 
 // Per-thread storage of one row; sized for the longest row.
 struct SphRowBuffer {
-  std::vector<label> j;
+  std::vector<label> j, slot;
   std::vector<scalar> dx, dy, dz, r2, w, f;
   void reserve(std::size_t n) {
     if (j.size() >= n) return;
     for (auto* v : {&dx, &dy, &dz, &r2, &w, &f}) v->resize(n);
     j.resize(n);
+    slot.resize(n);
   }
   SphRow row() {
     SphRow r;
     r.j = j.data();
+    r.slot = slot.data();
     r.dx = dx.data();
     r.dy = dy.data();
     r.dz = dz.data();
@@ -96,24 +100,11 @@ struct SphRowBuffer {
   }
 };
 
-// The rows of block t of n: a contiguous block holding about 1/n of the
-// work, fixed by the block count. work[i] is the work of the rows before i
-// (np + 1 entries, increasing): by default the pairs (the row offsets; rows
-// differ in length: those of wall particles are short).
-inline std::pair<std::size_t, std::size_t> rowBlock(const std::size_t* work, std::size_t np, int t, int n) {
-  const std::size_t total = work[np];
-  const auto at = [&](int u) {
-    if (u >= n) return np;
-    const std::size_t target = total * static_cast<std::size_t>(u) / static_cast<std::size_t>(n);
-    return static_cast<std::size_t>(std::lower_bound(work, work + np, target) - work);
-  };
-  return {t == 0 ? 0 : at(t), at(t + 1)};
-}
+// By pairs (the row offsets; rows differ in length: those of wall particles
+// are short).
 inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, int n) {
-  return rowBlock(L.offsets.data(), L.particles(), t, n);
+  return rowBlock(L.offsets.data(), L.particles(), static_cast<std::size_t>(t), static_cast<std::size_t>(n));
 }
-
-inline constexpr int blocksPerThread = 8;
 
 // The neighbours j in [jb, je) of particle i that lie inside the support,
 // with x_ij and r^2, into r's arrays; returns how many. Every pair is
@@ -231,22 +222,17 @@ struct SphPassResult {
 
 namespace detail {
 
-// One thread's j-side sums.
-struct SphSumArrays {
-  // Per particle: the sums of the rates (the acceleration's components, the
-  // density rate's r), side by side: two particles a cache line.
-  std::vector<SphSums> s;
-  // The reduction that reads the sums leaves zeros behind (clean): the next
-  // call then need not clear them.
-  bool clean = false;
-  void zero(std::size_t n) {
-    if (clean && s.size() == n) return;
-    s.assign(n, SphSums{});
-  }
-};
+// The slots of forEachPair's blocks (SphBlocks): written by the blocks, read
+// by the reduction; kept from call to call (no allocation a call).
+inline std::vector<SphSums>& blockSums() {
+  static std::vector<SphSums> s;
+  return s;
+}
 
-inline SphSumArrays& threadSums() {
-  static thread_local SphSumArrays s;
+// A thread's part of the reduction: the sums of its particles, block after
+// block.
+inline std::vector<SphSums>& reductionSums() {
+  static thread_local std::vector<SphSums> s;
   return s;
 }
 
@@ -306,11 +292,13 @@ struct SphState {
   }
 };
 
-// The rows [lo, hi) of the half list through the terms, one pair at a time;
-// the j sums into S, the i sums too. Returns the pairs inside the support.
+// The rows [lo, hi) of the half list (a block of SphBlocks) through the
+// terms, one pair at a time; the sums of particle k into S[k + sh[type k]]
+// (the block's slots). Returns the pairs inside the support.
 template <int D, class... Terms>
 std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t lo, std::size_t hi, SphRow& r,
-                           SphSums* S, const Terms&... terms) {
+                           SphSums* S, const long* sh, const Terms&... terms) {
+  const label* type = c.type->data();
   const PairIndex& L = *c.halfPairs;
   const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
@@ -330,13 +318,13 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
       const SphSide b = st.side(static_cast<std::size_t>(j));
       SphSumsT<scalar> sj;
       (terms.template pair<D>(a, b, p, si, sj), ...);
-      SphSums& t = S[j];
+      SphSums& t = S[j + sh[type[j]]];
       t.ax += sj.ax;
       t.ay += sj.ay;
       if constexpr (D == 3) t.az += sj.az;
       t.r += sj.r;
     }
-    SphSums& t = S[i];
+    SphSums& t = S[static_cast<long>(i) + sh[type[i]]];
     t.ax += si.ax;
     t.ay += si.ay;
     if constexpr (D == 3) t.az += si.az;
@@ -357,6 +345,7 @@ template <int D, class... Terms>
 SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
                            const Terms&... terms) {
   const PairIndex& L = *c.halfPairs;
+  const SphBlocks& K = *c.blocks;
   const std::size_t np = L.particles();
   if (mode == SphSumsTo::set) {
     dUdt.resize(np);
@@ -372,59 +361,71 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     simdRecords<D>(c, st);
   else
     st.perParticle(np);
-  const int nt = omp_get_max_threads();
-  // The threads' sums, found by thread number (kept: no allocation a call).
-  static thread_local std::vector<SphSumArrays*> table;
-  table.assign(nt, nullptr);
-  SphSumArrays** sums = table.data();  // the calling thread's table, for all threads
+  std::vector<SphSums>& slots = blockSums();
+  if (slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
+  SphSums* S = slots.data();
+  const std::size_t nb = K.count();
+  const label* type = c.type->data();
+  const int types = K.types;
   std::size_t inside = 0;
   scalar a2 = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : inside) reduction(max : a2)
+#pragma omp parallel reduction(+ : inside) reduction(max : a2)
   {
-    const int t = omp_get_thread_num(), n = omp_get_num_threads();
     SphRowBuffer& buffer = rowBuffer();
     buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
     SphRow r = buffer.row();
-    SphSumArrays& mine = threadSums();
-    mine.zero(np);
-    mine.clean = false;
-    sums[t] = &mine;
-    SphSums* S = mine.s.data();
-    // Blocks of rows dealt out in turn (the density of pairs varies over
-    // the domain), fixed by the thread count.
-    for (int block = t; block < n * blocksPerThread; block += n) {
-      const auto [lo, hi] = c.halfWork ? rowBlock(c.halfWork->data(), np, block, n * blocksPerThread)
-                                       : rowBlock(L, block, n * blocksPerThread);
-      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+    // The blocks to whichever thread is free; each clears its slots, then
+    // adds its pairs' sums into them.
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::fill(S + K.offset[b], S + K.offset[b + 1], SphSums{});
+      const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
+      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, K.slot.data(), K.shifts(b), terms...)
+                     : pairRowsScalar<D>(c, st, lo, hi, r, S, K.shifts(b), terms...);
     }
-#pragma omp barrier
-    // The sums, in thread order.
+    // The sums of each particle, block after block (the same order whatever
+    // the threads and the schedule): a contiguous range of particles a
+    // thread.
+    const int t = omp_get_thread_num(), n = omp_get_num_threads();
+    const std::size_t c0 = np * static_cast<std::size_t>(t) / static_cast<std::size_t>(n);
+    const std::size_t c1 = np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
+    std::vector<SphSums>& acc = reductionSums();
+    acc.assign(c1 - c0, SphSums{});
+    for (std::size_t b = 0; b < nb; ++b) {
+      const long* sh = K.shifts(b);
+      for (int k = 0; k < types; ++k) {
+        const std::size_t w = b * static_cast<std::size_t>(types) + static_cast<std::size_t>(k);
+        const std::size_t from = std::max(c0, static_cast<std::size_t>(K.lo[w]));
+        const std::size_t to = std::min(c1, static_cast<std::size_t>(K.hi[w]));
+        const SphSums* in = S + sh[k];
+        for (std::size_t i = from; i < to; ++i) {
+          if (type[i] != k) continue;
+          SphSums& s = acc[i - c0];
+          const SphSums& v = in[i];
+          s.ax += v.ax;
+          s.ay += v.ay;
+          if constexpr (D == 3) s.az += v.az;
+          s.r += v.r;
+        }
+      }
+    }
     const std::vector<char>& moves = *c.moves;
     const std::vector<char>& evolves = *c.evolves;
     const scalar* rho = c.rho->data();
     const scalar mass = c.mass;
     const Vec3 g = c.g;
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < np; ++i) {
-      Vec3 a = Vec3::Zero();
-      scalar rr = 0;
-      for (int u = 0; u < n; ++u) {
-        SphSums& s = sums[u]->s[i];
-        a += Vec3(s.ax, s.ay, s.az);
-        rr += s.r;
-        s = SphSums{};
-      }
+    for (std::size_t i = c0; i < c1; ++i) {
+      const SphSums& s = acc[i - c0];
+      const Vec3 a(s.ax, s.ay, D == 3 ? s.az : scalar(0));
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
         if (moves[i]) a2 = std::max(a2, dUdt[i].squaredNorm());
-        drhodt[i] = evolves[i] ? mass * rho[i] * rr : 0;
+        drhodt[i] = evolves[i] ? mass * rho[i] * s.r : 0;
       } else {
         if (toU && moves[i]) dUdt[i] += a;
-        if (toRho && evolves[i]) drhodt[i] += mass * rho[i] * rr;
+        if (toRho && evolves[i]) drhodt[i] += mass * rho[i] * s.r;
       }
     }
-    // Every thread's sums are zero again (the loop above cleared them all).
-    mine.clean = true;
   }
   // Each pair is two neighbour relations (i of j and j of i).
   return {2 * inside, a2};

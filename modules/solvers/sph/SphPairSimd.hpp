@@ -138,8 +138,8 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void transpose4(const __m256d 
   f[3] = _mm512_permutex2var_pd(t1, hi, t3);
 }
 
-// Adds lane l of (ax, ay, az, r) to S[j[l]], lanes in order.
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const label* j, __m512d ax, __m512d ay,
+// Adds lane l of (ax, ay, az, r) to S[slot[l]], lanes in order.
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const label* slot, __m512d ax, __m512d ay,
                                                                __m512d az, __m512d rr) {
   const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
@@ -153,7 +153,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addSums(SphSums* S, const
                         _mm512_castpd512_pd256(w3),    _mm512_extractf64x4_pd(w0, 1), _mm512_extractf64x4_pd(w2, 1),
                         _mm512_extractf64x4_pd(w1, 1), _mm512_extractf64x4_pd(w3, 1)};
   for (int l = 0; l < 8; ++l) {
-    scalar* t = &S[j[l]].ax;
+    scalar* t = &S[slot[l]].ax;
     _mm256_store_pd(t, _mm256_add_pd(_mm256_load_pd(t), s[l]));
   }
 }
@@ -173,25 +173,29 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
 
 // gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions by
 // masked loads, transposed; the pairs inside the support compressed into r's
-// arrays (which have room for eight past the row). Returns how many.
+// arrays (which have room for eight past the row), with their slots (sb: the
+// slots of jb's entries). Returns how many.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i, const label* jb,
-                                                                          const label* je, scalar r2max,
-                                                                          const SphRow& r) {
+                                                                          const label* je, const label* sb,
+                                                                          scalar r2max, const SphRow& r) {
   const __m512d xi = _mm512_set1_pd(X[i].x()), yi = _mm512_set1_pd(X[i].y()), zi = _mm512_set1_pd(X[i].z());
   const __m512d limit = _mm512_set1_pd(r2max);
   std::size_t n = 0;
-  label tail[8];
-  for (const label* k = jb; k < je; k += 8) {
+  label tail[8], tailSlot[8];
+  for (const label* k = jb; k < je; k += 8, sb += 8) {
     const std::size_t left = static_cast<std::size_t>(je - k);
     const label* jj = k;
+    const label* ss = sb;
     __mmask8 valid = 0xFF;
     if (left < 8) {
       // The last lanes: particle 0 (a valid index: the list is not read past
       // its end), masked out.
       valid = static_cast<__mmask8>((1u << left) - 1);
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(tail), _mm256_maskz_loadu_epi32(valid, k));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(tailSlot), _mm256_maskz_loadu_epi32(valid, sb));
       jj = tail;
+      ss = tailSlot;
     }
     __m256d xr[8];
     // x y z of each (a masked load: the last particle's fourth double is
@@ -209,6 +213,8 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
     const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, d2, limit, _CMP_LT_OQ);
     const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jj));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(r.j + n), _mm256_maskz_compress_epi32(in, jv));
+    const __m256i sv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ss));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(r.slot + n), _mm256_maskz_compress_epi32(in, sv));
     _mm512_storeu_pd(r.dx + n, _mm512_maskz_compress_pd(in, dx));
     _mm512_storeu_pd(r.dy + n, _mm512_maskz_compress_pd(in, dy));
     if constexpr (D == 3) _mm512_storeu_pd(r.dz + n, _mm512_maskz_compress_pd(in, dz));
@@ -272,12 +278,13 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
   }
 }
 
-// The rows [lo, hi) of the half list through the terms, eight pairs at a
-// time; the j sums into S, the i sums too. Returns the pairs inside the
-// support.
+// The rows [lo, hi) of the half list (a block of SphBlocks) through the
+// terms, eight pairs at a time; the sums of j into S[slot] (slot: the slots
+// of the list's entries), those of i into S[i + sh[type i]]. Returns the
+// pairs inside the support.
 template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r,
-                                               SphSums* S, const Terms&... terms) {
+                                               SphSums* S, const label* slot, const long* sh, const Terms&... terms) {
   using V = SphV8;
   const PairIndex& L = *c.halfPairs;
   const std::size_t* off = L.offsets.data();
@@ -287,6 +294,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
   const SphRecordA* A = R.a.data();
   const SphRecordB* B = R.b.data();
   const Vec3* X = c.x->data();
+  const label* type = c.type->data();
   std::size_t inside = 0;
   // Rows go in batches of about simdBatch pairs: their pairs side by side,
   // each row padded, then one call of the kernel for the batch (a long
@@ -297,15 +305,18 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
     for (; i < hi && rows < simdBatchRows && o < simdBatch; ++i) {
       SphRow at = r;
       at.j += o;
+      at.slot += o;
       at.dx += o;
       at.dy += o;
       at.dz += o;
       at.r2 += o;
-      const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], r2max, at);
+      const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
+      const label own = static_cast<label>(static_cast<long>(i) + sh[type[i]]);
       for (std::size_t q = m; q < mp; ++q) {
         at.j[q] = static_cast<label>(i);
+        at.slot[q] = own;
         at.dx[q] = at.dy[q] = at.dz[q] = at.r2[q] = 0;
       }
       rowStart[rows++] = o;
@@ -326,9 +337,9 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
                             _mm512_loadu_pd(r.f + q)};
         SphSumsT<V> sj{_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
         (terms.template pair<D>(a, b, p, si, sj), ...);
-        addSums(S, j, sj.ax, sj.ay, sj.az, sj.r);
+        addSums(S, r.slot + q, sj.ax, sj.ay, sj.az, sj.r);
       }
-      addLaneSums(S[row], si.ax, si.ay, si.az, si.r);
+      addLaneSums(S[static_cast<long>(row) + sh[type[row]]], si.ax, si.ay, si.az, si.r);
     }
     i0 = i;
   }
@@ -336,16 +347,17 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
 }
 
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S,
-                         const Terms&... terms) {
-  return pairRowsAvx512<D>(c, lo, hi, r, S, terms...);
+std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S, const label* slot,
+                         const long* sh, const Terms&... terms) {
+  return pairRowsAvx512<D>(c, lo, hi, r, S, slot, sh, terms...);
 }
 
 #else
 
 // No AVX-512 build here: simdPairs() is false, this is never called.
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, const Terms&...) {
+std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, const label*, const long*,
+                         const Terms&...) {
   return 0;
 }
 

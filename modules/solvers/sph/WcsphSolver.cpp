@@ -317,6 +317,7 @@ void WcsphSolver::buildPairs() {
     rows += half_.offsets[i + 1] > half_.offsets[i];
   }
   halfWork_[np] = h + 8 * rows;
+  buildSphBlocks(half_, halfWork_, type, blocks_);
   ctx_.longestRow = 0;
   for (std::size_t i = 0; i < np; ++i)
     ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);
@@ -385,7 +386,7 @@ void WcsphSolver::bindContext() {
   Uv_.resize(own ? 0 : p.size());
   ctx_.pairs = &pairs_;
   ctx_.halfPairs = &half_;
-  ctx_.halfWork = &halfWork_;
+  ctx_.blocks = &blocks_;
   ctx_.moves = &moves_;
   ctx_.evolves = &evolves_;
   ctx_.kernel = kernel_.get();

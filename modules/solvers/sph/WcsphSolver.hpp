@@ -125,7 +125,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
-  std::vector<std::size_t> halfWork_;  // SphContext::halfWork
+  std::vector<std::size_t> halfWork_;  // a row's pairs and a fixed cost, before each row
+  SphBlocks blocks_;                   // SphContext::blocks
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;

@@ -1,0 +1,76 @@
+#pragma once
+// The row blocks of forEachPair (SphPairLoop.hpp) and where each puts its
+// sums: the rows of the half list cut into a fixed number of contiguous
+// blocks of about equal work, each adding its pairs' sums into slots of its
+// own, which a reduction then adds up particle by particle in block order.
+//
+// Why: the blocks can then go to whichever thread is free (dynamic
+// scheduling: on a shared machine one core is often a third slower than the
+// other, and a static split makes the fast one wait), and the result still
+// depends on nothing but the particle order and the list: not on the thread
+// count, not on the schedule.
+//
+// A block's slots are windows of the particle numbering, one for each type:
+// for type k, the indices [lo, hi) of particles of type k that its rows or
+// their neighbours reach, at slots [lo, hi) + shift. The particles are in
+// cell order and grouped by type, so a block of rows reaches a band of the
+// fluid around its own rows and a stretch of each wall type: the windows of
+// all blocks hold about 1.4 times the particles (2D dam break at 27 k
+// particles, 32 blocks), not a full array a block or a thread. Correct for any
+// order (a window may then hold unused slots).
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "core/types.hpp"
+#include "particles/NeighbourList.hpp"
+
+namespace Spume {
+
+struct SphBlocks {
+  int types = 0;                  // type values 0 .. types-1
+  std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
+  // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer.
+  std::vector<std::size_t> offset;
+  // Block b, type k at b * types + k: the window [lo, hi) and the slot of
+  // index i in it, i + shift.
+  std::vector<long> lo, hi, shift;
+  // The slot of each entry of the half list (for its neighbour j).
+  std::vector<label> slot;
+
+  std::size_t count() const { return rows.empty() ? 0 : rows.size() - 1; }
+  std::size_t slots() const { return offset.empty() ? 0 : offset.back(); }
+  const long* shifts(std::size_t b) const { return shift.data() + b * static_cast<std::size_t>(types); }
+};
+
+namespace detail {
+
+// The rows of block t of n: a contiguous block holding about 1/n of the
+// work, fixed by the block count. work[i] is the work of the rows before i
+// (np + 1 entries, increasing).
+inline std::pair<std::size_t, std::size_t> rowBlock(const std::size_t* work, std::size_t np, std::size_t t,
+                                                    std::size_t n) {
+  const std::size_t total = work[np];
+  const auto at = [&](std::size_t u) {
+    if (u >= n) return np;
+    const std::size_t target = total * u / n;
+    return static_cast<std::size_t>(std::lower_bound(work, work + np, target) - work);
+  };
+  return {t == 0 ? 0 : at(t), at(t + 1)};
+}
+
+}  // namespace detail
+
+// How many blocks: fixed by the list (never by the thread count), enough to
+// balance two to eight threads dynamically, not so many that the windows
+// overlap much.
+inline constexpr std::size_t sphMaxBlocks = 32;
+
+// The blocks of the half list `half`, its rows weighed by work (np + 1
+// increasing entries, SphContext: a row's pairs and a fixed cost), for the
+// particle types `type`.
+void buildSphBlocks(const PairIndex& half, const std::vector<std::size_t>& work, const std::vector<label>& type,
+                    SphBlocks& out);
+
+}  // namespace Spume
