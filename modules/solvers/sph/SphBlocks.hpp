@@ -46,6 +46,18 @@ struct SphBlocks {
 
 namespace detail {
 
+// A list that grows gets some headroom: a fresh allocation costs a page
+// fault per page on first touch (about 10 ms for a few MB on a virtual
+// machine), and pair counts creep up from build to build.
+template <class V>
+void resizeWithHeadroom(V& v, std::size_t n) {
+  if (n > v.capacity()) {
+    v.clear();
+    v.reserve(n + n / 8);
+  }
+  v.resize(n);
+}
+
 // The rows of block t of n: a contiguous block holding about 1/n of the
 // work, fixed by the block count. work[i] is the work of the rows before i
 // (np + 1 entries, increasing).

@@ -34,18 +34,6 @@ std::unique_ptr<Family> select(const Dictionary& schemes, const char* key, const
   return Family::Table::New(name, e->file(), e->line(), empty);
 }
 
-// A list that grows gets some headroom: a fresh allocation costs a page
-// fault per page on first touch (about 10 ms for a few MB on a virtual
-// machine), and pair counts creep up from build to build.
-template <class V>
-void resizeWithHeadroom(V& v, std::size_t n) {
-  if (n > v.capacity()) {
-    v.clear();
-    v.reserve(n + n / 8);
-  }
-  v.resize(n);
-}
-
 scalar positive(const Dictionary& d, const char* key, scalar value) {
   if (!(value > 0)) {
     const Entry* e = d.findEntry(key);
@@ -287,7 +275,7 @@ void WcsphSolver::buildPairs() {
   }
   for (std::size_t i = 0; i < np; ++i) pairs_.offsets[i + 1] += pairs_.offsets[i];
   const std::size_t out = pairs_.offsets[np];
-  resizeWithHeadroom(pairs_.j, out);
+  detail::resizeWithHeadroom(pairs_.j, out);
   fill_.assign(pairs_.offsets.begin(), pairs_.offsets.end() - 1);
   for (std::size_t i = 0; i < np; ++i) {
     if (!needsRow_[i]) continue;
@@ -299,7 +287,7 @@ void WcsphSolver::buildPairs() {
   }
   // The half list: each pair once, in the row of its lower index.
   half_.offsets.resize(np + 1);
-  resizeWithHeadroom(half_.j, out / 2 + np);
+  detail::resizeWithHeadroom(half_.j, out / 2 + np);
   std::size_t h = 0;
   for (std::size_t i = 0; i < np; ++i) {
     half_.offsets[i] = h;
