@@ -36,7 +36,7 @@ void ParticleCount::execute() {
   }
   count_ = n;
   out_ << Time::timeName(case_.time().value()) << ' ' << n << '\n';
-  out_.flush();
+  if (flush_.due()) out_.flush();
 }
 
 SPUME_REGISTER(FunctionObject, ParticleCount, "particleCount", "number of particles of a type inside a box")

@@ -5,6 +5,7 @@
 // columns Time and count.
 #include <fstream>
 
+#include "FlushClock.hpp"
 #include "solver/FunctionObject.hpp"
 
 namespace Spume {
@@ -14,12 +15,15 @@ class ParticleCount final : public FunctionObject {
   ParticleCount(const std::string& name, const Dictionary& dict, Case& c);
   static std::vector<KeywordInfo> keywords();
   void execute() override;
+  void write() override { out_.flush(); }
+  void end() override { out_.flush(); }
   std::size_t count() const { return count_; }
 
  private:
   Vec3 min_, max_;
   std::string type_;
   std::ofstream out_;
+  FlushClock flush_;
   std::size_t count_ = 0;
 };
 

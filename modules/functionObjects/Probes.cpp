@@ -205,8 +205,12 @@ void Probes::execute() {
       }
     }
     os << '\n';
-    os.flush();
   }
+  if (flush_.due()) flushAll();
+}
+
+void Probes::flushAll() {
+  for (auto& o : outputs_) o.out->flush();
 }
 
 SPUME_REGISTER(FunctionObject, Probes, "probes", "fields at points: Shepard kernel average of nearby particles")

@@ -29,6 +29,7 @@
 #include <memory>
 #include <vector>
 
+#include "FlushClock.hpp"
 #include "solver/FunctionObject.hpp"
 
 namespace Spume {
@@ -38,6 +39,8 @@ class Probes final : public FunctionObject {
   Probes(const std::string& name, const Dictionary& dict, Case& c);
   static std::vector<KeywordInfo> keywords();
   void execute() override;
+  void write() override { flushAll(); }
+  void end() override { flushAll(); }
 
   const std::vector<Vec3>& locations() const { return locations_; }
   // The last values sampled, one per probe (nan where empty).
@@ -61,6 +64,8 @@ class Probes final : public FunctionObject {
   label writeEvery_;
   std::vector<Output> outputs_;
   std::vector<scalar> weightSum_;
+  FlushClock flush_;
+  void flushAll();
 };
 
 }  // namespace Spume

@@ -133,8 +133,7 @@ scalar SurgeFront::measure() {
   const scalar band = bandHeight_ * l0_, reach = 1.5 * l0_;
 
   // Neighbours of a particle in the band lie below band + reach: only those
-  // particles are gathered, so the cost beyond one pass is a sort of a few
-  // layers along the floor.
+  // particles are gathered (a few layers along the floor).
   near_.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (type[i] != fluid) continue;
@@ -150,21 +149,28 @@ scalar SurgeFront::measure() {
     return std::isinf(s) ? nan : s + 0.5 * l0_;
   }
 
-  // Ties in s broken by index so the result never depends on the sort.
-  std::sort(near_.begin(), near_.end(),
-            [](const Near& a, const Near& b) { return a.s > b.s || (a.s == b.s && a.i < b.i); });
+  // Band particles from the front backwards (ties in s broken by index, so
+  // the result never depends on the order found), taken off a heap one at a
+  // time: the first one or two are usually the answer, and a heap costs a
+  // pass where a sort of the whole band took most of this function's time.
+  const auto behind = [&](label a, label b) {
+    const Near &u = near_[static_cast<std::size_t>(a)], &v = near_[static_cast<std::size_t>(b)];
+    return u.s < v.s || (u.s == v.s && u.i > v.i);
+  };
+  band_.clear();
+  for (std::size_t k = 0; k < near_.size(); ++k)
+    if (near_[k].inBand) band_.push_back(static_cast<label>(k));
+  std::make_heap(band_.begin(), band_.end(), behind);
   const scalar reach2 = reach * reach;
-  const std::size_t m = near_.size();
-  for (std::size_t k = 0; k < m; ++k) {
-    if (!near_[k].inBand) continue;
-    const Vec3& xk = x[near_[k].i];
+  while (!band_.empty()) {
+    std::pop_heap(band_.begin(), band_.end(), behind);
+    const Near& c = near_[static_cast<std::size_t>(band_.back())];
+    band_.pop_back();
+    const Vec3& xc = x[c.i];
     label count = 0;
-    // Any neighbour is within reach along direction: scan that window only.
-    for (std::size_t j = k; j-- > 0 && near_[j].s - near_[k].s < reach && count < minNeighbours_;)
-      count += (x[near_[j].i] - xk).squaredNorm() < reach2;
-    for (std::size_t j = k + 1; j < m && near_[k].s - near_[j].s < reach && count < minNeighbours_; ++j)
-      count += (x[near_[j].i] - xk).squaredNorm() < reach2;
-    if (count >= minNeighbours_) return near_[k].s + 0.5 * l0_;
+    for (std::size_t j = 0; j < near_.size() && count < minNeighbours_; ++j)
+      count += near_[j].i != c.i && (x[near_[j].i] - xc).squaredNorm() < reach2;
+    if (count >= minNeighbours_) return c.s + 0.5 * l0_;
   }
   return nan;
 }
@@ -180,7 +186,7 @@ void SurgeFront::execute() {
     writeValue(out_, time.value() * std::sqrt(2 * g_ / columnWidth_));
   }
   out_ << '\n';
-  out_.flush();
+  if (flush_.due()) out_.flush();
 }
 
 SPUME_REGISTER(FunctionObject, SurgeFront, "surgeFront", "leading edge of the fluid on the floor (dam break)")

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <vector>
 
+#include "FlushClock.hpp"
 #include "solver/FunctionObject.hpp"
 
 namespace Spume {
@@ -33,6 +34,8 @@ class SurgeFront final : public FunctionObject {
   SurgeFront(const std::string& name, const Dictionary& dict, Case& c);
   static std::vector<KeywordInfo> keywords();
   void execute() override;
+  void write() override { out_.flush(); }
+  void end() override { out_.flush(); }
   // The last front position measured (nan if none).
   scalar front() const { return front_; }
 
@@ -51,7 +54,9 @@ class SurgeFront final : public FunctionObject {
   label minNeighbours_, writeEvery_;
   scalar columnWidth_ = 0, g_ = 0;  // columnWidth_ > 0: write Z and T
   std::vector<Near> near_;
+  std::vector<label> band_;  // indices into near_ of those in the band
   std::ofstream out_;
+  FlushClock flush_;
   scalar front_;
 };
 

@@ -145,6 +145,8 @@ TEST_F(FunctionObjects, SurgeFrontWritesDimensionlessColumnsEveryNSteps) {
     fromProperties->execute();
     c.time().advance();
   }
+  given->end();
+  fromProperties->end();
   const fs::path file = c.path() / "postProcessing" / "given" / "0" / "surgeFront.dat";
   EXPECT_EQ(headerLine(file, "# Time"), "# Time front Z T");
   const auto r = rows(file);
@@ -279,6 +281,9 @@ TEST_F(FunctionObjects, ProbesWriteEveryNStepsWhatTheParticlesHoldNow) {
     f->execute();
     c.time().advance();
   }
+  // Rows reach the file at least once a second and at every write and the
+  // end (FlushClock.hpp), as the runner calls them.
+  f->end();
   const auto r = rows(c.path() / "postProcessing" / "probes" / "0" / "p.dat");
   ASSERT_EQ(r.size(), 2u);
   EXPECT_NEAR(r[0][0], 0, 1e-12);
