@@ -88,6 +88,30 @@ label ParticleSet::findType(const std::string& name) const {
   return it == typeNames_.end() ? -1 : static_cast<label>(it - typeNames_.begin());
 }
 
+void ParticleSet::copyFrom(const ParticleSet& o) {
+  if (this == &o) return;
+  bool same = fields_.size() == o.fields_.size();
+  auto b = o.fields_.begin();
+  for (auto a = fields_.begin(); same && a != fields_.end(); ++a, ++b)
+    same = a->first == b->first && a->second.index() == b->second.index();
+  if (!same) {
+    *this = o;
+    return;
+  }
+  b = o.fields_.begin();
+  for (auto a = fields_.begin(); a != fields_.end(); ++a, ++b)
+    std::visit(
+        [&](auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          v = std::get<V>(b->second);
+        },
+        a->second);
+  dimension_ = o.dimension_;
+  size_ = o.size_;
+  defaults_ = o.defaults_;
+  typeNames_ = o.typeNames_;
+}
+
 void ParticleSet::reorder(const std::vector<label>& perm) {
   if (perm.size() > size_) throw FatalError("ParticleSet::reorder: more indices than particles");
   for (auto& [name, data] : fields_) {

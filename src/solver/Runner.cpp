@@ -215,7 +215,7 @@ RunSummary Runner::run() {
   // restart would repeat the row of its start time).
   if (time.timeIndex() == 0)
     for (auto& f : functions_) f->execute();
-  lastGood_ = case_.particles();
+  lastGood_.copyFrom(case_.particles());
   lastGoodTime_ = time.value();
   lastGoodIndex_ = time.timeIndex();
   auto restoreLastGood = [&] {
@@ -283,7 +283,7 @@ RunSummary Runner::run() {
     if (time.writeTime()) write();
     log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
     if (checked) {
-      lastGood_ = case_.particles();
+      lastGood_.copyFrom(case_.particles());
       lastGoodTime_ = time.value();
       lastGoodIndex_ = time.timeIndex();
     }
