@@ -10,14 +10,14 @@
 // depends on nothing but the particle order and the list: not on the thread
 // count, not on the schedule.
 //
-// A block's slots are windows of the particle numbering, one for each type:
-// for type k, the indices [lo, hi) of particles of type k that its rows or
-// their neighbours reach, at slots [lo, hi) + shift. The particles are in
-// cell order and grouped by type, so a block of rows reaches a band of the
-// fluid around its own rows and a stretch of each wall type: the windows of
-// all blocks hold about 1.4 times the particles (2D dam break at 27 k
-// particles, 32 blocks), not a full array a block or a thread. Correct for any
-// order (a window may then hold unused slots).
+// A block has one slot for each particle its rows or their neighbours reach,
+// numbered as first reached: the list carries each entry's slot, and the
+// block the particle of each slot. The particles are in cell order, so a
+// block of rows reaches a band of the fluid around its own rows and the
+// stretches of wall next to it: all blocks' slots come to about 1.4 times the
+// particles in the 27 k 2D dam break (32 blocks) and 0.4 times in the 26 k
+// 3D one (mostly walls, of which the fluid reaches few). Windows of the
+// numbering, tried first, reached most of the 3D walls from every block.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
@@ -29,19 +29,16 @@
 namespace Spume {
 
 struct SphBlocks {
-  int types = 0;                  // type values 0 .. types-1
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
   // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer.
   std::vector<std::size_t> offset;
-  // Block b, type k at b * types + k: the window [lo, hi) and the slot of
-  // index i in it, i + shift.
-  std::vector<long> lo, hi, shift;
-  // The slot of each entry of the half list (for its neighbour j).
-  std::vector<label> slot;
+  std::vector<label> slot;                  // the slot of each entry of the half list (its j)
+  std::vector<label> rowSlot;               // the slot of each row's own particle (its block's)
+  std::vector<label> owner;                 // the particle of each slot
+  std::vector<std::vector<label>> reached;  // scratch of the build: a block's particles
 
   std::size_t count() const { return rows.empty() ? 0 : rows.size() - 1; }
   std::size_t slots() const { return offset.empty() ? 0 : offset.back(); }
-  const long* shifts(std::size_t b) const { return shift.data() + b * static_cast<std::size_t>(types); }
 };
 
 namespace detail {
@@ -80,9 +77,7 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const std::size_t* work, std
 inline constexpr std::size_t sphMaxBlocks = 32;
 
 // The blocks of the half list `half`, its rows weighed by work (np + 1
-// increasing entries, SphContext: a row's pairs and a fixed cost), for the
-// particle types `type`.
-void buildSphBlocks(const PairIndex& half, const std::vector<std::size_t>& work, const std::vector<label>& type,
-                    SphBlocks& out);
+// increasing entries: a row's pairs and a fixed cost).
+void buildSphBlocks(const PairIndex& half, const std::vector<std::size_t>& work, SphBlocks& out);
 
 }  // namespace Spume

@@ -21,13 +21,15 @@
 // gathered too.
 //
 // The sums are accelerations (ax, ay, az) and density rates over m rho (r):
-// dU_i/dt = sum a (+ g), drho_i/dt = m rho_i sum r. Each thread adds the j
-// side into arrays of its own, summed in thread order at the end: no races,
-// and the same result for the same thread count (not across thread counts:
-// the order of additions changes). Given several terms (the pressure term,
-// a viscosity and a density diffusion: SphFusedRates), the pairs are gathered
-// once for all: the fused evaluation of the rates. One term alone is a
-// model's own pass.
+// dU_i/dt = sum a (+ g), drho_i/dt = m rho_i sum r. The rows go in a fixed
+// number of contiguous blocks (SphBlocks.hpp), handed to whichever thread is
+// free; each block adds into slots of its own, and the slots of each
+// particle are summed in block order at the end: no races, a slow core holds
+// no one back, and the result does not depend on the thread count or the
+// schedule (SphRun.ResultsDoNotDependOnTheThreadCount). Given several terms
+// (the pressure term, a viscosity and a density diffusion: SphFusedRates),
+// the pairs are gathered once for all: the fused evaluation of the rates. One
+// term alone is a model's own pass.
 //
 // Two builds of the rows: one pair at a time (pairRowsScalar, any CPU), and
 // eight at a time in AVX-512 (pairRowsAvx512, SphPairSimd.hpp), taken at run
@@ -112,7 +114,7 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, i
 // mispredict).
 template <int D>
 inline std::size_t gatherRow(const Vec3* x, std::size_t i, const label* jb, const label* je, scalar r2max,
-                             const SphRow& r) {
+                             const SphRow& r, const label* slots = nullptr) {
   const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
   std::size_t n = 0;
   for (const label* k = jb; k < je; ++k) {
@@ -120,6 +122,7 @@ inline std::size_t gatherRow(const Vec3* x, std::size_t i, const label* jb, cons
     const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
     scalar d2 = ddx * ddx + ddy * ddy;
     r.j[n] = j;
+    if (slots) r.slot[n] = slots[k - jb];
     r.dx[n] = ddx;
     r.dy[n] = ddy;
     if constexpr (D == 3) {
@@ -293,12 +296,13 @@ struct SphState {
 };
 
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
-// terms, one pair at a time; the sums of particle k into S[k + sh[type k]]
-// (the block's slots). Returns the pairs inside the support.
+// terms, one pair at a time; the sums into the block's slots in S. Returns
+// the pairs inside the support.
 template <int D, class... Terms>
 std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t lo, std::size_t hi, SphRow& r,
-                           SphSums* S, const long* sh, const Terms&... terms) {
-  const label* type = c.type->data();
+                           SphSums* S, const Terms&... terms) {
+  const label* slot = c.blocks->slot.data();
+  const label* rowSlot = c.blocks->rowSlot.data();
   const PairIndex& L = *c.halfPairs;
   const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
@@ -306,7 +310,7 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
   std::size_t inside = 0;
   for (std::size_t i = lo; i < hi; ++i) {
-    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
+    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r, slot + off[i]);
     if (m == 0) continue;
     c.kernel->values(r.r2, m, nullptr, r.f);
     inside += m;
@@ -318,13 +322,13 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
       const SphSide b = st.side(static_cast<std::size_t>(j));
       SphSumsT<scalar> sj;
       (terms.template pair<D>(a, b, p, si, sj), ...);
-      SphSums& t = S[j + sh[type[j]]];
+      SphSums& t = S[r.slot[q]];
       t.ax += sj.ax;
       t.ay += sj.ay;
       if constexpr (D == 3) t.az += sj.az;
       t.r += sj.r;
     }
-    SphSums& t = S[static_cast<long>(i) + sh[type[i]]];
+    SphSums& t = S[rowSlot[i]];
     t.ax += si.ax;
     t.ay += si.ay;
     if constexpr (D == 3) t.az += si.az;
@@ -365,8 +369,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   if (slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
   SphSums* S = slots.data();
   const std::size_t nb = K.count();
-  const label* type = c.type->data();
-  const int types = K.types;
+  const label* owner = K.owner.data();
   std::size_t inside = 0;
   scalar a2 = 0;
 #pragma omp parallel reduction(+ : inside) reduction(max : a2)
@@ -380,8 +383,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     for (std::size_t b = 0; b < nb; ++b) {
       std::fill(S + K.offset[b], S + K.offset[b + 1], SphSums{});
       const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
-      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, K.slot.data(), K.shifts(b), terms...)
-                     : pairRowsScalar<D>(c, st, lo, hi, r, S, K.shifts(b), terms...);
+      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
     }
     // The sums of each particle, block after block (the same order whatever
     // the threads and the schedule): a contiguous range of particles a
@@ -391,23 +393,15 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     const std::size_t c1 = np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
     std::vector<SphSums>& acc = reductionSums();
     acc.assign(c1 - c0, SphSums{});
-    for (std::size_t b = 0; b < nb; ++b) {
-      const long* sh = K.shifts(b);
-      for (int k = 0; k < types; ++k) {
-        const std::size_t w = b * static_cast<std::size_t>(types) + static_cast<std::size_t>(k);
-        const std::size_t from = std::max(c0, static_cast<std::size_t>(K.lo[w]));
-        const std::size_t to = std::min(c1, static_cast<std::size_t>(K.hi[w]));
-        const SphSums* in = S + sh[k];
-        for (std::size_t i = from; i < to; ++i) {
-          if (type[i] != k) continue;
-          SphSums& s = acc[i - c0];
-          const SphSums& v = in[i];
-          s.ax += v.ax;
-          s.ay += v.ay;
-          if constexpr (D == 3) s.az += v.az;
-          s.r += v.r;
-        }
-      }
+    for (std::size_t q = 0; q < K.slots(); ++q) {
+      const std::size_t k = static_cast<std::size_t>(owner[q]);
+      if (k < c0 || k >= c1) continue;
+      SphSums& s = acc[k - c0];
+      const SphSums& v = S[q];
+      s.ax += v.ax;
+      s.ay += v.ay;
+      if constexpr (D == 3) s.az += v.az;
+      s.r += v.r;
     }
     const std::vector<char>& moves = *c.moves;
     const std::vector<char>& evolves = *c.evolves;

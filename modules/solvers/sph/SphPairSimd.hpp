@@ -279,13 +279,14 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
 }
 
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
-// terms, eight pairs at a time; the sums of j into S[slot] (slot: the slots
-// of the list's entries), those of i into S[i + sh[type i]]. Returns the
-// pairs inside the support.
+// terms, eight pairs at a time; the sums into the block's slots in S.
+// Returns the pairs inside the support.
 template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r,
-                                               SphSums* S, const label* slot, const long* sh, const Terms&... terms) {
+                                               SphSums* S, const Terms&... terms) {
   using V = SphV8;
+  const label* slot = c.blocks->slot.data();
+  const label* rowSlot = c.blocks->rowSlot.data();
   const PairIndex& L = *c.halfPairs;
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
@@ -294,7 +295,6 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
   const SphRecordA* A = R.a.data();
   const SphRecordB* B = R.b.data();
   const Vec3* X = c.x->data();
-  const label* type = c.type->data();
   std::size_t inside = 0;
   // Rows go in batches of about simdBatch pairs: their pairs side by side,
   // each row padded, then one call of the kernel for the batch (a long
@@ -313,7 +313,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
       const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
-      const label own = static_cast<label>(static_cast<long>(i) + sh[type[i]]);
+      const label own = rowSlot[i];
       for (std::size_t q = m; q < mp; ++q) {
         at.j[q] = static_cast<label>(i);
         at.slot[q] = own;
@@ -339,7 +339,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
         (terms.template pair<D>(a, b, p, si, sj), ...);
         addSums(S, r.slot + q, sj.ax, sj.ay, sj.az, sj.r);
       }
-      addLaneSums(S[static_cast<long>(row) + sh[type[row]]], si.ax, si.ay, si.az, si.r);
+      addLaneSums(S[rowSlot[row]], si.ax, si.ay, si.az, si.r);
     }
     i0 = i;
   }
@@ -347,17 +347,16 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
 }
 
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S, const label* slot,
-                         const long* sh, const Terms&... terms) {
-  return pairRowsAvx512<D>(c, lo, hi, r, S, slot, sh, terms...);
+std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S,
+                         const Terms&... terms) {
+  return pairRowsAvx512<D>(c, lo, hi, r, S, terms...);
 }
 
 #else
 
 // No AVX-512 build here: simdPairs() is false, this is never called.
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, const label*, const long*,
-                         const Terms&...) {
+std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, const Terms&...) {
   return 0;
 }
 

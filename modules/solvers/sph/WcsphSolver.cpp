@@ -305,7 +305,7 @@ void WcsphSolver::buildPairs() {
     rows += half_.offsets[i + 1] > half_.offsets[i];
   }
   halfWork_[np] = h + 8 * rows;
-  buildSphBlocks(half_, halfWork_, type, blocks_);
+  buildSphBlocks(half_, halfWork_, blocks_);
   ctx_.longestRow = 0;
   for (std::size_t i = 0; i < np; ++i)
     ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);

@@ -41,8 +41,9 @@
 // to both particles: SphPairLoop.hpp) that does the pressure, the
 // continuity, the viscosity and the density diffusion together, where this
 // plugin has a fused evaluation for the pair of models (SphFusedRates.cpp);
-// otherwise, or with fusedPairLoop no, a pass each. Sums from the threads are
-// added in thread order: a run repeats bit for bit at the same thread count.
+// otherwise, or with fusedPairLoop no, a pass each. The rows go in fixed
+// blocks to whichever thread is free and their sums are added in block order
+// (SphBlocks.hpp): a run repeats bit for bit at any thread count.
 #include <memory>
 
 #include "SphOptions.hpp"
