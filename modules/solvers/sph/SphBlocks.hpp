@@ -14,10 +14,10 @@
 // numbered as first reached: the list carries each entry's slot, and the
 // block the particle of each slot. The particles are in cell order, so a
 // block of rows reaches a band of the fluid around its own rows and the
-// stretches of wall next to it: all blocks' slots come to about 1.4 times the
-// particles in the 27 k 2D dam break (32 blocks) and 0.4 times in the 26 k
+// stretches of wall next to it: all blocks' slots come to 1.2 times the
+// particles in the 27 k 2D dam break (32 blocks) and 0.9 times in the 26 k
 // 3D one (mostly walls, of which the fluid reaches few). Windows of the
-// numbering, tried first, reached most of the 3D walls from every block.
+// numbering, tried first, spanned most of the 3D walls from every block.
 #include <algorithm>
 #include <cstddef>
 #include <utility>
