@@ -336,3 +336,29 @@ TEST(SphRun, ResultsDoNotDependOnTheThreadCount) {
     }
   }
 }
+
+// Nor on when the Verlet list was built: a larger skin rebuilds it less often
+// and holds more pairs outside the support, yet the sums are the same to the
+// last bit (the pair blocks are fixed by the particles, not by the list).
+TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
+  std::string log;
+  for (const std::string simd : {"", "SPUME_SIMD=off "}) {
+    SCOPED_TRACE(simd);
+    std::vector<ParticleSet> runs;
+    for (const std::string skin : {"0.05", "0.4"}) {
+      const fs::path c = freshCase("sphDamBreak2D", "skin" + skin + (simd.empty() ? "" : "scalar"));
+      std::ofstream(c / "system/schemes", std::ios::app) << "neighbourSkin " << skin << ";\n";
+      setEntry(c / "system/controlDict", "endTime", "0.05");
+      setEntry(c / "system/controlDict", "writeInterval", "0.05");
+      ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+      const RunResult r = run(bin + "spumeRun", c, simd + "OMP_NUM_THREADS=2");
+      ASSERT_EQ(r.code, 0) << r.out;
+      runs.push_back(readTimeDirectory(c / "0.05"));
+      fs::remove_all(c);
+    }
+    ASSERT_EQ(runs[0].size(), runs[1].size());
+    EXPECT_EQ(runs[0].positions(), runs[1].positions());
+    EXPECT_EQ(runs[0].field<Vec3>("U"), runs[1].field<Vec3>("U"));
+    EXPECT_EQ(runs[0].field<scalar>("rho"), runs[1].field<scalar>("rho"));
+  }
+}

@@ -8,11 +8,16 @@
 
 namespace Spume {
 
-void buildSphBlocks(const PairIndex& half, const std::vector<std::size_t>& work, SphBlocks& out) {
+void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label fluid, SphBlocks& out) {
   const std::size_t np = half.particles();
-  // About 400 pairs a block at least: a block has a fixed cost (its slots,
-  // its share of the reduction).
-  const std::size_t nb = std::clamp<std::size_t>(half.pairs() / 400, 1, sphMaxBlocks);
+  // The fluid rows before each row.
+  std::vector<std::size_t>& work = out.work;
+  work.resize(np + 1);
+  work[0] = 0;
+  for (std::size_t i = 0; i < np; ++i) work[i + 1] = work[i] + (type[i] == fluid);
+  // About 64 fluid rows a block at least: a block has a fixed cost (its
+  // slots, its share of the reduction).
+  const std::size_t nb = std::clamp<std::size_t>(work[np] / 64, 1, sphMaxBlocks);
   out.rows.resize(nb + 1);
   for (std::size_t b = 0; b < nb; ++b) out.rows[b] = detail::rowBlock(work.data(), np, b, nb).first;
   out.rows[nb] = np;

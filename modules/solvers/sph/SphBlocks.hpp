@@ -32,10 +32,12 @@ struct SphBlocks {
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
   // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer.
   std::vector<std::size_t> offset;
-  std::vector<label> slot;                  // the slot of each entry of the half list (its j)
-  std::vector<label> rowSlot;               // the slot of each row's own particle (its block's)
-  std::vector<label> owner;                 // the particle of each slot
-  std::vector<std::vector<label>> reached;  // scratch of the build: a block's particles
+  std::vector<label> slot;     // the slot of each entry of the half list (its j)
+  std::vector<label> rowSlot;  // the slot of each row's own particle (its block's)
+  std::vector<label> owner;    // the particle of each slot
+  // Scratch of the build: a block's particles, the fluid rows before a row.
+  std::vector<std::vector<label>> reached;
+  std::vector<std::size_t> work;
 
   std::size_t count() const { return rows.empty() ? 0 : rows.size() - 1; }
   std::size_t slots() const { return offset.empty() ? 0 : offset.back(); }
@@ -71,13 +73,17 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const std::size_t* work, std
 
 }  // namespace detail
 
-// How many blocks: fixed by the list (never by the thread count), enough to
-// balance two to eight threads dynamically, not so many that the windows
-// overlap much.
+// How many blocks at most: fixed by the particles (never by the thread
+// count), enough to balance two to eight threads dynamically, not so many
+// that their slots overlap much.
 inline constexpr std::size_t sphMaxBlocks = 32;
 
-// The blocks of the half list `half`, its rows weighed by work (np + 1
-// increasing entries: a row's pairs and a fixed cost).
-void buildSphBlocks(const PairIndex& half, const std::vector<std::size_t>& work, SphBlocks& out);
+// The blocks of the half list `half` for particles of the types `type`.
+// The blocks hold about equal numbers of the rows of fluid particles (type
+// `fluid`), whose rows hold the pairs: they are fixed by the particle order
+// and types alone, not by the list (which depends on when it was built, its
+// skin's pairs and all), so neither is the order of the additions: a restart
+// continues bit for bit, whenever the list is rebuilt.
+void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label fluid, SphBlocks& out);
 
 }  // namespace Spume

@@ -45,7 +45,8 @@ scalar positive(const Dictionary& d, const char* key, scalar value) {
 
 }  // namespace
 
-WcsphSolver::WcsphSolver(Case& c) : ParticleSolver(c), c_(c), search_(c.dimension(), 1.0) {
+WcsphSolver::WcsphSolver(Case& c)
+    : ParticleSolver(c), c_(c), search_(c.dimension(), 1.0), orderSearch_(c.dimension(), 1.0) {
   const Dictionary& props = c.dict("constant/physicalProperties");
   ctx_.dim = c.dimension();
   ctx_.rho0 = positive(props, "rho", props.get<scalar>("rho"));
@@ -127,6 +128,8 @@ void WcsphSolver::initialise() {
   p.typeIndex("dummy");
   search_ = NeighbourSearch(ctx_.dim, (1 + skin_) * kernel_->radius());
   search_.setGeometry(false);  // the pair loops take x_ij from the present positions
+  orderSearch_ = NeighbourSearch(ctx_.dim, kernel_->radius());
+  orderSearch_.setGeometry(false);
 
   p.addField<Vec3>("U", Vec3::Zero());
   auto& pr = p.addField<scalar>("p", 0);
@@ -164,17 +167,18 @@ void WcsphSolver::preSolve() {
 }
 
 // Particles are sorted by cell every reorderInterval steps, between steps
-// (where no integrator holds a half-step state), from a search on the
-// present positions: the order, and with it every sum, then depends on the
-// step number only, not on when the Verlet list was last rebuilt, so a
-// restart continues bit for bit.
+// (where no integrator holds a half-step state), from a binning of the
+// present positions into cells of the kernel's support (not the list's,
+// which the skin enlarges): the order, and with it every sum, then depends on
+// the step number only, not on when the Verlet list was last rebuilt or on
+// its skin, so a restart continues bit for bit.
 void WcsphSolver::reorderParticles() {
   ParticleSet& p = c_.particles();
   // Binning only: no particle needs its row for the cell order.
   needsRow_.assign(p.size(), 0);
-  search_.build(p.positions(), list_, needsRow_);
+  orderSearch_.build(p.positions(), list_, needsRow_);
   // Types stay grouped, in the order a restart reads them back.
-  std::vector<label> perm = search_.cellOrder();
+  std::vector<label> perm = orderSearch_.cellOrder();
   const auto& type = p.types();
   std::stable_sort(perm.begin(), perm.end(), [&](label a, label b) { return type[a] < type[b]; });
   p.reorder(perm);
@@ -296,16 +300,7 @@ void WcsphSolver::buildPairs() {
   }
   half_.offsets[np] = h;
   half_.j.resize(h);
-  // A row costs about as much as eight pairs besides its pairs (its set-up
-  // and the sums of i): the measure by which rows go to the threads.
-  halfWork_.resize(np + 1);
-  std::size_t rows = 0;
-  for (std::size_t i = 0; i < np; ++i) {
-    halfWork_[i] = half_.offsets[i] + 8 * rows;
-    rows += half_.offsets[i + 1] > half_.offsets[i];
-  }
-  halfWork_[np] = h + 8 * rows;
-  buildSphBlocks(half_, halfWork_, blocks_);
+  buildSphBlocks(half_, type, fluid, blocks_);
   ctx_.longestRow = 0;
   for (std::size_t i = 0; i < np; ++i)
     ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);

@@ -115,6 +115,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::unique_ptr<SphFusedRates> fused_;  // null: a pass per model
   word fusedName_;
   NeighbourSearch search_;
+  NeighbourSearch orderSearch_;  // the cell order of reorderParticles
   NeighbourList list_;
   PairIndex pairs_, half_;
   std::vector<unsigned char> needsRow_;  // of the search: fluid particles
@@ -126,8 +127,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
-  std::vector<std::size_t> halfWork_;  // a row's pairs and a fixed cost, before each row
-  SphBlocks blocks_;                   // SphContext::blocks
+  SphBlocks blocks_;  // SphContext::blocks
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;
