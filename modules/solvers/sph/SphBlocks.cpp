@@ -27,55 +27,72 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
   out.rowSlot.assign(np, -1);
   label* slot = out.slot.data();
   label* rowSlot = out.rowSlot.data();
-  // Each block numbers the particles it reaches as it first reaches them
-  // (its rows' own particles first, then their neighbours), into the
-  // particles of its slots; a thread marks what a block reached with the
-  // block's number.
+  // Each block marks the particles it reaches (its rows' own and their
+  // neighbours) and numbers them in increasing index, so that its slots lie
+  // in the order of the particles (neighbours near in the numbering are near
+  // in the buffer). A thread marks with the block's number.
   std::vector<std::vector<label>>& reached = out.reached;
   reached.resize(nb);
-  std::vector<std::size_t> count(nb, 0);
 #pragma omp parallel
   {
-    static thread_local std::vector<label> mark, local;
+    static thread_local std::vector<label> mark;
     mark.assign(np, -1);
-    local.resize(np);
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {
       std::vector<label>& who = reached[b];
       who.clear();
       const label tag = static_cast<label>(b);
-      const auto at = [&](label k) {
+      const auto reach = [&](label k) {
         if (mark[k] != tag) {
           mark[k] = tag;
-          local[k] = static_cast<label>(who.size());
           who.push_back(k);
         }
-        return local[k];
       };
       for (std::size_t i = out.rows[b]; i < out.rows[b + 1]; ++i)
-        if (off[i] < off[i + 1]) rowSlot[i] = at(static_cast<label>(i));
-      for (std::size_t q = off[out.rows[b]]; q < off[out.rows[b + 1]]; ++q) slot[q] = at(jp[q]);
-      count[b] = who.size();
+        if (off[i] < off[i + 1]) reach(static_cast<label>(i));
+      for (std::size_t q = off[out.rows[b]]; q < off[out.rows[b + 1]]; ++q) reach(jp[q]);
+      std::sort(who.begin(), who.end());
     }
   }
   out.offset.resize(nb + 1);
   std::size_t s = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     out.offset[b] = s;
-    s += count[b];
+    s += reached[b].size();
   }
   out.offset[nb] = s;
   if (s > static_cast<std::size_t>(std::numeric_limits<label>::max()))
     throw std::length_error("wcsph: too many pair sums for the blocks' slot numbers");
-  detail::resizeWithHeadroom(out.owner, s);
-  // Block-local numbers to slots of the shared buffer.
-#pragma omp parallel for schedule(dynamic, 1)
+    // The slots of each entry and row.
+#pragma omp parallel
+  {
+    static thread_local std::vector<label> local;
+    local.resize(np);
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::vector<label>& who = reached[b];
+      const label base = static_cast<label>(out.offset[b]);
+      for (std::size_t k = 0; k < who.size(); ++k)
+        local[static_cast<std::size_t>(who[k])] = base + static_cast<label>(k);
+      for (std::size_t i = out.rows[b]; i < out.rows[b + 1]; ++i)
+        if (off[i] < off[i + 1]) rowSlot[i] = local[i];
+      for (std::size_t q = off[out.rows[b]]; q < off[out.rows[b + 1]]; ++q)
+        slot[q] = local[static_cast<std::size_t>(jp[q])];
+    }
+  }
+  // Each particle's slots, in block order.
+  std::vector<std::size_t>& cover = out.coverStart;
+  cover.assign(np + 1, 0);
+  for (std::size_t b = 0; b < nb; ++b)
+    for (const label k : reached[b]) ++cover[static_cast<std::size_t>(k) + 1];
+  for (std::size_t i = 0; i < np; ++i) cover[i + 1] += cover[i];
+  detail::resizeWithHeadroom(out.cover, s);
+  std::vector<std::size_t>& fill = out.work;  // the fluid rows are no longer needed
+  fill.assign(cover.begin(), cover.end() - 1);
   for (std::size_t b = 0; b < nb; ++b) {
     const label base = static_cast<label>(out.offset[b]);
-    std::copy(reached[b].begin(), reached[b].end(), out.owner.begin() + static_cast<long>(out.offset[b]));
-    for (std::size_t i = out.rows[b]; i < out.rows[b + 1]; ++i)
-      if (rowSlot[i] >= 0) rowSlot[i] += base;
-    for (std::size_t q = off[out.rows[b]]; q < off[out.rows[b + 1]]; ++q) slot[q] += base;
+    for (std::size_t k = 0; k < reached[b].size(); ++k)
+      out.cover[fill[static_cast<std::size_t>(reached[b][k])]++] = base + static_cast<label>(k);
   }
 }
 

@@ -11,8 +11,8 @@
 // count, not on the schedule.
 //
 // A block has one slot for each particle its rows or their neighbours reach,
-// numbered as first reached: the list carries each entry's slot, and the
-// block the particle of each slot. The particles are in cell order, so a
+// in increasing particle index: the list carries each entry's slot, and each
+// particle the list of its slots (its cover), in block order. The particles are in cell order, so a
 // block of rows reaches a band of the fluid around its own rows and the
 // stretches of wall next to it: all blocks' slots come to 1.2 times the
 // particles in the 27 k 2D dam break (32 blocks) and 0.9 times in the 26 k
@@ -34,7 +34,10 @@ struct SphBlocks {
   std::vector<std::size_t> offset;
   std::vector<label> slot;     // the slot of each entry of the half list (its j)
   std::vector<label> rowSlot;  // the slot of each row's own particle (its block's)
-  std::vector<label> owner;    // the particle of each slot
+  // The slots of particle k, in block order: cover[coverStart[k] ..
+  // coverStart[k+1]).
+  std::vector<std::size_t> coverStart;
+  std::vector<label> cover;
   // Scratch of the build: a block's particles, the fluid rows before a row.
   std::vector<std::vector<label>> reached;
   std::vector<std::size_t> work;

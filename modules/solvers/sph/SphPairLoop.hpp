@@ -226,16 +226,11 @@ struct SphPassResult {
 namespace detail {
 
 // The slots of forEachPair's blocks (SphBlocks): written by the blocks, read
-// by the reduction; kept from call to call (no allocation a call).
+// by the reduction, which leaves them zero; kept from call to call (no
+// allocation a call, and all zero between calls: a grown buffer is padded
+// with zeros).
 inline std::vector<SphSums>& blockSums() {
   static std::vector<SphSums> s;
-  return s;
-}
-
-// A thread's part of the reduction: the sums of its particles, block after
-// block.
-inline std::vector<SphSums>& reductionSums() {
-  static thread_local std::vector<SphSums> s;
   return s;
 }
 
@@ -369,7 +364,6 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   if (slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
   SphSums* S = slots.data();
   const std::size_t nb = K.count();
-  const label* owner = K.owner.data();
   std::size_t inside = 0;
   scalar a2 = 0;
 #pragma omp parallel reduction(+ : inside) reduction(max : a2)
@@ -377,39 +371,37 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     SphRowBuffer& buffer = rowBuffer();
     buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
     SphRow r = buffer.row();
-    // The blocks to whichever thread is free; each clears its slots, then
-    // adds its pairs' sums into them.
+    // The blocks to whichever thread is free; each adds its pairs' sums into
+    // its slots (zero from the last call's reduction).
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {
-      std::fill(S + K.offset[b], S + K.offset[b + 1], SphSums{});
       const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
       inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
     }
-    // The sums of each particle, block after block (the same order whatever
-    // the threads and the schedule): a contiguous range of particles a
-    // thread.
+    // The sums of each particle, its slots in block order (the same order
+    // whatever the threads and the schedule): a contiguous range of
+    // particles a thread.
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
     const std::size_t c0 = np * static_cast<std::size_t>(t) / static_cast<std::size_t>(n);
     const std::size_t c1 = np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
-    std::vector<SphSums>& acc = reductionSums();
-    acc.assign(c1 - c0, SphSums{});
-    for (std::size_t q = 0; q < K.slots(); ++q) {
-      const std::size_t k = static_cast<std::size_t>(owner[q]);
-      if (k < c0 || k >= c1) continue;
-      SphSums& s = acc[k - c0];
-      const SphSums& v = S[q];
-      s.ax += v.ax;
-      s.ay += v.ay;
-      if constexpr (D == 3) s.az += v.az;
-      s.r += v.r;
-    }
+    const std::size_t* cs = K.coverStart.data();
+    const label* cover = K.cover.data();
     const std::vector<char>& moves = *c.moves;
     const std::vector<char>& evolves = *c.evolves;
     const scalar* rho = c.rho->data();
     const scalar mass = c.mass;
     const Vec3 g = c.g;
     for (std::size_t i = c0; i < c1; ++i) {
-      const SphSums& s = acc[i - c0];
+      SphSums s{};
+      // Each slot is read once, and left zero for the next call.
+      for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
+        SphSums& v = S[cover[q]];
+        s.ax += v.ax;
+        s.ay += v.ay;
+        if constexpr (D == 3) s.az += v.az;
+        s.r += v.r;
+        v = SphSums{};
+      }
       const Vec3 a(s.ax, s.ay, D == 3 ? s.az : scalar(0));
       if (mode == SphSumsTo::set) {
         dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
