@@ -58,7 +58,7 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
   std::size_t s = 0;
   for (std::size_t b = 0; b < nb; ++b) {
     out.offset[b] = s;
-    s += reached[b].size();
+    s += reached[b].size() + sphSpareSlots;
   }
   out.offset[nb] = s;
   if (s > static_cast<std::size_t>(std::numeric_limits<label>::max()))

@@ -28,9 +28,16 @@
 
 namespace Spume {
 
+// Slots at the end of each block that no particle owns: the AVX-512 rows
+// point their padding lanes there, one a lane (SphPairSimd.hpp), so that the
+// zeros those lanes add do not queue behind each other on the row's own
+// slot. Never read.
+inline constexpr std::size_t sphSpareSlots = 8;
+
 struct SphBlocks {
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
-  // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer.
+  // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer, the
+  // last sphSpareSlots of them spare.
   std::vector<std::size_t> offset;
   std::vector<label> slot;     // the slot of each entry of the half list (its j)
   std::vector<label> rowSlot;  // the slot of each row's own particle (its block's)

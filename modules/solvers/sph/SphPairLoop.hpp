@@ -376,7 +376,8 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
-      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, terms...) : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, static_cast<label>(K.offset[b + 1] - sphSpareSlots), terms...)
+                     : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
     }
     // The sums of each particle, its slots in block order (the same order
     // whatever the threads and the schedule): a contiguous range of

@@ -14,7 +14,9 @@
 //
 // A row is padded to a multiple of eight with pairs of i with itself at zero
 // separation (j = i, x_ij = 0, r^2 = 0): every term carries x_ij, r^2 or
-// u_i - u_i, so they add exactly zero. The rows of a batch are compacted
+// u_i - u_i, so they add exactly zero, and they add it to spare slots of the
+// block, one a lane (not to i's own, where each would wait for the one
+// before: a store-to-load chain). The rows of a batch are compacted
 // (inside the support) side by side and the kernel evaluated for the batch
 // in one call.
 //
@@ -279,11 +281,11 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
 }
 
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
-// terms, eight pairs at a time; the sums into the block's slots in S.
-// Returns the pairs inside the support.
+// terms, eight pairs at a time; the sums into the block's slots in S, those
+// of padding lane l into spare + l. Returns the pairs inside the support.
 template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r,
-                                               SphSums* S, const Terms&... terms) {
+                                               SphSums* S, label spare, const Terms&... terms) {
   using V = SphV8;
   const label* slot = c.blocks->slot.data();
   const label* rowSlot = c.blocks->rowSlot.data();
@@ -313,10 +315,9 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
       const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
-      const label own = rowSlot[i];
       for (std::size_t q = m; q < mp; ++q) {
         at.j[q] = static_cast<label>(i);
-        at.slot[q] = own;
+        at.slot[q] = spare + static_cast<label>(q % simdLanes);
         at.dx[q] = at.dy[q] = at.dz[q] = at.r2[q] = 0;
       }
       rowStart[rows++] = o;
@@ -347,16 +348,16 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
 }
 
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S,
+std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S, label spare,
                          const Terms&... terms) {
-  return pairRowsAvx512<D>(c, lo, hi, r, S, terms...);
+  return pairRowsAvx512<D>(c, lo, hi, r, S, spare, terms...);
 }
 
 #else
 
 // No AVX-512 build here: simdPairs() is false, this is never called.
 template <int D, class... Terms>
-std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, const Terms&...) {
+std::size_t pairRowsSimd(const SphContext&, std::size_t, std::size_t, SphRow&, SphSums*, label, const Terms&...) {
   return 0;
 }
 
