@@ -362,3 +362,48 @@ TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
     EXPECT_EQ(runs[0].field<scalar>("rho"), runs[1].field<scalar>("rho"));
   }
 }
+
+// The AVX-512 rows' own list with a margin (pairMargin, SphTightList) holds
+// the same pairs inside the support as the Verlet list, in the same order:
+// with it and without it (pairMargin 0) the motion is the same to the last
+// bit, in 2D and in 3D.
+TEST(SphRun, PairLoopListGivesTheSameResultsAsTheVerletList) {
+  std::string log;
+  for (const std::string source : {"sphDamBreak2D", "sphDamBreak3D"}) {
+    SCOPED_TRACE(source);
+    std::vector<ParticleSet> runs;
+    for (const std::string margin : {"0", "0.05", "0.15"}) {
+      const fs::path c = freshCase(source, "margin" + margin);
+      std::ofstream(c / "system/schemes", std::ios::app) << "pairMargin " << margin << ";\n";
+      setEntry(c / "system/controlDict", "endTime", "0.05");
+      setEntry(c / "system/controlDict", "writeInterval", "0.05");
+      ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+      const RunResult r = run(bin + "spumeRun", c, "OMP_NUM_THREADS=2");
+      ASSERT_EQ(r.code, 0) << r.out;
+      if (r.out.find("pairs eight at a time (AVX-512)") == std::string::npos)
+        GTEST_SKIP() << "no AVX-512 on this CPU: the pair loop's own list is not used";
+      if (margin != "0") {
+        EXPECT_NE(r.out.find("builds of the pair loop's list"), std::string::npos) << r.out;
+      }
+      runs.push_back(readTimeDirectory(c / "0.05"));
+      fs::remove_all(c);
+    }
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      ASSERT_EQ(runs[0].size(), runs[k].size());
+      EXPECT_EQ(runs[0].positions(), runs[k].positions());
+      EXPECT_EQ(runs[0].field<Vec3>("U"), runs[k].field<Vec3>("U"));
+      EXPECT_EQ(runs[0].field<scalar>("rho"), runs[k].field<scalar>("rho"));
+    }
+  }
+}
+
+TEST(SphRun, PairMarginOutsideItsRangeIsALocatedError) {
+  const fs::path c = freshCase("sphDamBreak2D", "badMargin");
+  std::ofstream(c / "system/schemes", std::ios::app) << "pairMargin 0.5;\n";
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  const RunResult r = run(bin + "spumeRun", c);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("pairMargin must lie in [0, neighbourSkin]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("system/schemes"), std::string::npos) << r.out;
+  fs::remove_all(c);
+}

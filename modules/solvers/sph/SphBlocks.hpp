@@ -53,6 +53,21 @@ struct SphBlocks {
   std::size_t slots() const { return offset.empty() ? 0 : offset.back(); }
 };
 
+// The AVX-512 rows' own list (SphPairSimd.hpp: buildTightList): the pairs of
+// the half list within the support plus a margin at the positions of its
+// build, valid until some particle has moved half the margin since. The
+// Verlet list's skin is for the cost of a search (a rebuild every tens of
+// steps); this margin is for the cost of the support test each evaluation
+// (fewer pairs outside the support to test), and a rebuild from the Verlet
+// list is a pass over the pairs. The rows are padded to a multiple of eight
+// entries with the row's own particle, which the rows leave out: the pairs
+// inside the support, and so every sum, are those of the Verlet list to the
+// last bit.
+struct SphTightList {
+  std::vector<std::size_t> offsets;  // np + 1
+  std::vector<label> j, slot;        // as the half list and SphBlocks::slot
+};
+
 namespace detail {
 
 // A list that grows gets some headroom: a fresh allocation costs a page

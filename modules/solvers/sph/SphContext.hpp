@@ -40,6 +40,8 @@ struct SphContext {
   // The half list's rows in blocks, and the slots of their sums
   // (forEachPair).
   const SphBlocks* blocks = nullptr;
+  // The AVX-512 rows' tight list, or null (they then read the half list).
+  const SphTightList* tight = nullptr;
   std::size_t longestRow = 0;                  // of either list
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances

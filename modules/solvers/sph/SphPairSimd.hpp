@@ -22,6 +22,7 @@
 //
 // The functions carry the target attribute; the CPU is asked at run time
 // (simdPairs), so a build runs on any x86-64 and takes AVX-512 where it is.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -176,13 +177,16 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
 // gatherRow (SphPairLoop.hpp) eight neighbours at a time: positions by
 // masked loads, transposed; the pairs inside the support compressed into r's
 // arrays (which have room for eight past the row), with their slots (sb: the
-// slots of jb's entries). Returns how many.
-template <int D>
+// slots of jb's entries). Returns how many. Padded: the row [jb, je) is a
+// multiple of eight long, its padding entries i itself (SphTightList), left
+// out.
+template <int D, bool Padded = false>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i, const label* jb,
                                                                           const label* je, const label* sb,
                                                                           scalar r2max, const SphRow& r) {
   const __m512d xi = _mm512_set1_pd(X[i].x()), yi = _mm512_set1_pd(X[i].y()), zi = _mm512_set1_pd(X[i].z());
   const __m512d limit = _mm512_set1_pd(r2max);
+  const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
   std::size_t n = 0;
   label tail[8], tailSlot[8];
   for (const label* k = jb; k < je; k += 8, sb += 8) {
@@ -190,7 +194,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
     const label* jj = k;
     const label* ss = sb;
     __mmask8 valid = 0xFF;
-    if (left < 8) {
+    if (!Padded && left < 8) {
       // The last lanes: particle 0 (a valid index: the list is not read past
       // its end), masked out.
       valid = static_cast<__mmask8>((1u << left) - 1);
@@ -212,8 +216,9 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
       dz = _mm512_sub_pd(zi, f[2]);
       d2 = _mm512_fmadd_pd(dz, dz, d2);
     }
-    const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, d2, limit, _CMP_LT_OQ);
     const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jj));
+    if constexpr (Padded) valid = _mm256_cmpneq_epi32_mask(jv, self);
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, d2, limit, _CMP_LT_OQ);
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(r.j + n), _mm256_maskz_compress_epi32(in, jv));
     const __m256i sv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ss));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(r.slot + n), _mm256_maskz_compress_epi32(in, sv));
@@ -289,6 +294,11 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
   using V = SphV8;
   const label* slot = c.blocks->slot.data();
   const label* rowSlot = c.blocks->rowSlot.data();
+  // The rows of the tight list where there is one (the same pairs inside
+  // the support, fewer outside).
+  const std::size_t* toff = c.tight ? c.tight->offsets.data() : nullptr;
+  const label* tj = c.tight ? c.tight->j.data() : nullptr;
+  const label* tslot = c.tight ? c.tight->slot.data() : nullptr;
   const PairIndex& L = *c.halfPairs;
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
@@ -312,7 +322,8 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
       at.dy += o;
       at.dz += o;
       at.r2 += o;
-      const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
+      const std::size_t m = tj ? compressRow<D, true>(X, i, tj + toff[i], tj + toff[i + 1], tslot + toff[i], r2max, at)
+                               : compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
       for (std::size_t q = m; q < mp; ++q) {
@@ -353,7 +364,65 @@ std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, Sp
   return pairRowsAvx512<D>(c, lo, hi, r, S, spare, terms...);
 }
 
+// The tight list of c's half list within radius, at the present positions:
+// a count, then the entries, row by row in the blocks.
+template <int D>
+SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius, SphTightList& T) {
+  const PairIndex& L = *c.halfPairs;
+  const SphBlocks& K = *c.blocks;
+  const std::size_t np = L.particles();
+  const std::size_t* off = L.offsets.data();
+  const label* jp = L.j.data();
+  const label* slot = K.slot.data();
+  const Vec3* X = c.x->data();
+  const scalar r2 = radius * radius;
+  T.offsets.resize(np + 1);
+  std::size_t* to = T.offsets.data();
+  to[0] = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+#pragma omp parallel
+    {
+      SphRowBuffer& buffer = rowBuffer();
+      buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
+      const SphRow r = buffer.row();
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t b = 0; b < K.count(); ++b)
+        for (std::size_t i = K.rows[b]; i < K.rows[b + 1]; ++i) {
+          const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2, r);
+          const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
+          if (pass == 0) {
+            to[i + 1] = mp;
+            continue;
+          }
+          label* j = T.j.data() + to[i];
+          label* s = T.slot.data() + to[i];
+          std::copy(r.j, r.j + m, j);
+          std::copy(r.slot, r.slot + m, s);
+          std::fill(j + m, j + mp, static_cast<label>(i));
+          std::fill(s + m, s + mp, label(0));
+        }
+    }
+    if (pass == 0) {
+      for (std::size_t i = 0; i < np; ++i) to[i + 1] += to[i];
+      resizeWithHeadroom(T.j, to[np]);
+      resizeWithHeadroom(T.slot, to[np]);
+    }
+  }
+}
+
+// Builds T where the rows run in AVX-512; false (T untouched) where not.
+inline bool buildTightList(const SphContext& c, scalar radius, SphTightList& T) {
+  if (!simdPairs()) return false;
+  if (c.dim == 3)
+    buildTightListAvx512<3>(c, radius, T);
+  else
+    buildTightListAvx512<2>(c, radius, T);
+  return true;
+}
+
 #else
+
+inline bool buildTightList(const SphContext&, scalar, SphTightList&) { return false; }
 
 // No AVX-512 build here: simdPairs() is false, this is never called.
 template <int D, class... Terms>

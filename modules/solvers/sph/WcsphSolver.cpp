@@ -86,6 +86,11 @@ WcsphSolver::WcsphSolver(Case& c)
     const Entry& e = schemes.lookupEntry("neighbourSkin");
     throw FatalIOError("wcsph: neighbourSkin must lie in [0, 1] (kernel radii)", e.file(), e.line());
   }
+  pairMargin_ = schemes.getOrDefault<scalar>("pairMargin", std::min<scalar>(0.05, skin_));
+  if (!(pairMargin_ >= 0 && pairMargin_ <= skin_)) {
+    const Entry& e = schemes.lookupEntry("pairMargin");
+    throw FatalIOError("wcsph: pairMargin must lie in [0, neighbourSkin] (kernel radii)", e.file(), e.line());
+  }
 }
 
 std::vector<KeywordInfo> WcsphSolver::keywords() {
@@ -105,6 +110,7 @@ std::vector<KeywordInfo> WcsphSolver::keywords() {
       {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
       {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
       {"neighbourSkin", "0.2", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
+      {"pairMargin", "0.05", "kernel radii", "margin of the AVX-512 pair loop's own list (0: none)"},
       {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};
 }
 
@@ -313,6 +319,7 @@ void WcsphSolver::buildPairs() {
     evolves_[i] = moves_[i] || boundaryDensity;
   }
   pairsValid_ = true;
+  tightValid_ = false;  // its slots were the old blocks'
   ++builds_;
 }
 
@@ -348,6 +355,22 @@ void WcsphSolver::postSolve() {
   checkDensity(largest);
   umax_ = std::sqrt(u2);
   ++steps_;
+}
+
+// The AVX-512 rows' tight list (SphTightList), rebuilt from the Verlet list
+// when that was rebuilt or some fluid particle has moved half the margin
+// (d2t: the largest squared displacement since the last build).
+void WcsphSolver::ensureTightList(scalar d2t) {
+  ctx_.tight = nullptr;
+  if (pairMargin_ <= 0) return;
+  const scalar radius = kernel_->radius();
+  if (!tightValid_ || std::sqrt(d2t) > 0.5 * pairMargin_ * radius) {
+    if (!detail::buildTightList(ctx_, (1 + pairMargin_) * radius, tight_)) return;
+    xTight_ = c_.particles().positions();
+    tightValid_ = true;
+    ++tightBuilds_;
+  }
+  ctx_.tight = &tight_;
 }
 
 void WcsphSolver::equationOfState() {
@@ -389,7 +412,7 @@ void WcsphSolver::computeRates() {
   // the viscous velocity and the position velocity start as the velocity,
   // the fluid's extent along g, and how far a fluid particle has moved since
   // the pair list was built (when that is to be checked).
-  scalar d2 = 0, top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
+  scalar d2 = 0, d2t = 0, top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
   {
     PhaseTimer::Scope scope(timer_, "forces");
     const auto& rho = p.field<scalar>("rho");
@@ -398,11 +421,12 @@ void WcsphSolver::computeRates() {
     const auto& type = p.types();
     const bool boundaryDensity = boundary_->evolvesDensity();
     const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
+    const bool checkTight = tightValid_ && xTight_.size() == np;
     const bool copyU = !boundary_->viscousVelocityIsVelocity();
     const Vec3 g = ctx_.g;
     Uv_.resize(copyU ? np : 0);
     dxdt_.resize(np);
-#pragma omp parallel for schedule(static) reduction(max : d2, top) reduction(min : bottom)
+#pragma omp parallel for schedule(static) reduction(max : d2, d2t, top) reduction(min : bottom)
     for (std::size_t i = 0; i < np; ++i) {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
@@ -413,11 +437,13 @@ void WcsphSolver::computeRates() {
       top = std::max(top, h);
       bottom = std::min(bottom, h);
       if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+      if (checkTight) d2t = std::max(d2t, (x[i] - xTight_[i]).squaredNorm());
     }
   }
   ensurePairs(d2);
   PhaseTimer::Scope scope(timer_, "forces");
   bindContext();
+  ensureTightList(d2t);
   ctx_.fluidTop = top;
   ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
@@ -499,7 +525,9 @@ scalar WcsphSolver::stableDeltaT() const {
 }
 
 void WcsphSolver::report(std::ostream& os) const {
-  os << "wcsph: " << builds_ << " neighbour searches in " << steps_ << " steps (skin " << skin_ << " kernel radii)\n";
+  os << "wcsph: " << builds_ << " neighbour searches in " << steps_ << " steps (skin " << skin_ << " kernel radii)";
+  if (tightBuilds_ > 0) os << ", " << tightBuilds_ << " builds of the pair loop's list (margin " << pairMargin_ << ")";
+  os << "\n";
   timer_.print(os, steps_);
 }
 

@@ -26,6 +26,7 @@
 //   timeIntegration  { type symplectic; }            symplectic | verlet
 //   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
 //   neighbourSkin    0.2;                            Verlet skin, in kernel radii
+//   pairMargin       0.05;                           margin of the AVX-512 rows' list (0: none)
 //   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
@@ -35,7 +36,10 @@
 // the pair loops read 44% (2D) to 73% (3D) more pairs than lie inside the
 // support and drop them before any kernel value. Against a skin of 0.1
 // (every 9-10 steps): sph/damBreak3D 19-20 s against 22 s, 2D the same within
-// the noise; 0.3 was slower again. The sums do not depend on the skin.
+// the noise; 0.3 was slower again. The sums do not depend on the skin. The
+// AVX-512 rows read a list of their own with a margin of pairMargin radii
+// (SphTightList), rebuilt from the Verlet list (a pass over its pairs, no
+// search) when a particle has moved half the margin: fewer pairs to test.
 //
 // The rates come from one pass over the half list (each pair once, adding
 // to both particles: SphPairLoop.hpp) that does the pressure, the
@@ -128,6 +132,14 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
   SphBlocks blocks_;  // SphContext::blocks
+  // SphContext::tight: valid while no fluid particle has moved half of
+  // pairMargin_ (kernel radii) since xTight_.
+  SphTightList tight_;
+  bool tightValid_ = false;
+  std::vector<Vec3> xTight_;
+  scalar pairMargin_ = 0.05;
+  long tightBuilds_ = 0;
+  void ensureTightList(scalar maxDisplacement2);
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;
