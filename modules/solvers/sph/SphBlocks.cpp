@@ -61,9 +61,10 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
     s += reached[b].size() + sphSpareSlots;
   }
   out.offset[nb] = s;
-  if (s > static_cast<std::size_t>(std::numeric_limits<label>::max()))
+  if (s > static_cast<std::size_t>(std::numeric_limits<label>::max())) {
     throw std::length_error("wcsph: too many pair sums for the blocks' slot numbers");
-    // The slots of each entry and row.
+  }
+  // The slots of each entry and row.
 #pragma omp parallel
   {
     static thread_local std::vector<label> local;

@@ -7,16 +7,16 @@
 // Why: the blocks can then go to whichever thread is free (dynamic
 // scheduling: on a shared machine one core is often a third slower than the
 // other, and a static split makes the fast one wait), and the result still
-// depends on nothing but the particle order and the list: not on the thread
-// count, not on the schedule.
+// depends on nothing but the particle order and types: not on the thread
+// count, the schedule, or when the list was built.
 //
 // A block has one slot for each particle its rows or their neighbours reach,
 // in increasing particle index: the list carries each entry's slot, and each
-// particle the list of its slots (its cover), in block order. The particles are in cell order, so a
-// block of rows reaches a band of the fluid around its own rows and the
-// stretches of wall next to it: all blocks' slots come to 1.2 times the
-// particles in the 27 k 2D dam break (32 blocks) and 0.9 times in the 26 k
-// 3D one (mostly walls, of which the fluid reaches few). Windows of the
+// particle the list of its slots (its cover), in block order. The particles
+// are in cell order, so a block of rows reaches a band of the fluid around
+// its own rows and the stretches of wall next to it: all blocks' slots come
+// to 1.2 times the particles in the 27 k 2D dam break (32 blocks) and 0.9
+// times in the 26 k 3D one (mostly walls, of which the fluid reaches few). Windows of the
 // numbering, tried first, spanned most of the 3D walls from every block.
 #include <algorithm>
 #include <cstddef>
