@@ -365,6 +365,7 @@ void WcsphSolver::ensureTightList(scalar d2t) {
   if (pairMargin_ <= 0) return;
   const scalar radius = kernel_->radius();
   if (!tightValid_ || std::sqrt(d2t) > 0.5 * pairMargin_ * radius) {
+    PhaseTimer::Scope scope(timer_, "neighbours");
     if (!detail::buildTightList(ctx_, (1 + pairMargin_) * radius, tight_)) return;
     xTight_ = c_.particles().positions();
     tightValid_ = true;
@@ -441,9 +442,9 @@ void WcsphSolver::computeRates() {
     }
   }
   ensurePairs(d2);
-  PhaseTimer::Scope scope(timer_, "forces");
   bindContext();
   ensureTightList(d2t);
+  PhaseTimer::Scope scope(timer_, "forces");
   ctx_.fluidTop = top;
   ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
