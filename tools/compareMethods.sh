@@ -52,7 +52,7 @@ command -v gnuplot >/dev/null || echo "compareMethods.sh: gnuplot not found, no 
 
 mkdir -p "$results"
 results="$(cd "$results" && pwd)"
-export OMP_NUM_THREADS=2 OMP_WAIT_POLICY=PASSIVE SPUME_PLUGIN_PATH="$build/lib/spume"
+export OMP_NUM_THREADS=2 SPUME_PLUGIN_PATH="$build/lib/spume"
 
 csv="$results/comparison.csv"
 echo "method,resolution,particles,fluid,steps,dt,msPerStep,wall,unshifted,shift,error,speedError,noise,pass,load" \
@@ -98,7 +98,7 @@ end_load="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 md="$results/comparison.md"
 {
-  echo "2D dam break to t = $end_time s, OMP_NUM_THREADS=2, $(nproc) cores, $start_date;"
+  echo "2D dam break to t = $end_time s, OMP_NUM_THREADS=2, OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}, $(nproc) cores, $start_date;"
   echo "load average at the end: $end_load."
   echo
   echo "| method | l0 | particles (fluid) | steps | median dt (s) | time/step (ms) | wall (s) | front error (shift s) | unshifted | front speed error | p noise | load |"

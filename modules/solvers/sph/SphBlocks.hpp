@@ -66,6 +66,8 @@ struct SphBlocks {
 struct SphTightList {
   std::vector<std::size_t> offsets;  // np + 1
   std::vector<label> j, slot;        // as the half list and SphBlocks::slot
+  // Scratch of the build: each block's entries.
+  std::vector<std::vector<label>> blockJ, blockSlot;
 };
 
 namespace detail {

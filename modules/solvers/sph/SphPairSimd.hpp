@@ -365,47 +365,55 @@ std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, Sp
 }
 
 // The tight list of c's half list within radius, at the present positions:
-// a count, then the entries, row by row in the blocks.
+// each block's rows compacted into a buffer of the block's, then the buffers
+// side by side.
 template <int D>
 SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius, SphTightList& T) {
   const PairIndex& L = *c.halfPairs;
   const SphBlocks& K = *c.blocks;
   const std::size_t np = L.particles();
+  const std::size_t nb = K.count();
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
   const label* slot = K.slot.data();
   const Vec3* X = c.x->data();
   const scalar r2 = radius * radius;
   T.offsets.resize(np + 1);
+  T.blockJ.resize(nb);
+  T.blockSlot.resize(nb);
   std::size_t* to = T.offsets.data();
   to[0] = 0;
-  for (int pass = 0; pass < 2; ++pass) {
 #pragma omp parallel
-    {
-      SphRowBuffer& buffer = rowBuffer();
-      buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
-      const SphRow r = buffer.row();
+  {
+    SphRowBuffer& buffer = rowBuffer();
+    buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
+    const SphRow r = buffer.row();
 #pragma omp for schedule(dynamic, 1)
-      for (std::size_t b = 0; b < K.count(); ++b)
-        for (std::size_t i = K.rows[b]; i < K.rows[b + 1]; ++i) {
-          const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2, r);
-          const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
-          if (pass == 0) {
-            to[i + 1] = mp;
-            continue;
-          }
-          label* j = T.j.data() + to[i];
-          label* s = T.slot.data() + to[i];
-          std::copy(r.j, r.j + m, j);
-          std::copy(r.slot, r.slot + m, s);
-          std::fill(j + m, j + mp, static_cast<label>(i));
-          std::fill(s + m, s + mp, label(0));
-        }
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::vector<label>& bj = T.blockJ[b];
+      std::vector<label>& bs = T.blockSlot[b];
+      bj.clear();
+      bs.clear();
+      for (std::size_t i = K.rows[b]; i < K.rows[b + 1]; ++i) {
+        const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2, r);
+        const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
+        to[i + 1] = mp;
+        bj.insert(bj.end(), r.j, r.j + m);
+        bj.insert(bj.end(), mp - m, static_cast<label>(i));
+        bs.insert(bs.end(), r.slot, r.slot + m);
+        bs.insert(bs.end(), mp - m, label(0));
+      }
     }
-    if (pass == 0) {
+#pragma omp single
+    {
       for (std::size_t i = 0; i < np; ++i) to[i + 1] += to[i];
       resizeWithHeadroom(T.j, to[np]);
       resizeWithHeadroom(T.slot, to[np]);
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::copy(T.blockJ[b].begin(), T.blockJ[b].end(), T.j.begin() + static_cast<long>(to[K.rows[b]]));
+      std::copy(T.blockSlot[b].begin(), T.blockSlot[b].end(), T.slot.begin() + static_cast<long>(to[K.rows[b]]));
     }
   }
 }
