@@ -42,11 +42,18 @@ std::string str(const Vec3& v) {
 
 }  // namespace
 
-NeighbourSearch::NeighbourSearch(int dimension, scalar radius) : dim_(dimension), radius_(radius) {
+NeighbourSearch::NeighbourSearch(int dimension, scalar radius) : dim_(dimension), radius_(radius), cellEdge_(radius) {
   if (dimension != 2 && dimension != 3)
     throw FatalError("NeighbourSearch: dimension must be 2 or 3, got " + std::to_string(dimension));
   if (!(radius > 0) || !std::isfinite(radius))
     throw FatalError("NeighbourSearch: the radius must be positive, got " + std::to_string(radius));
+}
+
+void NeighbourSearch::setCellEdge(scalar edge) {
+  if (!(edge >= radius_) || !std::isfinite(edge))
+    throw FatalError("NeighbourSearch: the cell edge must be finite and at least the radius " +
+                     std::to_string(radius_) + ", got " + std::to_string(edge));
+  cellEdge_ = edge;
 }
 
 void NeighbourSearch::setBox(const SearchBox& box) {
@@ -185,7 +192,7 @@ void NeighbourSearch::setupGrid(const std::vector<Vec3>& x) {
   for (int d = 0; d < 3; ++d) {
     long nc = 1;
     if (d < D) {
-      const scalar cells = std::floor((hi[d] - lo[d]) / (radius_ * (1 + cellMargin)));
+      const scalar cells = std::floor((hi[d] - lo[d]) / (cellEdge_ * (1 + cellMargin)));
       nc = static_cast<long>(std::clamp(cells, scalar(1), scalar(cap)));
     }
     nCells_[d] = nc;

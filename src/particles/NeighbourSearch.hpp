@@ -35,6 +35,12 @@ class NeighbourSearch {
   // Off: the list gets j only, rij and dist stay empty (for solvers that take
   // the separations from the present positions, as a Verlet list does).
   void setGeometry(bool on) { geometry_ = on; }
+  // Cells of at least this edge (at least the radius; default the radius):
+  // two searches of different radii with the same edge and box bin the same
+  // particles into the same cells, so that the cellOrder() of one is the
+  // fast path of the other.
+  void setCellEdge(scalar edge);
+  scalar cellEdge() const { return cellEdge_; }
 
   // All pairs with |x_j - x_i| < radius. A non-finite position always throws a
   // FatalError naming the particle; OutsidePolicy::Error throws one naming the
@@ -75,6 +81,7 @@ class NeighbourSearch {
 
   int dim_;
   scalar radius_;
+  scalar cellEdge_;
   bool haveBox_ = false;
   SearchBox box_;
   OutsidePolicy outsidePolicy_ = OutsidePolicy::Error;

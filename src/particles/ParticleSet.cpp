@@ -121,9 +121,15 @@ void ParticleSet::reorder(const std::vector<label>& perm) {
           // every few dozen steps, the fields then swap between two
           // allocations instead of touching fresh pages (a page fault
           // each) every time.
-          static thread_local std::decay_t<decltype(v)> tmp;
+          static thread_local std::decay_t<decltype(v)> scratch;
+          // The calling thread's scratch (in the loop below, the name
+          // would be each thread's own).
+          auto& tmp = scratch;
           tmp.resize(perm.size());
-          for (std::size_t i = 0; i < perm.size(); ++i) tmp[i] = v[perm[i]];
+          const std::size_t n = perm.size();
+          const label* pp = perm.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) tmp[i] = v[static_cast<std::size_t>(pp[i])];
           v.swap(tmp);
         },
         data);

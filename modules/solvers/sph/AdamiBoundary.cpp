@@ -63,6 +63,7 @@ class AdamiBoundary final : public SphBoundary {
  public:
   explicit AdamiBoundary(const Dictionary&) {}
   bool evolvesDensity() const override { return false; }
+  bool readsRows() const override { return true; }
   void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
               std::vector<Vec3>& Uv) const override {
     // Boundary rows read fluid densities and pressures only, and write

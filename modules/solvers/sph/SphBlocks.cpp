@@ -39,7 +39,12 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
     mark.assign(np, -1);
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {
-      std::vector<label>& who = reached[b];
+      // Filled through a vector of the thread's own (its storage swapped in
+      // and out): the vectors of neighbouring blocks share cache lines, and
+      // two threads growing them would fight over those lines at every
+      // push_back.
+      std::vector<label> who;
+      who.swap(reached[b]);
       who.clear();
       const label tag = static_cast<label>(b);
       const auto reach = [&](label k) {
@@ -52,6 +57,7 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
         if (off[i] < off[i + 1]) reach(static_cast<label>(i));
       for (std::size_t q = off[out.rows[b]]; q < off[out.rows[b + 1]]; ++q) reach(jp[q]);
       std::sort(who.begin(), who.end());
+      who.swap(reached[b]);
     }
   }
   out.offset.resize(nb + 1);

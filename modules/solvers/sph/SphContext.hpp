@@ -35,7 +35,8 @@ struct SphContext {
   // present positions.
   scalar fluidTop = 0, fluidBottom = 0;
 
-  const PairIndex* pairs = nullptr;      // full rows: j in the row of i and i in that of j
+  const PairIndex* pairs = nullptr;      // full rows: j in the row of i and i in that of j (only for
+                                         // models that read rows: SphBoundary::readsRows, XSPH)
   const PairIndex* halfPairs = nullptr;  // each pair once, in the row of the lower index
   // The half list's rows in blocks, and the slots of their sums
   // (forEachPair).

@@ -32,6 +32,9 @@ class SphBoundary {
   // the solver then gives them U itself and keeps no copy, and update()
   // leaves Uv alone.
   virtual bool viscousVelocityIsVelocity() const { return false; }
+  // True when update() reads whole rows (forEachRow): the solver then keeps
+  // the full pair list besides the half list.
+  virtual bool readsRows() const { return false; }
   // Set rho, p and (unless viscousVelocityIsVelocity) the viscous velocity
   // Uv of every boundary particle from the present state (fluid p already
   // follows from its density).

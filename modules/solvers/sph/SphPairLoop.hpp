@@ -63,6 +63,7 @@
 
 #include "SphBlocks.hpp"
 #include "SphContext.hpp"
+#include "core/error.hpp"
 #include "numerics/Kernel.hpp"
 
 namespace Spume {
@@ -175,6 +176,9 @@ std::size_t forEachRowD(const SphContext& c, Terms&... terms) {
 // the support of those rows.
 template <class... Terms>
 std::size_t forEachRow(const SphContext& c, Terms&... terms) {
+  // The solver keeps the full list only for models that say they read rows
+  // (SphBoundary::readsRows, XSPH).
+  if (!c.pairs) throw FatalError("wcsph: a model reads whole rows of pairs without saying so (SphBoundary::readsRows)");
   return c.dim == 3 ? detail::forEachRowD<3>(c, terms...) : detail::forEachRowD<2>(c, terms...);
 }
 

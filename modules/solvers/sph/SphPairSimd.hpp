@@ -390,8 +390,11 @@ SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius
     const SphRow r = buffer.row();
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {
-      std::vector<label>& bj = T.blockJ[b];
-      std::vector<label>& bs = T.blockSlot[b];
+      // The block's buffers through vectors of the thread's own (storage
+      // swapped in and out): those of neighbouring blocks share cache lines.
+      std::vector<label> bj, bs;
+      bj.swap(T.blockJ[b]);
+      bs.swap(T.blockSlot[b]);
       bj.clear();
       bs.clear();
       for (std::size_t i = K.rows[b]; i < K.rows[b + 1]; ++i) {
@@ -403,6 +406,8 @@ SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius
         bs.insert(bs.end(), r.slot, r.slot + m);
         bs.insert(bs.end(), mp - m, label(0));
       }
+      bj.swap(T.blockJ[b]);
+      bs.swap(T.blockSlot[b]);
     }
 #pragma omp single
     {

@@ -1,5 +1,7 @@
 #include "WcsphSolver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -134,7 +136,17 @@ void WcsphSolver::initialise() {
   p.typeIndex("dummy");
   search_ = NeighbourSearch(ctx_.dim, (1 + skin_) * kernel_->radius());
   search_.setGeometry(false);  // the pair loops take x_ij from the present positions
+  // Both searches bin into the same cells, of an edge that does not depend
+  // on the skin up to sphCellSkin: the particles reordered by one are then
+  // in the cell order of the other (its fast path: rows that come out sorted
+  // need no sort), and the order, with every sum, is the same for any skin
+  // up to sphCellSkin. Cells of 1.5 radii instead of 1.2 (the default skin)
+  // test more candidates: a search took 2.7 against 2.4-2.5 ms (2D a/105,
+  // 2 threads), against 4.1 ms with the order of cells of one radius.
+  const scalar edge = kernel_->radius() * std::max(1 + skin_, 1 + sphCellSkin);
+  search_.setCellEdge(edge);
   orderSearch_ = NeighbourSearch(ctx_.dim, kernel_->radius());
+  orderSearch_.setCellEdge(edge);
   orderSearch_.setGeometry(false);
 
   p.addField<Vec3>("U", Vec3::Zero());
@@ -183,10 +195,17 @@ void WcsphSolver::reorderParticles() {
   // Binning only: no particle needs its row for the cell order.
   needsRow_.assign(p.size(), 0);
   orderSearch_.build(p.positions(), list_, needsRow_);
-  // Types stay grouped, in the order a restart reads them back.
-  std::vector<label> perm = orderSearch_.cellOrder();
+  // Types stay grouped, in the order a restart reads them back: a stable
+  // partition of the cell order by type (a counting pass, not a sort).
+  const std::vector<label> cells = orderSearch_.cellOrder();
   const auto& type = p.types();
-  std::stable_sort(perm.begin(), perm.end(), [&](label a, label b) { return type[a] < type[b]; });
+  label types = 0;
+  for (const label t : type) types = std::max(types, t + 1);
+  std::vector<std::size_t> start(static_cast<std::size_t>(types) + 1, 0);
+  for (const label t : type) ++start[static_cast<std::size_t>(t) + 1];
+  for (std::size_t t = 0; t < static_cast<std::size_t>(types); ++t) start[t + 1] += start[t];
+  std::vector<label> perm(cells.size());
+  for (const label k : cells) perm[start[static_cast<std::size_t>(type[k])]++] = k;
   p.reorder(perm);
   pairsValid_ = false;
 }
@@ -264,6 +283,77 @@ scalar WcsphSolver::maxDisplacement() const {
 // Boundary particles interact only with the fluid (every model skips
 // boundary-boundary pairs), so those pairs stay out of the list: in 3D most
 // pairs are of walls.
+// Rows from the search's (which has the fluid rows only): a fluid row its
+// neighbours, a boundary row its fluid neighbours; with `above`, only the
+// entries above the row's own index (the half list: each pair once). In
+// parallel and deterministically: each thread takes a contiguous range of
+// fluid rows and counts (then writes) what it gives each boundary row in a
+// column of its own, and a boundary row holds the threads' parts in thread
+// order, so its neighbours ascend whatever the thread count. longest: the
+// longest row, if longer.
+void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest) {
+  const std::size_t np = needsRow_.size();
+  const unsigned char* needs = needsRow_.data();
+  const std::size_t nt = static_cast<std::size_t>(omp_get_max_threads());
+  fill_.assign(nt * np, 0);
+  out.offsets.resize(np + 1);
+  std::size_t* off = out.offsets.data();
+  const label* lj = list_.j.data();
+  const std::size_t* loff = list_.offsets.data();
+  // The first entry of fluid row i that the row takes (the rows ascend).
+  const auto first = [&](std::size_t i) {
+    return above
+               ? static_cast<std::size_t>(std::upper_bound(lj + loff[i], lj + loff[i + 1], static_cast<label>(i)) - lj)
+               : loff[i];
+  };
+#pragma omp parallel num_threads(static_cast <int>(nt)) reduction(max : longest)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t n = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t r0 = np * t / n, r1 = np * (t + 1) / n;
+    std::size_t* mine = fill_.data() + t * np;
+    // Boundary rows take the entries of fluid rows below them (above) or all.
+    for (std::size_t i = r0; i < r1; ++i) {
+      if (!needs[i]) continue;
+      for (std::size_t k = loff[i]; k < loff[i + 1]; ++k) {
+        const label j = lj[k];
+        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i)) ++mine[j];
+      }
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (needs[i]) {
+        off[i + 1] = loff[i + 1] - first(i);
+      } else {
+        std::size_t run = 0;
+        for (std::size_t q = 0; q < n; ++q) {
+          const std::size_t c = fill_[q * np + i];
+          fill_[q * np + i] = run;
+          run += c;
+        }
+        off[i + 1] = run;
+      }
+      longest = std::max(longest, off[i + 1]);
+    }
+#pragma omp single
+    {
+      off[0] = 0;
+      for (std::size_t i = 0; i < np; ++i) off[i + 1] += off[i];
+      detail::resizeWithHeadroom(out.j, off[np]);
+    }
+    label* oj = out.j.data();
+    for (std::size_t i = r0; i < r1; ++i) {
+      if (!needs[i]) continue;
+      std::copy(lj + first(i), lj + loff[i + 1], oj + off[i]);
+      for (std::size_t k = loff[i]; k < loff[i + 1]; ++k) {
+        const label j = lj[k];
+        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i)) oj[off[j] + mine[j]++] = static_cast<label>(i);
+      }
+    }
+  }
+}
+
 void WcsphSolver::buildPairs() {
   ParticleSet& p = c_.particles();
   const auto& x = p.positions();
@@ -274,42 +364,18 @@ void WcsphSolver::buildPairs() {
   // pairs are never looked at); the rows of boundary particles, their fluid
   // neighbours, follow by transposition, in increasing order as searched.
   needsRow_.resize(np);
-  for (std::size_t i = 0; i < np; ++i) needsRow_[i] = type[i] == fluid;
+  unsigned char* needs = needsRow_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < np; ++i) needs[i] = type[i] == fluid;
   search_.build(x, list_, needsRow_);
-  pairs_.offsets.assign(np + 1, 0);
-  for (std::size_t i = 0; i < np; ++i) {
-    if (!needsRow_[i]) continue;
-    pairs_.offsets[i + 1] += list_.end(i) - list_.begin(i);
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k)
-      if (!needsRow_[list_.j[k]]) ++pairs_.offsets[list_.j[k] + 1];
-  }
-  for (std::size_t i = 0; i < np; ++i) pairs_.offsets[i + 1] += pairs_.offsets[i];
-  const std::size_t out = pairs_.offsets[np];
-  detail::resizeWithHeadroom(pairs_.j, out);
-  fill_.assign(pairs_.offsets.begin(), pairs_.offsets.end() - 1);
-  for (std::size_t i = 0; i < np; ++i) {
-    if (!needsRow_[i]) continue;
-    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const label j = list_.j[k];
-      pairs_.j[fill_[i]++] = j;
-      if (!needsRow_[j]) pairs_.j[fill_[j]++] = static_cast<label>(i);
-    }
-  }
-  // The half list: each pair once, in the row of its lower index.
-  half_.offsets.resize(np + 1);
-  detail::resizeWithHeadroom(half_.j, out / 2 + np);
-  std::size_t h = 0;
-  for (std::size_t i = 0; i < np; ++i) {
-    half_.offsets[i] = h;
-    for (std::size_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
-      if (static_cast<std::size_t>(pairs_.j[k]) > i) half_.j[h++] = pairs_.j[k];
-  }
-  half_.offsets[np] = h;
-  half_.j.resize(h);
+  std::size_t longest = 0;
+  transposeRows(half_, true, longest);
+  // The full list only for models that read whole rows (XSPH, a wall model
+  // that says so).
+  fullValid_ = boundary_->readsRows() || xsph_;
+  if (fullValid_) transposeRows(pairs_, false, longest);
+  ctx_.longestRow = longest;
   buildSphBlocks(half_, type, fluid, blocks_);
-  ctx_.longestRow = 0;
-  for (std::size_t i = 0; i < np; ++i)
-    ctx_.longestRow = std::max(ctx_.longestRow, pairs_.offsets[i + 1] - pairs_.offsets[i]);
   xBuilt_ = x;
   moves_.resize(np);
   evolves_.resize(np);
@@ -391,7 +457,7 @@ void WcsphSolver::bindContext() {
   ParticleSet& p = c_.particles();
   const bool own = boundary_->viscousVelocityIsVelocity();
   Uv_.resize(own ? 0 : p.size());
-  ctx_.pairs = &pairs_;
+  ctx_.pairs = fullValid_ ? &pairs_ : nullptr;
   ctx_.halfPairs = &half_;
   ctx_.blocks = &blocks_;
   ctx_.moves = &moves_;

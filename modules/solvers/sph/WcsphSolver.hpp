@@ -36,7 +36,8 @@
 // the pair loops read 44% (2D) to 73% (3D) more pairs than lie inside the
 // support and drop them before any kernel value. Against a skin of 0.1
 // (every 9-10 steps): sph/damBreak3D 19-20 s against 22 s, 2D the same within
-// the noise; 0.3 was slower again. The sums do not depend on the skin. The
+// the noise; 0.3 was slower again. The sums do not depend on the skin (up to
+// sphCellSkin, 0.5: the cells of the search and of the reordering). The
 // AVX-512 rows read a list of their own with a margin of pairMargin radii
 // (SphTightList), rebuilt from the Verlet list (a pass over its pairs, no
 // search) when a particle has moved half the margin: fewer pairs to test.
@@ -59,6 +60,10 @@
 #include "solver/ParticleSolver.hpp"
 
 namespace Spume {
+
+// The cells of the Verlet search and of the reordering have an edge of
+// (1 + max(skin, sphCellSkin)) kernel radii (WcsphSolver.cpp).
+inline constexpr scalar sphCellSkin = 0.5;
 
 class WcsphSolver final : public ParticleSolver, public SphStepper {
  public:
@@ -98,6 +103,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   // The Verlet list, rebuilt when a particle has moved half the skin.
   void ensurePairs();
   void buildPairs();
+  void transposeRows(PairIndex& out, bool above, std::size_t& longest);
   scalar maxDisplacement() const;
   // p from rho (Tait), then bindContext().
   void equationOfState();
@@ -126,6 +132,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<std::size_t> fill_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
   bool pairsValid_ = false;
+  bool fullValid_ = false;     // pairs_ built (some model reads whole rows)
   bool pairsCurrent_ = false;  // checked at the present positions (ensurePairs)
   scalar skin_ = 0.2;          // in kernel radii
   long builds_ = 0;
