@@ -22,8 +22,10 @@
 //
 // The sums are accelerations (ax, ay, az) and density rates over m rho (r):
 // dU_i/dt = sum a (+ g), drho_i/dt = m rho_i sum r. The rows go in a fixed
-// number of contiguous blocks (SphBlocks.hpp), handed to whichever thread is
-// free; each block adds into slots of its own, and the slots of each
+// number of contiguous blocks (SphBlocks.hpp); each thread runs its own
+// share of them first (the particles its per-particle passes touched, in its
+// cache), then helps with what is left of the others'; each block adds into
+// slots of its own, and the slots of each
 // particle are summed in block order at the end: no races, a slow core holds
 // no one back, and the result does not depend on the thread count or the
 // schedule (SphRun.ResultsDoNotDependOnTheThreadCount). Given several terms
@@ -57,6 +59,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <tuple>
 #include <vector>
@@ -238,6 +241,20 @@ inline std::vector<SphSums>& blockSums() {
   return s;
 }
 
+// A thread's share of forEachPair's blocks: the next one to take and the
+// end; a cache line each.
+struct alignas(64) BlockShare {
+  std::atomic<std::size_t> next{0};
+  std::size_t end = 0;
+};
+// At least n shares, kept from call to call (each thread sets its own);
+// called outside the parallel region.
+inline BlockShare* blockShares(int n) {
+  static std::vector<BlockShare> s;
+  if (s.size() < static_cast<std::size_t>(n)) s = std::vector<BlockShare>(static_cast<std::size_t>(n));
+  return s.data();
+}
+
 // The hydrostatic densities some term reads (fourtakas), or null.
 template <class Term>
 const scalar* hydrostaticOf(const Term& t) {
@@ -370,23 +387,33 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   const std::size_t nb = K.count();
   std::size_t inside = 0;
   scalar a2 = 0;
+  BlockShare* share = blockShares(omp_get_max_threads());
 #pragma omp parallel reduction(+ : inside) reduction(max : a2)
   {
     SphRowBuffer& buffer = rowBuffer();
     buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
     SphRow r = buffer.row();
-    // The blocks to whichever thread is free; each adds its pairs' sums into
-    // its slots (zero from the last call's reduction).
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < nb; ++b) {
-      const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
-      inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, static_cast<label>(K.offset[b + 1] - sphSpareSlots), terms...)
-                     : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+    // Each block adds its pairs' sums into its slots (zero from the last
+    // call's reduction). Thread t owns a contiguous share of the blocks and
+    // runs it first, then takes what is left of the others' (blockShares):
+    // a slow core is helped, and the blocks stay with the thread whose
+    // per-particle passes touched their particles (its cache).
+    const int t = omp_get_thread_num(), n = omp_get_num_threads();
+    share[t].next.store(nb * static_cast<std::size_t>(t) / static_cast<std::size_t>(n), std::memory_order_relaxed);
+    share[t].end = nb * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
+#pragma omp barrier
+    for (int q = 0; q < n; ++q) {
+      BlockShare& from = share[(t + q) % n];
+      for (std::size_t b; (b = from.next.fetch_add(1, std::memory_order_relaxed)) < from.end;) {
+        const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
+        inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, static_cast<label>(K.offset[b + 1] - sphSpareSlots), terms...)
+                       : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+      }
     }
+#pragma omp barrier
     // The sums of each particle, its slots in block order (the same order
     // whatever the threads and the schedule): a contiguous range of
     // particles a thread.
-    const int t = omp_get_thread_num(), n = omp_get_num_threads();
     const std::size_t c0 = np * static_cast<std::size_t>(t) / static_cast<std::size_t>(n);
     const std::size_t c1 = np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
     const std::size_t* cs = K.coverStart.data();
