@@ -64,6 +64,7 @@ class Probes final : public FunctionObject {
   label writeEvery_;
   std::vector<Output> outputs_;
   std::vector<scalar> weightSum_;
+  std::vector<label> inBox_;  // sample(): the particles in the probes' box
   FlushClock flush_;
   void flushAll();
 };

@@ -134,9 +134,24 @@ scalar SurgeFront::measure() {
 
   // Neighbours of a particle in the band lie below band + reach: only those
   // particles are gathered (a few layers along the floor).
+  // First their indices, without a branch (most particles are above),
+  // then their records.
+  const std::size_t np = p.size();
+  low_.resize(np + 1);
+  label* low = low_.data();
+  std::size_t n = 0;
+  static_assert(sizeof(Vec3) == 3 * sizeof(scalar));
+  const scalar* xs = x.empty() ? nullptr : x[0].data();
+  const scalar nx = floorNormal_.x(), ny = floorNormal_.y(), nz = floorNormal_.z();
+  // (A reach higher: the exact test below decides, whatever the rounding.)
+  const scalar top = floorLevel_ + band + 2 * reach;
+  for (std::size_t i = 0; i < np; ++i) {
+    low[n] = static_cast<label>(i);
+    n += (type[i] == fluid) & (nx * xs[3 * i] + ny * xs[3 * i + 1] + nz * xs[3 * i + 2] < top);
+  }
   near_.clear();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (type[i] != fluid) continue;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(low[k]);
     const scalar h = floorNormal_.dot(x[i]) - floorLevel_;
     if (h >= band + reach) continue;
     near_.push_back({direction_.dot(x[i] - origin_), static_cast<label>(i), h < band});

@@ -55,6 +55,7 @@ class SurgeFront final : public FunctionObject {
   scalar columnWidth_ = 0, g_ = 0;  // columnWidth_ > 0: write Z and T
   std::vector<Near> near_;
   std::vector<label> band_;  // indices into near_ of those in the band
+  std::vector<label> low_;   // measure(): the fluid particles below the band plus its reach
   std::ofstream out_;
   FlushClock flush_;
   scalar front_;

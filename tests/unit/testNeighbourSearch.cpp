@@ -392,6 +392,33 @@ TEST_P(Dimensions, CellOrderGroupsParticlesByCell) {
     ASSERT_EQ(sortedList.end(inverse[k]) - sortedList.begin(inverse[k]), list.end(k) - list.begin(k));
 }
 
+// Cells larger than the radius: the same pairs, and two searches of
+// different radii with the same edge share their cells, so that the cell
+// order of one is the other's (wcsph's reordering and its Verlet search).
+TEST_P(Dimensions, CellEdgeAboveTheRadius) {
+  const int dim = GetParam();
+  SearchBox box;
+  box.max = Vec3(1, 2, dim == 3 ? 1 : 0);
+  const auto x = randomParticles(3000, dim, box.min, box.max, 23);
+  NeighbourSearch wide(dim, 0.1), narrow(dim, 0.07);
+  wide.setBox(box);
+  narrow.setBox(box);
+  wide.setCellEdge(0.15);
+  narrow.setCellEdge(0.15);
+  EXPECT_EQ(wide.cellEdge(), 0.15);
+  NeighbourList a, b;
+  wide.build(x, a);
+  narrow.build(x, b);
+  expectMatches(a, bruteForce(x, dim, 0.1, &box), 0);
+  expectMatches(b, bruteForce(x, dim, 0.07, &box), 0);
+  EXPECT_EQ(wide.cells()[0], 6);  // 1 / 0.15, rounded down
+  EXPECT_EQ(narrow.cells(), wide.cells());
+  EXPECT_EQ(narrow.cellOrder(), wide.cellOrder());
+  // An edge below the radius cannot find every pair: refused.
+  EXPECT_THROW(wide.setCellEdge(0.09), FatalError);
+  EXPECT_THROW(wide.setCellEdge(std::numeric_limits<scalar>::quiet_NaN()), FatalError);
+}
+
 TEST_P(Dimensions, ListMemoryIsReused) {
   const int dim = GetParam();
   auto x = randomParticles(2000, dim, Vec3::Zero(), Vec3::Ones(), 18);
