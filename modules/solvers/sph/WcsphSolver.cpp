@@ -280,9 +280,6 @@ scalar WcsphSolver::maxDisplacement() const {
   return std::sqrt(d2);
 }
 
-// Boundary particles interact only with the fluid (every model skips
-// boundary-boundary pairs), so those pairs stay out of the list: in 3D most
-// pairs are of walls.
 // Rows from the search's (which has the fluid rows only): a fluid row its
 // neighbours, a boundary row its fluid neighbours; with `above`, only the
 // entries above the row's own index (the half list: each pair once). In
@@ -306,7 +303,8 @@ void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest
                ? static_cast<std::size_t>(std::upper_bound(lj + loff[i], lj + loff[i + 1], static_cast<label>(i)) - lj)
                : loff[i];
   };
-#pragma omp parallel num_threads(static_cast <int>(nt)) reduction(max : longest)
+  const int threads = static_cast<int>(nt);
+#pragma omp parallel num_threads(threads) reduction(max : longest)
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t n = static_cast<std::size_t>(omp_get_num_threads());
@@ -354,6 +352,9 @@ void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest
   }
 }
 
+// Boundary particles interact only with the fluid (every model skips
+// boundary-boundary pairs), so those pairs stay out of the list: in 3D most
+// pairs are of walls.
 void WcsphSolver::buildPairs() {
   ParticleSet& p = c_.particles();
   const auto& x = p.positions();
