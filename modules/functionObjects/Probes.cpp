@@ -150,9 +150,9 @@ void Probes::sample() {
   const scalar r2max = radius_ * radius_, invR = 1 / radius_;
   const auto& x = p.positions();
   const auto& type = p.types();
-  // First the particles inside the box, without a branch (a loop of
-  // comparisons that vectorises: the box is small, most particles are out),
-  // then those of a sampled type among them.
+  // First the particles inside the box, without a branch (an index written
+  // for every particle, the count moved on only inside: the box is small,
+  // most particles are out), then those of a sampled type among them.
   const std::size_t np = p.size();
   inBox_.resize(np + 1);
   label* in = inBox_.data();
