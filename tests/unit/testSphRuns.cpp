@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "CaseRun.hpp"
@@ -189,7 +190,8 @@ TEST(SphRun, RestartGivesTheSameParticlesBitForBit) {
 }
 
 // The fused pair loop (one pass for the pressure, the viscosity and the
-// density diffusion: SphFusedRates) and a pass per model (fusedPairLoop no,
+// density diffusion: SphFusedRates; pair terms in double, where the order of
+// additions is all that differs) and a pass per model (fusedPairLoop no,
 // the path a model from another plugin takes) give the same motion, for each
 // pair of models and both wall treatments, in 2D and 3D: the two differ only
 // in the order of the additions, so after 0.05 s (about 1,500 steps in 2D, 370
@@ -211,14 +213,16 @@ const std::vector<Combo> combos{
     {"{ type laminar; }", "{ type fourtakas; delta 0.1; }", "{ type adami; }", "sphDamBreak3D"}};
 
 // The state after 0.05 s with the models of m, the pair loop fused or not,
-// in the environment env; log receives spumeRun's output.
+// the AVX-512 pair terms in the given precision (pairPrecision), in the
+// environment env; log receives spumeRun's output.
 ParticleSet runWith(const Combo& m, const std::string& fused, const std::string& name, const std::string& env,
-                    std::string& log) {
+                    std::string& log, const std::string& precision = "double") {
   const fs::path c = freshCase(m.source, name);
   setEntry(c / "system/schemes", "viscosity", m.viscosity);
   setEntry(c / "system/schemes", "densityDiffusion", m.diffusion);
   setEntry(c / "system/schemes", "boundary", m.boundary);
-  std::ofstream(c / "system/schemes", std::ios::app) << "fusedPairLoop " << fused << ";\n";
+  std::ofstream(c / "system/schemes", std::ios::app)
+      << "fusedPairLoop " << fused << ";\npairPrecision " << precision << ";\n";
   setEntry(c / "system/controlDict", "endTime", "0.05");
   setEntry(c / "system/controlDict", "writeInterval", "0.05");
   setEntry(c / "constant/physicalProperties", "nu", "1e-4");
@@ -229,6 +233,18 @@ ParticleSet runWith(const Combo& m, const std::string& fused, const std::string&
   ParticleSet p = readTimeDirectory(c / "0.05");
   fs::remove_all(c);
   return p;
+}
+
+// Field f of run b in the particle order of run a (by id: where a difference
+// in the last digits moved a particle across a cell, the reordering puts it
+// elsewhere).
+template <class T>
+std::vector<T> inOrderOf(const ParticleSet& a, const ParticleSet& b, const std::vector<T>& f) {
+  std::map<label, std::size_t> at;
+  for (std::size_t k = 0; k < b.size(); ++k) at[b.ids()[k]] = k;
+  std::vector<T> out;
+  for (const label id : a.ids()) out.push_back(f[at.at(id)]);
+  return out;
 }
 
 // Largest difference of a field over its largest magnitude (densities: of
@@ -283,12 +299,13 @@ TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
   }
 }
 
-// The AVX-512 build of the pair loop (SphPairSimd.hpp: eight pairs a vector,
-// records transposed in registers, padded rows) and the scalar one
-// (SPUME_SIMD=off) give the same motion for every combination of models, fused
-// or a pass per model: they differ in the order of the additions (and fused
-// multiply-adds) only. Skipped on a CPU without AVX-512, where only the
-// scalar build runs.
+// The double-precision AVX-512 build of the pair loop (pairPrecision double,
+// SphPairSimd.hpp: eight pairs a vector, records transposed in registers,
+// padded rows) and the scalar one (SPUME_SIMD=off) give the same motion for
+// every combination of models, fused or a pass per model: they differ in the
+// order of the additions (and fused multiply-adds) only. Skipped on a CPU
+// without AVX-512, where only the scalar build runs. (The single-precision
+// build: SinglePrecisionPairsAgreeWithDouble.)
 TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
   std::string log;
   int k = 0;
@@ -314,19 +331,53 @@ TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
   }
 }
 
+// The default single-precision AVX-512 pair terms (SphPairSingle.hpp:
+// sixteen floats a vector, sums in float slots, the state and integration in
+// double) against double ones (pairPrecision double): after 0.05 s of the
+// dam break (about 1,500 steps in 2D, 370 in 3D) every combination of models
+// agrees to the limits below, particles matched by id. Measured: x 4e-10 to
+// 9e-10, U 2e-8 to 4e-8, rho 4e-8 to 4e-7; the limits are ten times the
+// largest, and far below any physical difference (without viscosity U moves
+// by 0.7: FusedPairLoopEqualsAPassPerModel). Skipped without AVX-512.
+TEST(SphRun, SinglePrecisionPairsAgreeWithDouble) {
+  std::string log;
+  int k = 0;
+  for (const Combo& m : combos) {
+    SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary);
+    const ParticleSet d = runWith(m, "yes", "double" + std::to_string(k), "", log, "double");
+    const ParticleSet f = runWith(m, "yes", "single" + std::to_string(k), "", log, "single");
+    ++k;
+    if (log.find("pairs sixteen at a time (AVX-512, single-precision terms)") == std::string::npos)
+      GTEST_SKIP() << "no AVX-512 on this CPU: the pair terms are double" << log;
+    ASSERT_EQ(d.size(), f.size());
+    const scalar dx = differ(d.positions(), inOrderOf(d, f, f.positions()));
+    const scalar du = differ(d.field<Vec3>("U"), inOrderOf(d, f, f.field<Vec3>("U")));
+    const scalar dr = differ(d.field<scalar>("rho"), inOrderOf(d, f, f.field<scalar>("rho")));
+    std::cout << m.source << " " << m.viscosity << " " << m.diffusion << " " << m.boundary
+              << ": single against double, relative differences x " << dx << ", U " << du << ", rho " << dr << "\n";
+    EXPECT_LT(dx, 1e-8);
+    EXPECT_LT(du, 5e-7);
+    EXPECT_LT(dr, 5e-6);
+  }
+}
+
 // The pair loop's row blocks go to whichever thread is free, and their sums
 // are added up in block order (SphBlocks.hpp): the motion is the same to the
-// last bit whatever the thread count, for both builds of the rows and both
-// wall treatments, 2D and 3D.
+// last bit whatever the thread count, for the three builds of the rows
+// (AVX-512 single and double, scalar) and both wall treatments, 2D and 3D.
 TEST(SphRun, ResultsDoNotDependOnTheThreadCount) {
   std::string log;
   int k = 0;
   for (const std::size_t c : {std::size_t{0}, std::size_t{2}, std::size_t{4}}) {
-    for (const std::string simd : {"", "SPUME_SIMD=off "}) {
+    // AVX-512 single and double, and the scalar rows.
+    for (const auto& [precision, simd] :
+         {std::pair<std::string, std::string>{"single", ""}, {"double", ""}, {"double", "SPUME_SIMD=off "}}) {
       const Combo& m = combos[c];
-      SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " " + simd);
-      const ParticleSet one = runWith(m, "yes", "threads1_" + std::to_string(k), simd + "OMP_NUM_THREADS=1", log);
-      const ParticleSet three = runWith(m, "yes", "threads3_" + std::to_string(k), simd + "OMP_NUM_THREADS=3", log);
+      SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " " + precision + " " + simd);
+      const ParticleSet one =
+          runWith(m, "yes", "threads1_" + std::to_string(k), simd + "OMP_NUM_THREADS=1", log, precision);
+      const ParticleSet three =
+          runWith(m, "yes", "threads3_" + std::to_string(k), simd + "OMP_NUM_THREADS=3", log, precision);
       ++k;
       ASSERT_EQ(one.size(), three.size());
       EXPECT_EQ(one.ids(), three.ids());
@@ -370,29 +421,32 @@ TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
 TEST(SphRun, PairLoopListGivesTheSameResultsAsTheVerletList) {
   std::string log;
   for (const std::string source : {"sphDamBreak2D", "sphDamBreak3D"}) {
-    SCOPED_TRACE(source);
-    std::vector<ParticleSet> runs;
-    for (const std::string margin : {"0", "0.05", "0.15"}) {
-      const fs::path c = freshCase(source, "margin" + margin);
-      std::ofstream(c / "system/schemes", std::ios::app) << "pairMargin " << margin << ";\n";
-      setEntry(c / "system/controlDict", "endTime", "0.05");
-      setEntry(c / "system/controlDict", "writeInterval", "0.05");
-      ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
-      const RunResult r = run(bin + "spumeRun", c, "OMP_NUM_THREADS=2");
-      ASSERT_EQ(r.code, 0) << r.out;
-      if (r.out.find("pairs eight at a time (AVX-512)") == std::string::npos)
-        GTEST_SKIP() << "no AVX-512 on this CPU: the pair loop's own list is not used";
-      if (margin != "0") {
-        EXPECT_NE(r.out.find("builds of the pair loop's list"), std::string::npos) << r.out;
+    for (const std::string precision : {"single", "double"}) {
+      SCOPED_TRACE(source + " " + precision);
+      std::vector<ParticleSet> runs;
+      for (const std::string margin : {"0", "0.05", "0.15"}) {
+        const fs::path c = freshCase(source, "margin" + margin + precision);
+        std::ofstream(c / "system/schemes", std::ios::app)
+            << "pairMargin " << margin << ";\npairPrecision " << precision << ";\n";
+        setEntry(c / "system/controlDict", "endTime", "0.05");
+        setEntry(c / "system/controlDict", "writeInterval", "0.05");
+        ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+        const RunResult r = run(bin + "spumeRun", c, "OMP_NUM_THREADS=2");
+        ASSERT_EQ(r.code, 0) << r.out;
+        if (r.out.find("at a time (AVX-512") == std::string::npos)
+          GTEST_SKIP() << "no AVX-512 on this CPU: the pair loop's own list is not used";
+        if (margin != "0") {
+          EXPECT_NE(r.out.find("builds of the pair loop's list"), std::string::npos) << r.out;
+        }
+        runs.push_back(readTimeDirectory(c / "0.05"));
+        fs::remove_all(c);
       }
-      runs.push_back(readTimeDirectory(c / "0.05"));
-      fs::remove_all(c);
-    }
-    for (std::size_t k = 1; k < runs.size(); ++k) {
-      ASSERT_EQ(runs[0].size(), runs[k].size());
-      EXPECT_EQ(runs[0].positions(), runs[k].positions());
-      EXPECT_EQ(runs[0].field<Vec3>("U"), runs[k].field<Vec3>("U"));
-      EXPECT_EQ(runs[0].field<scalar>("rho"), runs[k].field<scalar>("rho"));
+      for (std::size_t k = 1; k < runs.size(); ++k) {
+        ASSERT_EQ(runs[0].size(), runs[k].size());
+        EXPECT_EQ(runs[0].positions(), runs[k].positions());
+        EXPECT_EQ(runs[0].field<Vec3>("U"), runs[k].field<Vec3>("U"));
+        EXPECT_EQ(runs[0].field<scalar>("rho"), runs[k].field<scalar>("rho"));
+      }
     }
   }
 }

@@ -36,7 +36,8 @@ class ArtificialViscosity final : public SphViscosity {
       const T zero{};
       if constexpr (std::is_same_v<T, scalar>)
         if (vr >= 0) return;
-      const T s = sphSelect(vr < zero, T(k * vr * p.f / ((p.r2 + eta2) * (a.rho + b.rho))), zero);
+      const T s =
+          sphSelect(vr < zero, T(sphLane<T>(k) * vr * p.f / ((p.r2 + sphLane<T>(eta2)) * (a.rho + b.rho))), zero);
       si.ax += s * p.dx;
       si.ay += s * p.dy;
       sj.ax -= s * p.dx;

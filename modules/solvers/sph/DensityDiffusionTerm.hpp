@@ -23,11 +23,15 @@ struct DensityDiffusionTerm {
   template <int D, class T>
   [[gnu::always_inline]] void pair(const SphSideT<T>& a, const SphSideT<T>& b, const SphPairT<T>& p, SphSumsT<T>& si,
                                    SphSumsT<T>& sj) const {
-    T d = b.rho - a.rho;
-    if constexpr (Hydrostatic) d -= b.rhoH - a.rhoH;
+    // rho_j - rho_i - (rhoH_j - rhoH_i) as the difference of rho - rhoH
+    // (SphSide::rhoE; rhoH = rho0 without Hydrostatic): in double the same
+    // number (every difference of two densities within a factor two of each
+    // other is exact), in single precision far more accurate.
+    const T d = b.rhoE - a.rhoE;
     // r_ij . grad_i W = -f |x_ij|^2 (positive); fluid pairs only (the
     // fluid flags are 1 or 0: no branch).
-    const T t = coeff * d * p.f * p.r2 * a.invRho * b.invRho / (p.r2 + eta2) * (a.fluid * b.fluid);
+    const T t =
+        sphLane<T>(coeff) * d * p.f * p.r2 * a.invRho * b.invRho / (p.r2 + sphLane<T>(eta2)) * (a.fluid * b.fluid);
     si.r -= t;
     sj.r += t;
   }

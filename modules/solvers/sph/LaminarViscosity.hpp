@@ -23,7 +23,7 @@ class LaminarViscosity final : public SphViscosity {
                                      SphSumsT<T>& sj) const {
       // x_ij . grad_i W = f |x_ij|^2 (negative); symmetric in i and j, the
       // velocity difference antisymmetric. (rho_i + rho_j)/(rho_i rho_j).
-      const T s = k * (a.rho + b.rho) * a.invRho * b.invRho * p.f * p.r2 / (p.r2 + eta2);
+      const T s = sphLane<T>(k) * (a.rho + b.rho) * a.invRho * b.invRho * p.f * p.r2 / (p.r2 + sphLane<T>(eta2));
       const T ux = s * (a.vx - b.vx), uy = s * (a.vy - b.vy);
       si.ax += ux;
       si.ay += uy;

@@ -29,10 +29,11 @@
 namespace Spume {
 
 // Slots at the end of each block that no particle owns: the AVX-512 rows
-// point their padding lanes there, one a lane (SphPairSimd.hpp), so that the
-// zeros those lanes add do not queue behind each other on the row's own
-// slot. Never read.
-inline constexpr std::size_t sphSpareSlots = 8;
+// point their padding lanes there, one a lane (eight in SphPairSimd.hpp,
+// sixteen in SphPairSingle.hpp), so that the zeros those lanes add do not
+// queue behind each other on the row's own slot (nor land on another
+// block's slots). Never read.
+inline constexpr std::size_t sphSpareSlots = 16;
 
 struct SphBlocks {
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])

@@ -43,6 +43,9 @@ struct SphContext {
   const SphBlocks* blocks = nullptr;
   // The AVX-512 rows' tight list, or null (they then read the half list).
   const SphTightList* tight = nullptr;
+  // The AVX-512 rows' pair terms in single precision (pairPrecision single:
+  // SphPairSingle.hpp); double otherwise, and always in the scalar rows.
+  bool singlePairs = false;
   std::size_t longestRow = 0;                  // of either list
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances

@@ -62,6 +62,8 @@
 #include <atomic>
 #include <cstddef>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "SphBlocks.hpp"
@@ -192,11 +194,13 @@ struct SphPairT {
   T dx, dy, dz, r2, f;
 };
 // of each particle: velocity, viscous velocity (walls: the wall model's),
-// density, 1/rho, m p/rho^2, the hydrostatic density of the fourtakas
-// diffusion (rho0 where no term gives one), and 1 for fluid, 0 for the rest,
+// density, 1/rho, m p/rho^2, the density over the hydrostatic one of the
+// fourtakas diffusion, rho - rhoH (over rho0 where no term gives rhoH: small,
+// so that single-precision lanes keep its differences), and 1 for fluid, 0
+// for the rest,
 template <class T>
 struct SphSideT {
-  T ux, uy, uz, vx, vy, vz, rho, invRho, P, rhoH, fluid;
+  T ux, uy, uz, vx, vy, vz, rho, invRho, P, rhoE, fluid;
 };
 // and what it adds up for a particle: acceleration and density rate over m rho.
 template <class T>
@@ -209,6 +213,16 @@ using SphSide = SphSideT<scalar>;
 // in one 32-byte operation.
 struct alignas(32) SphSums : SphSumsT<scalar> {};
 static_assert(sizeof(SphSums) == 4 * sizeof(scalar));
+
+// A constant of a term in the precision of T: itself for a scalar, in every
+// lane for a SIMD vector (a vector of floats takes no double).
+template <class T>
+[[gnu::always_inline]] inline T sphLane(scalar x) {
+  if constexpr (std::is_arithmetic_v<T>)
+    return T(x);
+  else
+    return T{} + static_cast<std::remove_cvref_t<decltype(std::declval<T>()[0])>>(x);
+}
 
 // a where the mask holds, b elsewhere (a SIMD lane mask, or a bool).
 template <class M, class T>
@@ -238,6 +252,15 @@ namespace detail {
 // with zeros).
 inline std::vector<SphSums>& blockSums() {
   static std::vector<SphSums> s;
+  return s;
+}
+// The same in single precision, for the single-precision rows
+// (SphPairSingle.hpp): four floats a slot.
+struct alignas(16) SphSumsF {
+  float ax, ay, az, r;
+};
+inline std::vector<SphSumsF>& blockSumsF() {
+  static std::vector<SphSumsF> s;
   return s;
 }
 
@@ -306,7 +329,7 @@ struct SphState {
             rho[k],
             invRho[k],
             P[k],
-            rhoH ? rhoH[k] : rho0,
+            rho[k] - (rhoH ? rhoH[k] : rho0),
             type[k] == fluid ? scalar(1) : scalar(0)};
   }
 };
@@ -376,14 +399,19 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   const scalar* rhoH = nullptr;
   ((rhoH = rhoH ? rhoH : hydrostaticOf(terms)), ...);
   SphState st(c, rhoH);
-  const bool simd = simdPairs();
-  if (simd)
+  const bool simd = simdPairs(), single = simd && c.singlePairs;
+  if (single)
+    singleRecords<D>(c, st);
+  else if (simd)
     simdRecords<D>(c, st);
   else
     st.perParticle(np);
   std::vector<SphSums>& slots = blockSums();
-  if (slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
+  std::vector<SphSumsF>& slotsF = blockSumsF();
+  if (!single && slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
+  if (single && slotsF.size() < K.slots()) slotsF.resize(K.slots() + K.slots() / 8);
   SphSums* S = slots.data();
+  SphSumsF* SF = slotsF.data();
   const std::size_t nb = K.count();
   std::size_t inside = 0;
   scalar a2 = 0;
@@ -406,8 +434,10 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
       BlockShare& from = share[(t + q) % n];
       for (std::size_t b; (b = from.next.fetch_add(1, std::memory_order_relaxed)) < from.end;) {
         const std::size_t lo = K.rows[b], hi = K.rows[b + 1];
-        inside += simd ? pairRowsSimd<D>(c, lo, hi, r, S, static_cast<label>(K.offset[b + 1] - sphSpareSlots), terms...)
-                       : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+        const label spare = static_cast<label>(K.offset[b + 1] - sphSpareSlots);
+        inside += single ? pairRowsSingle<D>(c, lo, hi, SF, spare, terms...)
+                  : simd ? pairRowsSimd<D>(c, lo, hi, r, S, spare, terms...)
+                         : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
       }
     }
 #pragma omp barrier
@@ -426,13 +456,24 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     for (std::size_t i = c0; i < c1; ++i) {
       SphSums s{};
       // Each slot is read once, and left zero for the next call.
-      for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
-        SphSums& v = S[cover[q]];
-        s.ax += v.ax;
-        s.ay += v.ay;
-        if constexpr (D == 3) s.az += v.az;
-        s.r += v.r;
-        v = SphSums{};
+      if (single) {
+        for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
+          SphSumsF& v = SF[cover[q]];
+          s.ax += scalar(v.ax);
+          s.ay += scalar(v.ay);
+          if constexpr (D == 3) s.az += scalar(v.az);
+          s.r += scalar(v.r);
+          v = SphSumsF{};
+        }
+      } else {
+        for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
+          SphSums& v = S[cover[q]];
+          s.ax += v.ax;
+          s.ay += v.ay;
+          if constexpr (D == 3) s.az += v.az;
+          s.r += v.r;
+          v = SphSums{};
+        }
       }
       const Vec3 a(s.ax, s.ay, D == 3 ? s.az : scalar(0));
       if (mode == SphSumsTo::set) {

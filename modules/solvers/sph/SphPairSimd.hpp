@@ -23,6 +23,7 @@
 // The functions carry the target attribute; the CPU is asked at run time
 // (simdPairs), so a build runs on any x86-64 and takes AVX-512 where it is.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -56,9 +57,10 @@ inline constexpr std::size_t simdBatch = 256, simdBatchRows = 64;
 inline bool simdPairs() { return useAvx512(); }
 
 // A particle's state in records: in 3D A = (ux uy uz vx vy vz rho P) and
-// B = (1/rho rhoH fluid 0); in 2D A alone, (ux uy vx vy rho P 1/rho rhoH'),
-// rhoH' = rhoH for fluid, -1 for the rest (a density is never negative: the
-// sign is the fluid flag). P = m p/rho^2. Positions are read where they are.
+// B = (1/rho rhoE fluid 0); in 2D A alone, (ux uy vx vy rho' P 1/rho rhoE),
+// rho' = rho for fluid, -rho for the rest (a density is never negative: the
+// sign is the fluid flag). P = m p/rho^2, rhoE = rho - rhoH (SphSide).
+// Positions are read where they are.
 struct alignas(64) SphRecordA {
   scalar v[8];
 };
@@ -90,13 +92,13 @@ void simdRecords(const SphContext& c, const State& st) {
   const scalar rho0 = st.rho0, mass = st.mass;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < np; ++k) {
-    const scalar ir = 1 / rho[k], P = mass * p[k] * ir * ir, h = rhoH ? rhoH[k] : rho0;
+    const scalar ir = 1 / rho[k], P = mass * p[k] * ir * ir, e = rho[k] - (rhoH ? rhoH[k] : rho0);
     const bool f = type[k] == fluid;
     if constexpr (D == 3) {
       A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], P}};
-      B[k] = {{ir, h, f ? scalar(1) : scalar(0), 0}};
+      B[k] = {{ir, e, f ? scalar(1) : scalar(0), 0}};
     } else {
-      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], rho[k], P, ir, f ? h : scalar(-1)}};
+      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], f ? rho[k] : -rho[k], P, ir, e}};
     }
   }
 }
@@ -248,11 +250,11 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(
             SPUME_ALL(v[2]),
             SPUME_ALL(v[3]),
             _mm512_setzero_pd(),
-            SPUME_ALL(v[4]),
+            SPUME_ALL(std::abs(v[4])),
             SPUME_ALL(v[6]),
             SPUME_ALL(v[5]),
             SPUME_ALL(v[7]),
-            SPUME_ALL(v[7] >= 0 ? 1.0 : 0.0)};
+            SPUME_ALL(v[4] > 0 ? 1.0 : 0.0)};
 #undef SPUME_ALL
 }
 
@@ -270,14 +272,14 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
     transpose4(rb, b);
     return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], b[0], a[7], b[1], b[2]};
   } else {
-    const __mmask8 fluid = _mm512_cmp_pd_mask(a[7], _mm512_setzero_pd(), _CMP_GE_OQ);
+    const __mmask8 fluid = _mm512_cmp_pd_mask(a[4], _mm512_setzero_pd(), _CMP_GT_OQ);
     return {a[0],
             a[1],
             _mm512_setzero_pd(),
             a[2],
             a[3],
             _mm512_setzero_pd(),
-            a[4],
+            _mm512_abs_pd(a[4]),
             a[6],
             a[5],
             a[7],
@@ -433,9 +435,23 @@ inline bool buildTightList(const SphContext& c, scalar radius, SphTightList& T) 
   return true;
 }
 
+}  // namespace Spume::detail
+
+#include "SphPairSingle.hpp"
+
+namespace Spume::detail {
+
 #else
 
 inline bool buildTightList(const SphContext&, scalar, SphTightList&) { return false; }
+
+// No AVX-512 build here: the single-precision rows are never called either.
+template <int D, class State>
+void singleRecords(const SphContext&, const State&) {}
+template <int D, class... Terms>
+std::size_t pairRowsSingle(const SphContext&, std::size_t, std::size_t, SphSumsF*, label, const Terms&...) {
+  return 0;
+}
 
 // No AVX-512 build here: simdPairs() is false, this is never called.
 template <int D, class... Terms>

@@ -93,6 +93,12 @@ WcsphSolver::WcsphSolver(Case& c)
     const Entry& e = schemes.lookupEntry("pairMargin");
     throw FatalIOError("wcsph: pairMargin must lie in [0, neighbourSkin] (kernel radii)", e.file(), e.line());
   }
+  const std::string precision = schemes.getOrDefault<std::string>("pairPrecision", "single");
+  if (precision != "single" && precision != "double") {
+    const Entry& e = schemes.lookupEntry("pairPrecision");
+    throw FatalIOError("wcsph: pairPrecision must be single or double, not '" + precision + "'", e.file(), e.line());
+  }
+  ctx_.singlePairs = precision == "single";
 }
 
 std::vector<KeywordInfo> WcsphSolver::keywords() {
@@ -113,6 +119,8 @@ std::vector<KeywordInfo> WcsphSolver::keywords() {
       {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
       {"neighbourSkin", "0.2", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
       {"pairMargin", "0.05", "kernel radii", "margin of the AVX-512 pair loop's own list (0: none)"},
+      {"pairPrecision", "single", "-",
+       "single | double: the AVX-512 pair terms' arithmetic (state, sums and integration stay double)"},
       {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};
 }
 
@@ -167,7 +175,10 @@ void WcsphSolver::initialise() {
            << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
            << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
            << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model")
-           << (detail::simdPairs() ? ", pairs eight at a time (AVX-512)" : ", pairs one at a time") << "\n";
+           << (!detail::simdPairs() ? ", pairs one at a time"
+               : ctx_.singlePairs   ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
+                                    : ", pairs eight at a time (AVX-512)")
+           << "\n";
   equationOfState();
   umax_ = maxFluidSpeed();
 }

@@ -27,6 +27,7 @@
 //   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
 //   neighbourSkin    0.2;                            Verlet skin, in kernel radii
 //   pairMargin       0.05;                           margin of the AVX-512 rows' list (0: none)
+//   pairPrecision    single;                         single | double: the AVX-512 pair terms
 //   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
