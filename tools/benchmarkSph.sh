@@ -15,6 +15,8 @@
 #     --timeout S     give up on a case after S seconds (default 300)
 #     --scheme NAME   timeIntegration type (default: the tutorial's, symplectic,
 #                     two evaluations of the rates a step; verlet makes one)
+#     --precision P   pairPrecision (default: single, the AVX-512 pair terms in
+#                     sixteen float lanes; double: eight double lanes)
 #     --repeat N      run each case N times and report the fastest (default 1:
 #                     on a shared machine the spread of single runs is 20-30%)
 #     --keep          keep the temporary case directories
@@ -54,6 +56,7 @@ steps=200
 timeoutSeconds=300
 repeat=1
 scheme=""
+precision=""
 keep=0
 cases=()
 while [ $# -gt 0 ]; do
@@ -64,6 +67,7 @@ while [ $# -gt 0 ]; do
     --timeout) timeoutSeconds="$2"; shift ;;
     --repeat) repeat="$2"; shift ;;
     --scheme) scheme="$2"; shift ;;
+    --precision) precision="$2"; shift ;;
     --keep) keep=1 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     [23]D:[0-9]*) cases+=("$1") ;;
@@ -83,7 +87,7 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break${scheme:+ ($scheme)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
 fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
 for spec in "${cases[@]}"; do
@@ -102,6 +106,7 @@ for spec in "${cases[@]}"; do
   endTime=$(awk -v d="$dt" -v s="$steps" 'BEGIN { printf "%.10g", d * s }')
   dict -entry adjustTimeStep -set no "$c/system/controlDict"
   [ -z "$scheme" ] || dict -entry timeIntegration/type -set "$scheme" "$c/system/schemes"
+  [ -z "$precision" ] || echo "pairPrecision $precision;" >> "$c/system/schemes"
   dict -entry deltaT -set "$dt" "$c/system/controlDict"
   dict -entry endTime -set "$endTime" "$c/system/controlDict"
   dict -entry writeControl -set timeStep "$c/system/controlDict"
