@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/selectIndices.hpp"
+
 namespace Spume {
 
 namespace {
@@ -150,22 +152,18 @@ void Probes::sample() {
   const scalar r2max = radius_ * radius_, invR = 1 / radius_;
   const auto& x = p.positions();
   const auto& type = p.types();
-  // First the particles inside the box, without a branch (an index written
-  // for every particle, the count moved on only inside: the box is small,
-  // most particles are out), then those of a sampled type among them.
-  const std::size_t np = p.size();
-  inBox_.resize(np + 1);
-  label* in = inBox_.data();
-  std::size_t n = 0;
+  // First the particles inside the box (selectIndices: on all threads,
+  // without a branch; the box is small, most particles are out), then those
+  // of a sampled type among them.
   static_assert(sizeof(Vec3) == 3 * sizeof(scalar));
   const scalar* xs = x.empty() ? nullptr : x[0].data();
   const scalar lz = dim == 3 ? lo[2] : -std::numeric_limits<scalar>::infinity();
   const scalar hz = dim == 3 ? hi[2] : std::numeric_limits<scalar>::infinity();
-  for (std::size_t i = 0; i < np; ++i) {
+  const std::size_t n = selectIndices(p.size(), inBox_, [&](std::size_t i) {
     const scalar px = xs[3 * i], py = xs[3 * i + 1], pz = dim == 3 ? xs[3 * i + 2] : 0;
-    in[n] = static_cast<label>(i);
-    n += (px >= lo[0]) & (px <= hi[0]) & (py >= lo[1]) & (py <= hi[1]) & (pz >= lz) & (pz <= hz);
-  }
+    return (px >= lo[0]) & (px <= hi[0]) & (py >= lo[1]) & (py <= hi[1]) & (pz >= lz) & (pz <= hz);
+  });
+  const label* in = inBox_.data();
   for (std::size_t c = 0; c < n; ++c) {
     const std::size_t i = static_cast<std::size_t>(in[c]);
     if (type[i] < 0 || static_cast<std::size_t>(type[i]) >= sampled.size() || !sampled[type[i]]) continue;

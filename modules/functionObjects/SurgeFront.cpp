@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "core/selectIndices.hpp"
+
 namespace Spume {
 
 namespace {
@@ -134,21 +136,17 @@ scalar SurgeFront::measure() {
 
   // Neighbours of a particle in the band lie below band + reach: only those
   // particles are gathered (a few layers along the floor).
-  // First their indices, without a branch (most particles are above),
-  // then their records.
-  const std::size_t np = p.size();
-  low_.resize(np + 1);
-  label* low = low_.data();
-  std::size_t n = 0;
+  // First their indices (selectIndices: on all threads, without a branch;
+  // most particles are above), then their records.
   static_assert(sizeof(Vec3) == 3 * sizeof(scalar));
   const scalar* xs = x.empty() ? nullptr : x[0].data();
   const scalar nx = floorNormal_.x(), ny = floorNormal_.y(), nz = floorNormal_.z();
   // (A reach higher: the exact test below decides, whatever the rounding.)
   const scalar top = floorLevel_ + band + 2 * reach;
-  for (std::size_t i = 0; i < np; ++i) {
-    low[n] = static_cast<label>(i);
-    n += (type[i] == fluid) & (nx * xs[3 * i] + ny * xs[3 * i + 1] + nz * xs[3 * i + 2] < top);
-  }
+  const std::size_t n = selectIndices(p.size(), low_, [&](std::size_t i) {
+    return (type[i] == fluid) & (nx * xs[3 * i] + ny * xs[3 * i + 1] + nz * xs[3 * i + 2] < top);
+  });
+  const label* low = low_.data();
   near_.clear();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = static_cast<std::size_t>(low[k]);

@@ -6,6 +6,7 @@
 // sigma = 10 / (7 pi h^2) in 2D, 1 / (pi h^3) in 3D.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "numerics/Kernel.hpp"
 
@@ -30,25 +31,29 @@ class CubicSpline final : public KernelBase<CubicSpline> {
   }
   // The row call without branches, so that the compiler vectorises it:
   // with a = max(2 - q, 0) and b = max(1 - q, 0) (each as (t + |t|)/2),
-  //   w = sigma (a^3/4 - b^3),  w'/r = sigma/h^2 (3 b^2 - 3/4 a^2) / q;
-  // at q = 0 the numerator is exactly 0 and q is replaced by a tiny number,
-  // so f = 0 there. An AVX-512 build of it runs where the CPU has that
+  //   w = sigma (a^3/4 - b^3),
+  //   w'/r = sigma/h^2 (-3 + 9/4 q) for q < 1, -3/4 sigma/h^2 a^2 / q beyond
+  // (selected per lane: the single difference (3 b^2 - 3/4 a^2)/q loses
+  // digits as q goes to 0, most in single precision); at q = 0, f is its
+  // limit -3 sigma/h^2. An AVX-512 build of it runs where the CPU has that
   // (core/simd.hpp).
-  [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
-    const scalar invH = invH_, sigma = sigma_, cf = sigma_ * invH_ * invH_;
+  template <class T>
+  [[gnu::always_inline]] void rowValues(const T* r2, std::size_t n, T* w, T* f) const {
+    const T invH = T(invH_), sigma = T(sigma_), cf = T(sigma_ * invH_ * invH_), half = T(0.5), one = T(1), two = T(2);
+    const T tiny = std::numeric_limits<T>::min();  // q is never 0 where it divides
     if (w) {
 #pragma omp simd
       for (std::size_t k = 0; k < n; ++k) {
-        const scalar q = std::sqrt(r2[k]) * invH, ta = 2 - q, tb = 1 - q;
-        const scalar a = 0.5 * (ta + std::fabs(ta)), b = 0.5 * (tb + std::fabs(tb));
-        w[k] = sigma * (0.25 * a * a * a - b * b * b);
+        const T q = std::sqrt(r2[k]) * invH, ta = two - q, tb = one - q;
+        const T a = half * (ta + std::fabs(ta)), b = half * (tb + std::fabs(tb));
+        w[k] = sigma * (T(0.25) * a * a * a - b * b * b);
       }
     }
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
-      const scalar q = std::sqrt(r2[k]) * invH, ta = 2 - q, tb = 1 - q;
-      const scalar a = 0.5 * (ta + std::fabs(ta)), b = 0.5 * (tb + std::fabs(tb));
-      f[k] = cf * (3 * b * b - 0.75 * a * a) / std::max(q, scalar(1e-300));
+      const T q = std::sqrt(r2[k]) * invH, ta = two - q, a = half * (ta + std::fabs(ta));
+      const T inner = T(-3) + T(2.25) * q, outer = T(-0.75) * a * a / std::max(q, tiny);
+      f[k] = cf * (q < one ? inner : outer);
     }
   }
 

@@ -38,18 +38,19 @@ class WendlandC2 final : public KernelBase<WendlandC2> {
   // pair loops of wcsph spend their kernel time here): a = max(1 - q/2, 0) as
   // (t + |t|)/2, exact; at r = 0, f is its limit -5 sigma/h^2. An AVX-512
   // build of it runs where the CPU has that (core/simd.hpp).
-  [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
-    const scalar cf = -5 * sigma_ * invH_ * invH_, invH = invH_, sigma = sigma_;
+  template <class T>
+  [[gnu::always_inline]] void rowValues(const T* r2, std::size_t n, T* w, T* f) const {
+    const T cf = T(-5 * sigma_ * invH_ * invH_), invH = T(invH_), sigma = T(sigma_), half = T(0.5), one = T(1);
     if (w) {
 #pragma omp simd
       for (std::size_t k = 0; k < n; ++k) {
-        const scalar q = std::sqrt(r2[k]) * invH, t = 1 - 0.5 * q, a = 0.5 * (t + std::fabs(t)), a2 = a * a;
-        w[k] = sigma * a2 * a2 * (2 * q + 1);
+        const T q = std::sqrt(r2[k]) * invH, t = one - half * q, a = half * (t + std::fabs(t)), a2 = a * a;
+        w[k] = sigma * a2 * a2 * (T(2) * q + one);
       }
     }
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
-      const scalar q = std::sqrt(r2[k]) * invH, t = 1 - 0.5 * q, a = 0.5 * (t + std::fabs(t));
+      const T q = std::sqrt(r2[k]) * invH, t = one - half * q, a = half * (t + std::fabs(t));
       f[k] = cf * a * a * a;
     }
   }

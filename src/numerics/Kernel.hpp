@@ -5,6 +5,7 @@
 //
 // Sign convention: gradients() stores grad_i W(|x_i - x_j|)
 //   = w'(r) (x_i - x_j) / r = -w'(r) r_ij / r,  with r_ij = x_j - x_i.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -46,6 +47,19 @@ class Kernel {
   // vanishes either way). w may be null. For pair loops that gather a row
   // of neighbours into local arrays: one virtual call per row.
   virtual void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const = 0;
+  // f[k] = w'(r)/r in single precision, for pair loops that compute in it
+  // (wcsph's pairPrecision single). By default through values() in double,
+  // a few at a time; KernelBase runs a kernel's own row call in floats.
+  virtual void valuesF(const float* r2, std::size_t n, float* f) const {
+    constexpr std::size_t chunk = 64;
+    scalar d[chunk], g[chunk];
+    for (std::size_t k0 = 0; k0 < n; k0 += chunk) {
+      const std::size_t m = std::min(chunk, n - k0);
+      for (std::size_t k = 0; k < m; ++k) d[k] = r2[k0 + k];
+      values(d, m, nullptr, g);
+      for (std::size_t k = 0; k < m; ++k) f[k0 + k] = static_cast<float>(g[k]);
+    }
+  }
 
  protected:
   int dim_;
@@ -79,10 +93,21 @@ class KernelBase : public Kernel {
     }
   }
   // A kernel may give the row call as a branch-free loop of its own,
-  //   [[gnu::always_inline]] void rowValues(const scalar* r2, std::size_t n, scalar* w, scalar* f) const;
-  // (public), which the compiler vectorises; it then runs in an AVX-512
-  // build too where the CPU has that (core/simd.hpp). Otherwise the row is
-  // the single evaluations one by one.
+  //   template <class T>
+  //   [[gnu::always_inline]] void rowValues(const T* r2, std::size_t n, T* w, T* f) const;
+  // (public; T double, and float for valuesF), which the compiler
+  // vectorises; it then runs in an AVX-512 build too where the CPU has that
+  // (core/simd.hpp). Otherwise the row is the single evaluations one by one.
+  void valuesF(const float* r2, std::size_t n, float* f) const override {
+    if constexpr (requires { self().rowValues(r2, n, f, f); }) {
+#ifdef SPUME_AVX512_BUILD
+      if (useAvx512()) return valuesFAvx512(r2, n, f);
+#endif
+      self().rowValues(r2, n, static_cast<float*>(nullptr), f);
+    } else {
+      Kernel::valuesF(r2, n, f);
+    }
+  }
   void values(const scalar* r2, std::size_t n, scalar* w, scalar* f) const override {
     if constexpr (requires { self().rowValues(r2, n, w, f); }) {
 #ifdef SPUME_AVX512_BUILD
@@ -102,6 +127,9 @@ class KernelBase : public Kernel {
  private:
   SPUME_AVX512_TARGET void valuesAvx512(const scalar* r2, std::size_t n, scalar* w, scalar* f) const {
     if constexpr (requires { self().rowValues(r2, n, w, f); }) self().rowValues(r2, n, w, f);
+  }
+  SPUME_AVX512_TARGET void valuesFAvx512(const float* r2, std::size_t n, float* f) const {
+    if constexpr (requires { self().rowValues(r2, n, f, f); }) self().rowValues(r2, n, static_cast<float*>(nullptr), f);
   }
   const Derived& self() const { return static_cast<const Derived&>(*this); }
   // w'(r)/r: a kernel may give it without the division (fImpl).

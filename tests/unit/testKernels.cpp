@@ -130,6 +130,40 @@ TEST(Kernels, RowValuesMatchTheSingleEvaluations) {
       }
 }
 
+// valuesF (the single-precision row call of wcsph's pairPrecision single):
+// f within float rounding of the double row call for every SPH kernel (own
+// float forms and the fallback through double), 0 beyond the support and
+// finite at r = 0, in both builds.
+TEST(Kernels, SinglePrecisionRowValuesMatchTheDoubleOnes) {
+  for (const bool avx512 : {true, false})
+    for (const char* type : sphKernels)
+      for (int dim : {2, 3}) {
+        allowAvx512(avx512);
+        SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
+        auto k = makeKernel(type, dim, 0.1);
+        const scalar R = k->radius();
+        std::vector<float> r2f;
+        for (int a = 0; a <= 130; ++a) r2f.push_back(static_cast<float>(std::pow(a / 100.0 * R, 2)));
+        std::vector<scalar> r2(r2f.begin(), r2f.end()), f(r2.size(), -1);
+        std::vector<float> ff(r2.size(), -1);
+        k->values(r2.data(), r2.size(), nullptr, f.data());
+        k->valuesF(r2f.data(), r2f.size(), ff.data());
+        scalar largest = 0;
+        for (const scalar v : f) largest = std::max(largest, std::abs(v));
+        for (std::size_t a = 0; a < r2.size(); ++a) {
+          const scalar r = std::sqrt(r2[a]);
+          ASSERT_TRUE(std::isfinite(ff[a])) << "r/R = " << r / R;
+          if (r >= R) {
+            EXPECT_EQ(ff[a], 0.0f) << "r/R = " << r / R;
+          }
+          // Single precision near the support's edge, where f goes to zero:
+          // relative to the largest |f|.
+          EXPECT_NEAR(ff[a], f[a], 1e-6 * largest) << "r/R = " << r / R;
+        }
+        allowAvx512(true);
+      }
+}
+
 TEST(Kernels, MpsKernelIsFiniteAtZeroDistance) {
   auto k = makeKernel("mps", 2, 0.1);
   EXPECT_TRUE(std::isfinite(k->w(0.0)));

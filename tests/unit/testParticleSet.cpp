@@ -1,7 +1,11 @@
 // ParticleSet::copyFrom: the run's snapshot of the last checked state is
-// copied into the storage it already has.
+// copied into the storage it already has; selectIndices (core).
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
+
+#include "core/selectIndices.hpp"
 #include "particles/ParticleSet.hpp"
 
 using namespace Spume;
@@ -58,4 +62,34 @@ TEST(ParticleSet, CopyFromOtherFieldsIsAWholeCopy) {
   a.copyFrom(d);
   EXPECT_FALSE(a.hasField("p"));
   EXPECT_EQ(a.positions(), d.positions());
+}
+
+// selectIndices (core/selectIndices.hpp): the same indices, in the same
+// increasing order, on any number of threads, for selections dense, sparse,
+// empty and full.
+TEST(SelectIndices, GivesTheIndicesInOrderOnAnyThreadCount) {
+  const std::size_t n = 10007;
+  const auto sparse = [](std::size_t i) { return i % 97 == 3 || i == 10006; };
+  const auto dense = [](std::size_t i) { return (i * 7919) % 5 != 0; };
+  const auto none = [](std::size_t) { return false; };
+  const auto all = [](std::size_t) { return true; };
+  const int threads = omp_get_max_threads();
+  for (const int t : {1, 2, 3, 7}) {
+    omp_set_num_threads(t);
+    std::vector<label> out;
+    const auto check = [&](const auto& keep) {
+      std::vector<label> expected;
+      for (std::size_t i = 0; i < n; ++i)
+        if (keep(i)) expected.push_back(static_cast<label>(i));
+      const std::size_t m = selectIndices(n, out, keep);
+      ASSERT_EQ(m, expected.size()) << t << " threads";
+      EXPECT_TRUE(std::equal(expected.begin(), expected.end(), out.begin())) << t << " threads";
+    };
+    check(sparse);
+    check(dense);
+    check(none);
+    check(all);
+    EXPECT_EQ(selectIndices(0, out, all), 0u);
+  }
+  omp_set_num_threads(threads);
 }

@@ -335,9 +335,9 @@ TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
 // sixteen floats a vector, sums in float slots, the state and integration in
 // double) against double ones (pairPrecision double): after 0.05 s of the
 // dam break (about 1,500 steps in 2D, 370 in 3D) every combination of models
-// agrees to the limits below, particles matched by id. Measured: x 4e-10 to
-// 9e-10, U 2e-8 to 4e-8, rho 4e-8 to 4e-7; the limits are ten times the
-// largest, and far below any physical difference (without viscosity U moves
+// agrees to the limits below, particles matched by id. Measured: x 7e-10 to
+// 1.2e-9, U 2.4e-8 to 6.3e-8, rho 6e-8 to 5.3e-7; the limits are about ten
+// times the largest, and far below any physical difference (without viscosity U moves
 // by 0.7: FusedPairLoopEqualsAPassPerModel). Skipped without AVX-512.
 TEST(SphRun, SinglePrecisionPairsAgreeWithDouble) {
   std::string log;

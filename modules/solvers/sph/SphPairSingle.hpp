@@ -6,11 +6,11 @@
 //
 // What is single: the pair terms, that is the particles' state as the terms
 // read it (records of floats, SphRecordF), the separations x_ij, r^2 and w'/r
-// of each pair and the terms' arithmetic, and the slots of the blocks'
-// sums (SphSumsF: each a sum over one block's pairs of a particle). What
-// stays double: the positions and the support test (the same pairs as in
-// double), the kernel's evaluation (one batch call, as in double), the sum
-// of a particle's slots, the state and the time integration. The density
+// of each pair (the kernel's valuesF) and the terms' arithmetic, and the
+// slots of the blocks' sums (SphSumsF: each a sum over one block's pairs of
+// a particle). What stays double: the positions and the support test (the
+// same pairs as in double), the sum of a particle's slots, the state and the
+// time integration. The density
 // differences of the diffusion are taken of rho - rhoH (SphSide::rhoE),
 // which is small, so that single precision keeps them to its full relative
 // accuracy. DualSPHysics computes its whole step in single precision.
@@ -218,24 +218,19 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSumsF(SphSumsF& t,
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline __m512 toFloats(__m512d a, __m512d b) {
   return _mm512_insertf32x8(_mm512_castps256_ps512(_mm512_cvtpd_ps(a)), _mm512_cvtpd_ps(b), 1);
 }
-SPUME_AVX512_TARGET [[gnu::always_inline]] inline __m512 toFloats(const scalar* v) {
-  return toFloats(_mm512_loadu_pd(v), _mm512_loadu_pd(v + 8));
-}
 
 // A thread's buffers of a batch of rows: per entry of the list (in chunks of
 // sixteen) its particle and slot, x_ij, r^2 and w'/r, and per chunk the
 // lanes inside the support.
 struct SphSingleBuffer {
   std::vector<label> j, slot;
-  std::vector<float> dx, dy, dz;
-  std::vector<scalar> r2, f;
+  std::vector<float> dx, dy, dz, r2, f;
   std::vector<std::uint16_t> in;
   std::vector<float> own;  // four fields of `entries` each
   void reserve(std::size_t entries) {
     if (j.size() < entries) {
       for (auto* v : {&j, &slot}) v->resize(entries);
-      for (auto* v : {&dx, &dy, &dz}) v->resize(entries);
-      for (auto* v : {&r2, &f}) v->resize(entries);
+      for (auto* v : {&dx, &dy, &dz, &r2, &f}) v->resize(entries);
       in.resize(entries / singleLanes + 1);
       own.resize(4 * entries);
     }
@@ -272,7 +267,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
   // the thread's, which the compiler would look up again after each store).
   label *const bj = buf.j.data(), *const bslot = buf.slot.data();
   float *const bdx = buf.dx.data(), *const bdy = buf.dy.data(), *const bdz = buf.dz.data();
-  scalar *const br2 = buf.r2.data(), *const bf = buf.f.data();
+  float *const br2 = buf.r2.data(), *const bf = buf.f.data();
   std::uint16_t* const bin = buf.in.data();
   float* const own = buf.own.data();
   const __m512d limit = _mm512_set1_pd(r2max);
@@ -320,12 +315,13 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
           half[h][2] = D == 3 ? _mm512_sub_pd(zi, fld[2]) : _mm512_setzero_pd();
         }
         __mmask16 in = 0;
+        __m512d d2[2];
         for (int h = 0; h < 2; ++h) {
-          __m512d d2 = _mm512_fmadd_pd(half[h][1], half[h][1], _mm512_mul_pd(half[h][0], half[h][0]));
-          if constexpr (D == 3) d2 = _mm512_fmadd_pd(half[h][2], half[h][2], d2);
-          _mm512_storeu_pd(br2 + o + 8 * h, d2);
-          in = static_cast<__mmask16>(in | (_mm512_cmp_pd_mask(d2, limit, _CMP_LT_OQ) << (8 * h)));
+          d2[h] = _mm512_fmadd_pd(half[h][1], half[h][1], _mm512_mul_pd(half[h][0], half[h][0]));
+          if constexpr (D == 3) d2[h] = _mm512_fmadd_pd(half[h][2], half[h][2], d2[h]);
+          in = static_cast<__mmask16>(in | (_mm512_cmp_pd_mask(d2[h], limit, _CMP_LT_OQ) << (8 * h)));
         }
+        _mm512_storeu_ps(br2 + o, toFloats(d2[0], d2[1]));
         in = static_cast<__mmask16>(in & ~none);
         bin[o / singleLanes] = in;
         _mm512_storeu_ps(bdx + o, toFloats(half[0][0], half[1][0]));
@@ -335,7 +331,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
     }
     rowStart[rows] = o;
     // w'/r of the batch in one call (outside the support: masked below).
-    c.kernel->values(br2, o, nullptr, bf);
+    c.kernel->valuesF(br2, o, bf);
     for (std::size_t k = 0; k < rows; ++k) {
       const std::size_t row = i0 + k;
       rowInside[k] = 0;
@@ -347,8 +343,8 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
         if (in == 0) continue;
         const SphSideT<V> b = loadSidesF<D>(A, B, bj + q);
         const SphPairT<V> p{_mm512_loadu_ps(bdx + q), _mm512_loadu_ps(bdy + q),
-                            D == 3 ? _mm512_loadu_ps(bdz + q) : _mm512_setzero_ps(), toFloats(br2 + q),
-                            _mm512_maskz_mov_ps(in, toFloats(bf + q))};
+                            D == 3 ? _mm512_loadu_ps(bdz + q) : _mm512_setzero_ps(), _mm512_loadu_ps(br2 + q),
+                            _mm512_maskz_loadu_ps(in, bf + q)};
         SphSumsT<V> si{_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
         SphSumsT<V> sj{_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
         (terms.template pair<D>(a, b, p, si, sj), ...);
