@@ -42,8 +42,9 @@
 # wall model, and the pair loop with the kernel values), search the Verlet
 # list's rebuilds (a search of the fluid rows, the pair blocks), the builds
 # of the AVX-512 rows' own list (pairMargin), the displacement checks and
-# the reordering by cell every 50 steps. The pair loop is the AVX-512 one
-# where the CPU has it; SPUME_SIMD=off in the environment runs the scalar
+# the reordering by cell every 100 steps (reorderInterval). The pair loop
+# is the AVX-512 one where the CPU has it (single-precision terms unless
+# --precision double); SPUME_SIMD=off in the environment runs the scalar
 # one. OMP_WAIT_POLICY is left as set: unset (libgomp spins a while,
 # then sleeps) and ACTIVE give the same times here, PASSIVE (threads sleep at
 # once: kinder to a shared machine) is 10-30% slower at this size.

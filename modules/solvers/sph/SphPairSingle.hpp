@@ -337,6 +337,9 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
       rowInside[k] = 0;
       if (rowStart[k] == rowStart[k + 1]) continue;
       const SphSideT<V> a = broadcastSideF<D>(A[row], B + (D == 3 ? row : 0));
+      // A row of one chunk (most of them) sums its own compressed lanes at
+      // once; the others go through the buffer. The same tree either way.
+      const bool oneChunk = rowStart[k + 1] - rowStart[k] == singleLanes;
       std::size_t n = 0;
       for (std::size_t q = rowStart[k]; q < rowStart[k + 1]; q += singleLanes) {
         const __mmask16 in = bin[q / singleLanes];
@@ -349,21 +352,34 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
         SphSumsT<V> sj{_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
         (terms.template pair<D>(a, b, p, si, sj), ...);
         addSumsF(S, bslot + q, sj.ax, sj.ay, sj.az, sj.r);
-        // i's sums of the pairs inside the support to the front of the
-        // row's part of the buffer, in their order (summed below).
-        float* o = own + rowStart[k] + n;
-        _mm512_storeu_ps(o, _mm512_maskz_compress_ps(in, si.ax));
-        _mm512_storeu_ps(o + entries, _mm512_maskz_compress_ps(in, si.ay));
-        if constexpr (D == 3) _mm512_storeu_ps(o + 2 * entries, _mm512_maskz_compress_ps(in, si.az));
-        _mm512_storeu_ps(o + 3 * entries, _mm512_maskz_compress_ps(in, si.r));
+        // i's sums of the pairs inside the support, compressed to the
+        // front in their order.
+        const __m512 cx = _mm512_maskz_compress_ps(in, si.ax), cy = _mm512_maskz_compress_ps(in, si.ay);
+        const __m512 cz = D == 3 ? _mm512_maskz_compress_ps(in, si.az) : _mm512_setzero_ps();
+        const __m512 cr = _mm512_maskz_compress_ps(in, si.r);
         n += static_cast<std::size_t>(__builtin_popcount(in));
+        if (oneChunk) {
+          // As the sum below would take them: zero plus the lanes.
+          const __m512 z = _mm512_setzero_ps();
+          addLaneSumsF(S[rowSlot[row]], _mm512_add_ps(z, cx), _mm512_add_ps(z, cy), _mm512_add_ps(z, cz),
+                       _mm512_add_ps(z, cr));
+        } else {
+          // To the row's part of the buffer, after its earlier chunks'.
+          float* o = own + rowStart[k] + n - static_cast<std::size_t>(__builtin_popcount(in));
+          _mm512_storeu_ps(o, cx);
+          _mm512_storeu_ps(o + entries, cy);
+          if constexpr (D == 3) _mm512_storeu_ps(o + 2 * entries, cz);
+          _mm512_storeu_ps(o + 3 * entries, cr);
+        }
       }
-      rowInside[k] = n;
+      rowInside[k] = oneChunk ? 0 : n;
       inside += n;
     }
-    // The sums of each row's own particle, once the batch's stores are done
-    // (read back at once they would wait for them): the pairs inside the
-    // support in their order, by the same tree whatever else the list held.
+    // The sums of the other rows' own particles, once the batch's stores are
+    // done (read back at once they would wait for them): the pairs inside
+    // the support in their order, by the same tree whatever else the list
+    // held. (No row after i in the batch adds to i's slot: their pairs are
+    // with particles after them.)
     for (std::size_t k = 0; k < rows; ++k) {
       const std::size_t n = rowInside[k];
       if (n == 0) continue;

@@ -83,7 +83,7 @@ WcsphSolver::WcsphSolver(Case& c)
   xsph_ = XsphCorrection::New(schemes);
   maxDensityVariation_ =
       positive(schemes, "maxDensityVariation", schemes.getOrDefault<scalar>("maxDensityVariation", 0.1));
-  skin_ = schemes.getOrDefault<scalar>("neighbourSkin", 0.2);
+  skin_ = schemes.getOrDefault<scalar>("neighbourSkin", skin_);
   if (!(skin_ >= 0 && skin_ <= 1)) {
     const Entry& e = schemes.lookupEntry("neighbourSkin");
     throw FatalIOError("wcsph: neighbourSkin must lie in [0, 1] (kernel radii)", e.file(), e.line());
@@ -92,6 +92,11 @@ WcsphSolver::WcsphSolver(Case& c)
   if (!(pairMargin_ >= 0 && pairMargin_ <= skin_)) {
     const Entry& e = schemes.lookupEntry("pairMargin");
     throw FatalIOError("wcsph: pairMargin must lie in [0, neighbourSkin] (kernel radii)", e.file(), e.line());
+  }
+  reorderInterval_ = schemes.getOrDefault<int>("reorderInterval", reorderInterval_);
+  if (reorderInterval_ < 0) {
+    const Entry& e = schemes.lookupEntry("reorderInterval");
+    throw FatalIOError("wcsph: reorderInterval must be 0 (never) or a number of steps", e.file(), e.line());
   }
   const std::string precision = schemes.getOrDefault<std::string>("pairPrecision", "single");
   if (precision != "single" && precision != "double") {
@@ -117,8 +122,9 @@ std::vector<KeywordInfo> WcsphSolver::keywords() {
       {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
       {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
       {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
-      {"neighbourSkin", "0.2", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
+      {"neighbourSkin", "0.3", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
       {"pairMargin", "0.05", "kernel radii", "margin of the AVX-512 pair loop's own list (0: none)"},
+      {"reorderInterval", "100", "steps", "particles sorted by cell every so many steps (0: never)"},
       {"pairPrecision", "single", "-",
        "single | double: the AVX-512 pair terms' arithmetic (state, sums and integration stay double)"},
       {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};

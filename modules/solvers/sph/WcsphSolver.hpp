@@ -25,24 +25,28 @@
 //   xsph             off;                            or { epsilon 0.5; }
 //   timeIntegration  { type symplectic; }            symplectic | verlet
 //   maxDensityVariation 0.1;                         |rho/rho0 - 1| that stops the run
-//   neighbourSkin    0.2;                            Verlet skin, in kernel radii
+//   neighbourSkin    0.3;                            Verlet skin, in kernel radii
 //   pairMargin       0.05;                           margin of the AVX-512 rows' list (0: none)
 //   pairPrecision    single;                         single | double: the AVX-512 pair terms
+//   reorderInterval  100;                            steps between sorts of the particles by cell
 //   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
 // radius plus a skin and its list serves until some particle has moved half
-// the skin since (then no pair inside the support can be missing). In the
-// dam-break tutorials the search then runs every 18 (2D) to 24 (3D) steps;
-// the pair loops read 44% (2D) to 73% (3D) more pairs than lie inside the
-// support and drop them before any kernel value. Against a skin of 0.1
-// (every 9-10 steps): sph/damBreak3D 19-20 s against 22 s, 2D the same within
-// the noise; 0.3 was slower again. The sums do not depend on the skin (up to
-// sphCellSkin, 0.5: the cells of the search and of the reordering). The
-// AVX-512 rows read a list of their own with a margin of pairMargin radii
-// (SphTightList), rebuilt from the Verlet list (a pass over its pairs, no
-// search) when a particle has moved half the margin: fewer pairs to test.
-//
+// the skin since (then no pair inside the support can be missing). The sums
+// do not depend on the skin (up to sphCellSkin, 0.5: the cells of the search
+// and of the reordering). The AVX-512 rows read a list of their own with a
+// margin of pairMargin radii (SphTightList), rebuilt from the Verlet list (a
+// pass over its pairs, no search) when a particle has moved half the margin:
+// fewer pairs to test, so the skin sets the cost of the searches alone. The
+// particles are sorted by cell every reorderInterval steps, each sort
+// followed by a search. Skin 0.3 and a sort every 100 steps (session 7)
+// against 0.2 and 50: the 27 k 2D dam break (6,000 steps from rest, 4
+// alternating rounds) spent 0.21-0.27 instead of 0.32-0.39 ms a step on its
+// lists, about 4 % of a step, with 135 searches instead of 179 (120 of them
+// after sorts). (Before the tight list the pair loops read the skin's pairs
+// too, and 0.3 was slower than 0.2.)
+
 // The rates come from one pass over the half list (each pair once, adding
 // to both particles: SphPairLoop.hpp) that does the pressure, the
 // continuity, the viscosity and the density diffusion together, where this
@@ -135,7 +139,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   bool pairsValid_ = false;
   bool fullValid_ = false;     // pairs_ built (some model reads whole rows)
   bool pairsCurrent_ = false;  // checked at the present positions (ensurePairs)
-  scalar skin_ = 0.2;          // in kernel radii
+  scalar skin_ = 0.3;          // in kernel radii
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
@@ -157,7 +161,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar umax_ = 0;  // largest fluid speed, at the end of the last step (or the start)
   std::size_t interactions_ = 0;
   long steps_ = 0;
-  int reorderInterval_ = 50;
+  int reorderInterval_ = 100;
 };
 
 }  // namespace Spume
