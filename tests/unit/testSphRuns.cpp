@@ -461,3 +461,20 @@ TEST(SphRun, PairMarginOutsideItsRangeIsALocatedError) {
   EXPECT_NE(r.out.find("system/schemes"), std::string::npos) << r.out;
   fs::remove_all(c);
 }
+
+TEST(SphRun, BadPairPrecisionOrReorderIntervalIsALocatedError) {
+  for (const auto& [entry, message] :
+       {std::pair<std::string, std::string>{"pairPrecision half;",
+                                            "pairPrecision must be single or double, not 'half'"},
+        {"reorderInterval -5;", "reorderInterval must be 0 (never) or a number of steps"}}) {
+    SCOPED_TRACE(entry);
+    const fs::path c = freshCase("sphDamBreak2D", "badSchemesEntry");
+    std::ofstream(c / "system/schemes", std::ios::app) << entry << "\n";
+    ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+    const RunResult r = run(bin + "spumeRun", c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("system/schemes"), std::string::npos) << r.out;
+    fs::remove_all(c);
+  }
+}
