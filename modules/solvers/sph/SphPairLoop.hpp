@@ -319,6 +319,18 @@ struct SphState {
     invRho = ir;
     P = pp;
   }
+  // What the AVX-512 records hold of particle k beside U and Uv (SphRecordA,
+  // SphRecordF): 1/rho, m p/rho^2, rho - rhoH, and rho signed by the fluid
+  // flag (negative for the rest: a density is never negative).
+  struct Derived {
+    scalar invRho, P, rhoE, signedRho;
+    bool fluid;
+  };
+  Derived derived(std::size_t k) const {
+    const scalar ir = 1 / rho[k];
+    const bool f = type[k] == fluid;
+    return {ir, mass * p[k] * ir * ir, rho[k] - (rhoH ? rhoH[k] : rho0), f ? rho[k] : -rho[k], f};
+  }
   SphSide side(std::size_t k) const {
     return {U[3 * k],
             U[3 * k + 1],

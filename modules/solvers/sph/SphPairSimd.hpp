@@ -86,19 +86,15 @@ void simdRecords(const SphContext& c, const State& st) {
   R.b.resize(D == 3 ? np : 0);
   SphRecordA* A = R.a.data();
   SphRecordB* B = R.b.data();
-  const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho, *p = st.p, *rhoH = st.rhoH;
-  const label* type = st.type;
-  const label fluid = st.fluid;
-  const scalar rho0 = st.rho0, mass = st.mass;
+  const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < np; ++k) {
-    const scalar ir = 1 / rho[k], P = mass * p[k] * ir * ir, e = rho[k] - (rhoH ? rhoH[k] : rho0);
-    const bool f = type[k] == fluid;
+    const auto d = st.derived(k);
     if constexpr (D == 3) {
-      A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], P}};
-      B[k] = {{ir, e, f ? scalar(1) : scalar(0), 0}};
+      A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.P}};
+      B[k] = {{d.invRho, d.rhoE, d.fluid ? scalar(1) : scalar(0), 0}};
     } else {
-      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], f ? rho[k] : -rho[k], P, ir, e}};
+      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.P, d.invRho, d.rhoE}};
     }
   }
 }

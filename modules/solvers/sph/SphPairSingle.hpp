@@ -67,21 +67,18 @@ void singleRecords(const SphContext& c, const State& st) {
   R.b.resize(D == 3 ? np : 0);
   SphRecordF* A = R.a.data();
   SphRecordF* B = R.b.data();
-  const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho, *p = st.p, *rhoH = st.rhoH;
-  const label* type = st.type;
-  const label fluid = st.fluid;
-  const scalar rho0 = st.rho0, mass = st.mass;
+  const scalar *U = st.U, *Uv = st.Uv;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < np; ++k) {
-    const scalar ir = 1 / rho[k], P = mass * p[k] * ir * ir, e = rho[k] - (rhoH ? rhoH[k] : rho0);
-    const scalar r = type[k] == fluid ? rho[k] : -rho[k];
+    const auto d = st.derived(k);
     const auto f = [](scalar v) { return static_cast<float>(v); };
     if constexpr (D == 3) {
-      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]), f(r),
-               f(P)}};
-      B[k] = {{f(ir), f(e), 0, 0, 0, 0, 0, 0}};
+      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]),
+               f(d.signedRho), f(d.P)}};
+      B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
     } else {
-      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(r), f(P), f(ir), f(e)}};
+      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.P), f(d.invRho),
+               f(d.rhoE)}};
     }
   }
 }
