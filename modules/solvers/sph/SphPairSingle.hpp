@@ -10,13 +10,13 @@
 // slots of the blocks' sums (SphSumsF: each a sum over one block's pairs of
 // a particle). What stays double: the positions and the support test (the
 // same pairs as in double), the sum of a particle's slots, the state and the
-// time integration. The density
-// differences of the diffusion are taken of rho - rhoH (SphSide::rhoE),
-// which is small, so that single precision keeps them to its full relative
-// accuracy. DualSPHysics computes its whole step in single precision.
-// Against double after 1,500 steps of the 2D dam break: positions differ by
-// 1e-9 of their range, velocities by 4e-8, densities by 4e-7 of their
-// departure from rho0 (SphRun.SinglePrecisionPairsAgreeWithDouble).
+// time integration. The density differences of the diffusion are taken of
+// rho - rhoH (SphSide::rhoE), which is small, so that single precision keeps
+// them to its full relative accuracy. DualSPHysics computes its whole step in
+// single precision. Against double after 1,500 steps of the 2D dam break:
+// positions differ by about 1e-9 of their range, velocities by 6e-8,
+// densities by 5e-7 of their departure from rho0
+// (SphRun.SinglePrecisionPairsAgreeWithDouble).
 //
 // The rows are not compacted: each chunk of sixteen entries of a row of the
 // list (the tight list where there is one) goes through the terms whole, its
@@ -30,9 +30,10 @@
 // whichever entries outside it the list holds (so the results do not depend
 // on pairMargin or neighbourSkin, and a restart continues bit for bit): what
 // a pair adds to j goes to j's slot on its own (adding exact zeros changes
-// nothing), and what the pairs add to i is compressed to the front of the
-// row's part of a buffer, lanes inside the support in their order, and
-// summed there by a fixed tree once the batch of rows is done.
+// nothing), and what the pairs add to i is compressed to the front, lanes
+// inside the support in their order, and summed by a fixed tree: at once for
+// a row of one chunk (most rows), from the row's part of a buffer once the
+// batch of rows is done for longer ones.
 #include <cstdint>
 #include <vector>
 
