@@ -94,74 +94,77 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
   }
 }
 
-// values (the row call of wcsph's pair loops): from squared distances
-// inside, at and beyond the support, in 2D and 3D, w and f = w'/r are the
-// single evaluations (the kernels' own branch-free forms included), zero
-// beyond the support; at r = 0, f is finite (0 or its limit). Both builds of
-// the row call: the AVX-512 one where the CPU has it (the default) and the
-// baseline one (allowAvx512(false)).
-TEST(Kernels, RowValuesMatchTheSingleEvaluations) {
+// Runs check(kernel, r2) for every SPH kernel in 2D and 3D, in both builds
+// of the row calls: the AVX-512 one where the CPU has it (the default) and
+// the baseline one (allowAvx512(false)); r2: squared distances from 0 to 1.3
+// support radii, the radius itself included.
+template <class Check>
+void forEachSphKernelBuild(const Check& check) {
   for (const bool avx512 : {true, false})
     for (const char* type : sphKernels)
       for (int dim : {2, 3}) {
         allowAvx512(avx512);
         SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
         auto k = makeKernel(type, dim, 0.1);
-        const scalar R = k->radius();
         std::vector<scalar> r2;
-        for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * R, 2));  // 0 to 1.3 R, R itself included
-        std::vector<scalar> w(r2.size(), -1), f(r2.size(), -1), f2(r2.size(), -1);
-        k->values(r2.data(), r2.size(), w.data(), f.data());
-        k->values(r2.data(), r2.size(), nullptr, f2.data());
-        for (std::size_t a = 0; a < r2.size(); ++a) {
-          const scalar r = std::sqrt(r2[a]);
-          EXPECT_NEAR(w[a], k->w(r), 1e-12 * k->w(0)) << "r/R = " << r / R;
-          EXPECT_EQ(f[a], f2[a]);
-          if (r >= R) {
-            EXPECT_EQ(w[a], 0.0);
-            EXPECT_EQ(f[a], 0.0);
-          } else if (r > 0) {
-            EXPECT_NEAR(f[a], k->dwdr(r) / r, 1e-9 * std::abs(k->dwdr(r) / r) + 1e-12) << "r/R = " << r / R;
-          } else {
-            EXPECT_TRUE(std::isfinite(f[a]));
-          }
-        }
+        for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * k->radius(), 2));
+        check(*k, r2);
         allowAvx512(true);
       }
+}
+
+// values (the row call of wcsph's pair loops): from squared distances
+// inside, at and beyond the support, w and f = w'/r are the single
+// evaluations (the kernels' own branch-free forms included), zero beyond the
+// support; at r = 0, f is finite (0 or its limit).
+TEST(Kernels, RowValuesMatchTheSingleEvaluations) {
+  forEachSphKernelBuild([](const Kernel& k, const std::vector<scalar>& r2) {
+    const scalar R = k.radius();
+    std::vector<scalar> w(r2.size(), -1), f(r2.size(), -1), f2(r2.size(), -1);
+    k.values(r2.data(), r2.size(), w.data(), f.data());
+    k.values(r2.data(), r2.size(), nullptr, f2.data());
+    for (std::size_t a = 0; a < r2.size(); ++a) {
+      const scalar r = std::sqrt(r2[a]);
+      EXPECT_NEAR(w[a], k.w(r), 1e-12 * k.w(0)) << "r/R = " << r / R;
+      EXPECT_EQ(f[a], f2[a]);
+      if (r >= R) {
+        EXPECT_EQ(w[a], 0.0);
+        EXPECT_EQ(f[a], 0.0);
+      } else if (r > 0) {
+        EXPECT_NEAR(f[a], k.dwdr(r) / r, 1e-9 * std::abs(k.dwdr(r) / r) + 1e-12) << "r/R = " << r / R;
+      } else {
+        EXPECT_TRUE(std::isfinite(f[a]));
+      }
+    }
+  });
 }
 
 // valuesF (the single-precision row call of wcsph's pairPrecision single):
 // f within float rounding of the double row call for every SPH kernel (own
 // float forms and the fallback through double), 0 beyond the support and
-// finite at r = 0, in both builds.
+// finite at r = 0.
 TEST(Kernels, SinglePrecisionRowValuesMatchTheDoubleOnes) {
-  for (const bool avx512 : {true, false})
-    for (const char* type : sphKernels)
-      for (int dim : {2, 3}) {
-        allowAvx512(avx512);
-        SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
-        auto k = makeKernel(type, dim, 0.1);
-        const scalar R = k->radius();
-        std::vector<float> r2f;
-        for (int a = 0; a <= 130; ++a) r2f.push_back(static_cast<float>(std::pow(a / 100.0 * R, 2)));
-        std::vector<scalar> r2(r2f.begin(), r2f.end()), f(r2.size(), -1);
-        std::vector<float> ff(r2.size(), -1);
-        k->values(r2.data(), r2.size(), nullptr, f.data());
-        k->valuesF(r2f.data(), r2f.size(), ff.data());
-        scalar largest = 0;
-        for (const scalar v : f) largest = std::max(largest, std::abs(v));
-        for (std::size_t a = 0; a < r2.size(); ++a) {
-          const scalar r = std::sqrt(r2[a]);
-          ASSERT_TRUE(std::isfinite(ff[a])) << "r/R = " << r / R;
-          if (r >= R) {
-            EXPECT_EQ(ff[a], 0.0f) << "r/R = " << r / R;
-          }
-          // Single precision near the support's edge, where f goes to zero:
-          // relative to the largest |f|.
-          EXPECT_NEAR(ff[a], f[a], 1e-6 * largest) << "r/R = " << r / R;
-        }
-        allowAvx512(true);
+  forEachSphKernelBuild([](const Kernel& k, const std::vector<scalar>& r2d) {
+    const scalar R = k.radius();
+    std::vector<float> r2f;
+    for (const scalar v : r2d) r2f.push_back(static_cast<float>(v));
+    std::vector<scalar> r2(r2f.begin(), r2f.end()), f(r2.size(), -1);
+    std::vector<float> ff(r2.size(), -1);
+    k.values(r2.data(), r2.size(), nullptr, f.data());
+    k.valuesF(r2f.data(), r2f.size(), ff.data());
+    scalar largest = 0;
+    for (const scalar v : f) largest = std::max(largest, std::abs(v));
+    for (std::size_t a = 0; a < r2.size(); ++a) {
+      const scalar r = std::sqrt(r2[a]);
+      ASSERT_TRUE(std::isfinite(ff[a])) << "r/R = " << r / R;
+      if (r >= R) {
+        EXPECT_EQ(ff[a], 0.0f) << "r/R = " << r / R;
       }
+      // Single precision near the support's edge, where f goes to zero:
+      // relative to the largest |f|.
+      EXPECT_NEAR(ff[a], f[a], 1e-6 * largest) << "r/R = " << r / R;
+    }
+  });
 }
 
 TEST(Kernels, MpsKernelIsFiniteAtZeroDistance) {
