@@ -69,7 +69,8 @@ class SphViscosity {
 class SphStepper {
  public:
   virtual ~SphStepper() = default;
-  // dUdt, drhodt and the position velocity (U, plus XSPH when on) from x, U, rho.
+  // dUdt, drhodt and the XSPH correction of the position velocity (when on)
+  // from x, U, rho.
   virtual void computeRates() = 0;
   // Where an integrator keeps per-particle state across steps (as fields:
   // reordered with the particles and, when named in stateFields(), written
@@ -80,7 +81,9 @@ class SphStepper {
   virtual std::vector<scalar>& densities() = 0;
   virtual const std::vector<Vec3>& accelerations() const = 0;
   virtual const std::vector<scalar>& densityRates() const = 0;
-  virtual const std::vector<Vec3>& positionVelocities() const = 0;
+  // The position velocity is U plus this (XSPH), or U alone where it is null
+  // (no array to write and read when the case has no XSPH).
+  virtual const std::vector<Vec3>* positionCorrections() const = 0;
   // moves[i]: position and velocity advance (fluid); evolves[i]: density advances.
   virtual const std::vector<char>& moves() const = 0;
   virtual const std::vector<char>& evolves() const = 0;

@@ -79,7 +79,7 @@ inline SphRecords& simdRecordStore() {
 
 // The records of every particle from the state the terms read.
 template <int D, class State>
-void simdRecords(const SphContext& c, const State& st) {
+SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
   SphRecords& R = simdRecordStore();
   const std::size_t np = c.x->size();
   R.a.resize(np);

@@ -61,7 +61,7 @@ inline SphRecordsF& singleRecordStore() {
 }
 
 template <int D, class State>
-void singleRecords(const SphContext& c, const State& st) {
+SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
   SphRecordsF& R = singleRecordStore();
   const std::size_t np = c.x->size();
   R.a.resize(np);

@@ -31,34 +31,53 @@ class SymplecticIntegration final : public SphTimeIntegration {
     x.resize(np);
     U.resize(np);
     rho.resize(np);
-    {
+    // Each pass in two versions: with the XSPH correction c of the position
+    // velocity, and without (no array to read).
+    const auto half = [&](auto withXsph) {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
-      const auto& dxdt = s.positionVelocities();
+      const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < np; ++i) {
         U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
-        x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * dxdt[i]) : x0_[i];
+        if constexpr (withXsph)
+          x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
+        else
+          x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * U0_[i]) : x0_[i];
         rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
       }
-    }
-    s.computeRates();
-    const auto& a = s.accelerations();
-    const auto& drho = s.densityRates();
-    const auto& dxdt = s.positionVelocities();
+    };
+    const auto full = [&](auto withXsph) {
+      const auto& a = s.accelerations();
+      const auto& drho = s.densityRates();
+      const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < np; ++i) {
-      if (moves[i]) {
-        const Vec3 Unew = U0_[i] + dt * a[i];
-        // dxdt - U is the XSPH part of the position velocity.
-        x[i] = x0_[i] + dt * (dxdt[i] - U[i] + 0.5 * (U0_[i] + Unew));
-        U[i] = Unew;
+      for (std::size_t i = 0; i < np; ++i) {
+        if (moves[i]) {
+          const Vec3 Unew = U0_[i] + dt * a[i];
+          if constexpr (withXsph)
+            x[i] = x0_[i] + dt * (c[i] + 0.5 * (U0_[i] + Unew));
+          else
+            x[i] = x0_[i] + dt * (0.5 * (U0_[i] + Unew));
+          U[i] = Unew;
+        }
+        // rho0 (2 - eps)/(2 + eps) with eps = -dt drho / rho, times rho over
+        // rho: one division.
+        if (evolves[i]) {
+          const scalar e = dt * drho[i], r2 = 2 * rho[i];
+          rho[i] = rho0_[i] * (r2 + e) / (r2 - e);
+        }
       }
-      if (evolves[i]) {
-        const scalar eps = -dt * drho[i] / rho[i];
-        rho[i] = rho0_[i] * (2 - eps) / (2 + eps);
-      }
-    }
+    };
+    if (s.positionCorrections())
+      half(std::true_type{});
+    else
+      half(std::false_type{});
+    s.computeRates();
+    if (s.positionCorrections())
+      full(std::true_type{});
+    else
+      full(std::false_type{});
   }
 
  private:

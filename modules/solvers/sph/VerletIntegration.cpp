@@ -39,13 +39,14 @@ class VerletIntegration final : public SphTimeIntegration {
     const std::size_t np = x.size();
     const auto& a = s.accelerations();
     const auto& drho = s.densityRates();
-    const auto& dxdt = s.positionVelocities();
+    // The position velocity: U, plus the XSPH correction where there is one.
+    const Vec3* c = s.positionCorrections() ? s.positionCorrections()->data() : nullptr;
     const bool euler = !havePrevious || count_ % interval_ == 0;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if (moves[i]) {
         const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold[i] + 2 * dt * a[i]);
-        x[i] += dt * dxdt[i] + 0.5 * dt * dt * a[i];
+        x[i] += dt * (c ? Vec3(U[i] + c[i]) : U[i]) + 0.5 * dt * dt * a[i];
         Uold[i] = U[i];
         U[i] = Unew;
       }

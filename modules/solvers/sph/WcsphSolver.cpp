@@ -494,8 +494,8 @@ void WcsphSolver::computeRates() {
   const std::size_t np = p.size();
   const auto& U = p.field<Vec3>("U");
   // One pass over the particles before the pairs: the equation of state,
-  // the viscous velocity and the position velocity start as the velocity,
-  // the fluid's extent along g, and how far a fluid particle has moved since
+  // the viscous velocity starts as the velocity, the XSPH correction (when
+  // on) as zero, the fluid's extent along g, and how far a fluid particle has moved since
   // the pair list was built (when that is to be checked).
   scalar d2 = 0, d2t = 0, top = -std::numeric_limits<scalar>::max(), bottom = std::numeric_limits<scalar>::max();
   {
@@ -508,15 +508,16 @@ void WcsphSolver::computeRates() {
     const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
     const bool checkTight = tightValid_ && xTight_.size() == np;
     const bool copyU = !boundary_->viscousVelocityIsVelocity();
+    const bool xsph = xsph_ != nullptr;
     const Vec3 g = ctx_.g;
     Uv_.resize(copyU ? np : 0);
-    dxdt_.resize(np);
+    dxdt_.resize(xsph ? np : 0);
 #pragma omp parallel for schedule(static) reduction(max : d2, d2t, top) reduction(min : bottom)
     for (std::size_t i = 0; i < np; ++i) {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
       if (copyU) Uv_[i] = U[i];
-      dxdt_[i] = fluid ? U[i] : Vec3::Zero();
+      if (xsph) dxdt_[i] = Vec3::Zero();
       if (!fluid) continue;
       const scalar h = -g.dot(x[i]);
       top = std::max(top, h);

@@ -98,7 +98,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<scalar>& densities() override { return case_.particles().field<scalar>("rho"); }
   const std::vector<Vec3>& accelerations() const override { return dUdt_; }
   const std::vector<scalar>& densityRates() const override { return drhodt_; }
-  const std::vector<Vec3>& positionVelocities() const override { return dxdt_; }
+  const std::vector<Vec3>* positionCorrections() const override { return xsph_ ? &dxdt_ : nullptr; }
   const std::vector<char>& moves() const override { return moves_; }
   const std::vector<char>& evolves() const override { return evolves_; }
 
@@ -152,6 +152,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar pairMargin_ = 0.05;
   long tightBuilds_ = 0;
   void ensureTightList(scalar maxDisplacement2);
+  // dxdt_: the XSPH correction of the position velocity (empty without XSPH).
   std::vector<Vec3> dUdt_, dxdt_, Uv_;
   std::vector<char> moves_, evolves_;
   PhaseTimer timer_;
