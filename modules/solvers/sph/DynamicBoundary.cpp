@@ -17,8 +17,8 @@ class DynamicBoundary final : public SphBoundary {
   void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
               std::vector<Vec3>&) const override {
     const std::size_t np = rho.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel
+    for (auto [i, iEnd] = c.threadShare(np); i < iEnd; ++i) {
       if (c.isFluid(i)) continue;
       if (rho[i] < c.rho0) rho[i] = c.rho0;
       p[i] = c.pressure(rho[i]);

@@ -11,8 +11,6 @@
 #include <cmath>
 #include <limits>
 
-#include <omp.h>
-
 #include "core/simd.hpp"
 
 #include "DensityDiffusionTerm.hpp"
@@ -44,8 +42,8 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     // 0.02^10 = 1e-17), in one branch-free loop that vectorises; with
     // std::pow otherwise. A power per particle and evaluation was 7% of a step.
     if (!(k * (top - bottom) <= 0.02)) {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel
+      for (auto [i, iEnd] = c.threadShare(np); i < iEnd; ++i) {
         const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
         rhoH_[i] = type[i] == fluid ? rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma) : rho0;
       }
@@ -57,15 +55,14 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     const bool avx512 = useAvx512();
 #pragma omp parallel
     {
-      // The static share of each thread, in AVX-512 where the CPU has it
-      // (eight particles a vector: 2.7% of a step in the baseline build's
-      // scalar code, 0.9% so).
-      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t n = static_cast<std::size_t>(omp_get_num_threads());
+      // The thread's share (SphContext::threadShare), in AVX-512 where the
+      // CPU has it (eight particles a vector: 2.7% of a step in the baseline
+      // build's scalar code, 0.9% so).
+      const auto [lo, hi] = c.threadShare(np);
       if (avx512)
-        s.rangeAvx512(np * t / n, np * (t + 1) / n);
+        s.rangeAvx512(lo, hi);
       else
-        s.range(np * t / n, np * (t + 1) / n);
+        s.range(lo, hi);
     }
     return Term(c, delta_, rhoH_.data());
   }

@@ -10,7 +10,10 @@
 // (boundary-boundary pairs play no part in any model). forEachRow
 // (SphPairLoop.hpp) drops the skin's pairs and gives each row's separations
 // x_ij = x_i - x_j and kernel values, with grad_i W_ij = f x_ij, f = w'(r)/r.
+#include <omp.h>
+
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "SphBlocks.hpp"
@@ -62,6 +65,17 @@ struct SphContext {
   const std::vector<scalar>* p = nullptr;
 
   bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
+
+  // Inside a parallel region: the particles [first, second) of np that the
+  // calling thread takes in a per-particle pass (SphBlocks::share: those of
+  // its pair blocks). Any split gives the same results; this one keeps each
+  // thread on the particles it touched in the pair loop.
+  std::pair<std::size_t, std::size_t> threadShare(std::size_t np) const {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto n = static_cast<std::size_t>(omp_get_num_threads());
+    if (!blocks) return {np * t / n, np * (t + 1) / n};
+    return blocks->share(t, n, np);
+  }
 
   // Tait: p = B ((rho/rho0)^gamma - 1) + pb, and its inverse.
   scalar pressure(scalar rho) const {

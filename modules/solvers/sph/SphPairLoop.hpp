@@ -424,7 +424,6 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   if (single && slotsF.size() < K.slots()) slotsF.resize(K.slots() + K.slots() / 8);
   SphSums* S = slots.data();
   SphSumsF* SF = slotsF.data();
-  const std::size_t nb = K.count();
   std::size_t inside = 0;
   scalar a2 = 0;
   BlockShare* share = blockShares(omp_get_max_threads());
@@ -439,8 +438,9 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     // a slow core is helped, and the blocks stay with the thread whose
     // per-particle passes touched their particles (its cache).
     const int t = omp_get_thread_num(), n = omp_get_num_threads();
-    share[t].next.store(nb * static_cast<std::size_t>(t) / static_cast<std::size_t>(n), std::memory_order_relaxed);
-    share[t].end = nb * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
+    const auto ut = static_cast<std::size_t>(t), un = static_cast<std::size_t>(n);
+    share[t].next.store(K.firstBlock(ut, un), std::memory_order_relaxed);
+    share[t].end = K.firstBlock(ut + 1, un);
 #pragma omp barrier
     for (int q = 0; q < n; ++q) {
       BlockShare& from = share[(t + q) % n];
@@ -454,10 +454,9 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     }
 #pragma omp barrier
     // The sums of each particle, its slots in block order (the same order
-    // whatever the threads and the schedule): a contiguous range of
-    // particles a thread.
-    const std::size_t c0 = np * static_cast<std::size_t>(t) / static_cast<std::size_t>(n);
-    const std::size_t c1 = np * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n);
+    // whatever the threads and the schedule): the particles of the thread's
+    // own blocks (SphBlocks::share).
+    const auto [c0, c1] = K.share(ut, un, np);
     const std::size_t* cs = K.coverStart.data();
     const label* cover = K.cover.data();
     const std::vector<char>& moves = *c.moves;

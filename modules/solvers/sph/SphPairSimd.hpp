@@ -87,8 +87,8 @@ SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
   SphRecordA* A = R.a.data();
   SphRecordB* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < np; ++k) {
+#pragma omp parallel
+  for (auto [k, kEnd] = c.threadShare(np); k < kEnd; ++k) {
     const auto d = st.derived(k);
     if constexpr (D == 3) {
       A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.P}};

@@ -69,8 +69,8 @@ SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
   SphRecordF* A = R.a.data();
   SphRecordF* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv;
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < np; ++k) {
+#pragma omp parallel
+  for (auto [k, kEnd] = c.threadShare(np); k < kEnd; ++k) {
     const auto d = st.derived(k);
     const auto f = [](scalar v) { return static_cast<float>(v); };
     if constexpr (D == 3) {

@@ -37,8 +37,8 @@ class SymplecticIntegration final : public SphTimeIntegration {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
       const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel
+      for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
         U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
         if constexpr (withXsph)
           x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
@@ -51,8 +51,8 @@ class SymplecticIntegration final : public SphTimeIntegration {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
       const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel
+      for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
         if (moves[i]) {
           const Vec3 Unew = U0_[i] + dt * a[i];
           if constexpr (withXsph)

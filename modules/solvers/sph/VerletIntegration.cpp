@@ -36,14 +36,13 @@ class VerletIntegration final : public SphTimeIntegration {
     auto& rho = s.densities();
     const auto& moves = s.moves();
     const auto& evolves = s.evolves();
-    const std::size_t np = x.size();
     const auto& a = s.accelerations();
     const auto& drho = s.densityRates();
     // The position velocity: U, plus the XSPH correction where there is one.
     const Vec3* c = s.positionCorrections() ? s.positionCorrections()->data() : nullptr;
     const bool euler = !havePrevious || count_ % interval_ == 0;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel
+    for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
       if (moves[i]) {
         const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold[i] + 2 * dt * a[i]);
         x[i] += dt * (c ? Vec3(U[i] + c[i]) : U[i]) + 0.5 * dt * dt * a[i];

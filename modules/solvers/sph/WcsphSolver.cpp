@@ -423,8 +423,8 @@ void WcsphSolver::postSolve() {
   const auto& x = p.positions();
   const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
   scalar largest = 0, u2 = 0, d2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest, u2, d2)
-  for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel reduction(max : largest, u2, d2)
+  for (auto [i, iEnd] = ctx_.threadShare(np); i < iEnd; ++i) {
     const bool fluid = type[i] == ctx_.fluid;
     if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
     if (!fluid) continue;
@@ -512,8 +512,8 @@ void WcsphSolver::computeRates() {
     const Vec3 g = ctx_.g;
     Uv_.resize(copyU ? np : 0);
     dxdt_.resize(xsph ? np : 0);
-#pragma omp parallel for schedule(static) reduction(max : d2, d2t, top) reduction(min : bottom)
-    for (std::size_t i = 0; i < np; ++i) {
+#pragma omp parallel reduction(max : d2, d2t, top) reduction(min : bottom)
+    for (auto [i, iEnd] = ctx_.threadShare(np); i < iEnd; ++i) {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
       if (copyU) Uv_[i] = U[i];
