@@ -18,11 +18,12 @@ class DynamicBoundary final : public SphBoundary {
               std::vector<Vec3>&) const override {
     const std::size_t np = rho.size();
 #pragma omp parallel
-    for (auto [i, iEnd] = c.threadShare(np); i < iEnd; ++i) {
-      if (c.isFluid(i)) continue;
-      if (rho[i] < c.rho0) rho[i] = c.rho0;
-      p[i] = c.pressure(rho[i]);
-    }
+    for (const auto& [lo, hi] : c.threadShare(np))
+      for (std::size_t i = lo; i < hi; ++i) {
+        if (c.isFluid(i)) continue;
+        if (rho[i] < c.rho0) rho[i] = c.rho0;
+        p[i] = c.pressure(rho[i]);
+      }
   }
 };
 

@@ -11,9 +11,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/simd.hpp"
-
 #include "DensityDiffusionTerm.hpp"
+#include "core/simd.hpp"
 
 namespace Spume {
 
@@ -43,10 +42,11 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     // std::pow otherwise. A power per particle and evaluation was 7% of a step.
     if (!(k * (top - bottom) <= 0.02)) {
 #pragma omp parallel
-      for (auto [i, iEnd] = c.threadShare(np); i < iEnd; ++i) {
-        const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
-        rhoH_[i] = type[i] == fluid ? rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma) : rho0;
-      }
+      for (const auto& [lo, hi] : c.threadShare(np))
+        for (std::size_t i = lo; i < hi; ++i) {
+          const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
+          rhoH_[i] = type[i] == fluid ? rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma) : rho0;
+        }
       return Term(c, delta_, rhoH_.data());
     }
     Series s{{}, k, top, gx, gy, gz, rho0, xs, type, fluid, rhoH_.data()};
@@ -58,11 +58,12 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
       // The thread's share (SphContext::threadShare), in AVX-512 where the
       // CPU has it (eight particles a vector: 2.7% of a step in the baseline
       // build's scalar code, 0.9% so).
-      const auto [lo, hi] = c.threadShare(np);
-      if (avx512)
-        s.rangeAvx512(lo, hi);
-      else
-        s.range(lo, hi);
+      for (const auto& [lo, hi] : c.threadShare(np)) {
+        if (avx512)
+          s.rangeAvx512(lo, hi);
+        else
+          s.range(lo, hi);
+      }
     }
     return Term(c, delta_, rhoH_.data());
   }

@@ -21,6 +21,7 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
   out.rows.resize(nb + 1);
   for (std::size_t b = 0; b < nb; ++b) out.rows[b] = detail::rowBlock(work.data(), np, b, nb).first;
   out.rows[nb] = np;
+  out.fluidEnd = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), work[np]) - work.begin());
   const std::size_t* off = half.offsets.data();
   const label* jp = half.j.data();
   detail::resizeWithHeadroom(out.slot, half.pairs());

@@ -19,6 +19,7 @@
 // times in the 26 k 3D one (mostly walls, of which the fluid reaches few). Windows of the
 // numbering, tried first, spanned most of the 3D walls from every block.
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -37,6 +38,7 @@ inline constexpr std::size_t sphSpareSlots = 16;
 
 struct SphBlocks {
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
+  std::size_t fluidEnd = 0;       // one past the last fluid row
   // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer, the
   // last sphSpareSlots of them spare.
   std::vector<std::size_t> offset;
@@ -55,18 +57,28 @@ struct SphBlocks {
   // The first of the blocks that thread t of n owns in the pair loop (it
   // runs them first: forEachPairD); t = n gives count().
   std::size_t firstBlock(std::size_t t, std::size_t n) const { return count() * t / n; }
-  // The particles [first, second) of thread t of n in a per-particle pass:
-  // the rows of the blocks it owns, so that the data of its pairs are in
-  // its cache, and the work is about equal (the blocks hold equal numbers of
-  // fluid rows; the boundary particles, after the fluid in the numbering,
-  // go to the last thread, as their rows go to the last blocks). The static
-  // halves of the particles were measured to leave the second thread idle
-  // 23% of a flowing 27 k 2D dam break against the first's 5%, these 12%
-  // each. np: the particles, when the blocks are of another numbering (not
-  // yet built) an equal split.
-  std::pair<std::size_t, std::size_t> share(std::size_t t, std::size_t n, std::size_t np) const {
-    if (count() == 0 || rows.back() != np) return {np * t / n, np * (t + 1) / n};
-    return {rows[firstBlock(t, n)], rows[firstBlock(t + 1, n)]};
+  // The particles of thread t of n in a per-particle pass, two ranges
+  // [first, second): the rows of the blocks it owns up to the last fluid
+  // row, so that the data of its pairs are in its cache (the blocks hold
+  // equal numbers of fluid rows), and an equal part of the particles after
+  // the last fluid row (the boundary particles, whose rows are empty: all
+  // would go to the last thread's blocks). np: the particles; blocks of
+  // another numbering (not yet built) give an equal split.
+  //
+  // Measured on a flowing 27 k 2D dam break, 2 threads (perf: each thread's
+  // samples in libgomp's wait). Static halves of the particles: the second
+  // thread waited 23% of a step, the first 5% (the first half reaches past
+  // the first thread's blocks, whose pairs the other thread ran, and the
+  // first thread took 2.7 times as long over its records). The blocks' rows
+  // alone (every boundary particle to the last thread): 12% and 10%. These
+  // two ranges: 9% each, and 0.94 of the step of the static halves (median
+  // of 8 alternating rounds).
+  using Ranges = std::array<std::pair<std::size_t, std::size_t>, 2>;
+  Ranges share(std::size_t t, std::size_t n, std::size_t np) const {
+    if (count() == 0 || rows.back() != np) return {{{np * t / n, np * (t + 1) / n}, {np, np}}};
+    const std::size_t tail = fluidEnd, rest = np - tail;
+    return {{{rows[firstBlock(t, n)], std::min(rows[firstBlock(t + 1, n)], tail)},
+             {tail + rest * t / n, tail + rest * (t + 1) / n}}};
   }
 };
 

@@ -84,9 +84,9 @@ class SphStepper {
   // The position velocity is U plus this (XSPH), or U alone where it is null
   // (no array to write and read when the case has no XSPH).
   virtual const std::vector<Vec3>* positionCorrections() const = 0;
-  // Inside a parallel region: the particles [first, second) that the calling
-  // thread takes in a per-particle pass (SphContext::threadShare).
-  virtual std::pair<std::size_t, std::size_t> threadShare() const = 0;
+  // Inside a parallel region: the particles that the calling thread takes in
+  // a per-particle pass, two ranges [first, second) (SphContext::threadShare).
+  virtual SphBlocks::Ranges threadShare() const = 0;
   // moves[i]: position and velocity advance (fluid); evolves[i]: density advances.
   virtual const std::vector<char>& moves() const = 0;
   virtual const std::vector<char>& evolves() const = 0;

@@ -455,8 +455,8 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
 #pragma omp barrier
     // The sums of each particle, its slots in block order (the same order
     // whatever the threads and the schedule): the particles of the thread's
-    // own blocks (SphBlocks::share).
-    const auto [c0, c1] = K.share(ut, un, np);
+    // own blocks and its part of the rest (SphBlocks::share).
+    const SphBlocks::Ranges mine = K.share(ut, un, np);
     const std::size_t* cs = K.coverStart.data();
     const label* cover = K.cover.data();
     const std::vector<char>& moves = *c.moves;
@@ -464,38 +464,39 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
     const scalar* rho = c.rho->data();
     const scalar mass = c.mass;
     const Vec3 g = c.g;
-    for (std::size_t i = c0; i < c1; ++i) {
-      SphSums s{};
-      // Each slot is read once, and left zero for the next call.
-      if (single) {
-        for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
-          SphSumsF& v = SF[cover[q]];
-          s.ax += scalar(v.ax);
-          s.ay += scalar(v.ay);
-          if constexpr (D == 3) s.az += scalar(v.az);
-          s.r += scalar(v.r);
-          v = SphSumsF{};
+    for (const auto& [c0, c1] : mine)
+      for (std::size_t i = c0; i < c1; ++i) {
+        SphSums s{};
+        // Each slot is read once, and left zero for the next call.
+        if (single) {
+          for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
+            SphSumsF& v = SF[cover[q]];
+            s.ax += scalar(v.ax);
+            s.ay += scalar(v.ay);
+            if constexpr (D == 3) s.az += scalar(v.az);
+            s.r += scalar(v.r);
+            v = SphSumsF{};
+          }
+        } else {
+          for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
+            SphSums& v = S[cover[q]];
+            s.ax += v.ax;
+            s.ay += v.ay;
+            if constexpr (D == 3) s.az += v.az;
+            s.r += v.r;
+            v = SphSums{};
+          }
         }
-      } else {
-        for (std::size_t q = cs[i]; q < cs[i + 1]; ++q) {
-          SphSums& v = S[cover[q]];
-          s.ax += v.ax;
-          s.ay += v.ay;
-          if constexpr (D == 3) s.az += v.az;
-          s.r += v.r;
-          v = SphSums{};
+        const Vec3 a(s.ax, s.ay, D == 3 ? s.az : scalar(0));
+        if (mode == SphSumsTo::set) {
+          dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
+          if (moves[i]) a2 = std::max(a2, dUdt[i].squaredNorm());
+          drhodt[i] = evolves[i] ? mass * rho[i] * s.r : 0;
+        } else {
+          if (toU && moves[i]) dUdt[i] += a;
+          if (toRho && evolves[i]) drhodt[i] += mass * rho[i] * s.r;
         }
       }
-      const Vec3 a(s.ax, s.ay, D == 3 ? s.az : scalar(0));
-      if (mode == SphSumsTo::set) {
-        dUdt[i] = moves[i] ? Vec3(a + g) : Vec3::Zero();
-        if (moves[i]) a2 = std::max(a2, dUdt[i].squaredNorm());
-        drhodt[i] = evolves[i] ? mass * rho[i] * s.r : 0;
-      } else {
-        if (toU && moves[i]) dUdt[i] += a;
-        if (toRho && evolves[i]) drhodt[i] += mass * rho[i] * s.r;
-      }
-    }
   }
   // Each pair is two neighbour relations (i of j and j of i).
   return {2 * inside, a2};

@@ -88,15 +88,16 @@ SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
   SphRecordB* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho;
 #pragma omp parallel
-  for (auto [k, kEnd] = c.threadShare(np); k < kEnd; ++k) {
-    const auto d = st.derived(k);
-    if constexpr (D == 3) {
-      A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.P}};
-      B[k] = {{d.invRho, d.rhoE, d.fluid ? scalar(1) : scalar(0), 0}};
-    } else {
-      A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.P, d.invRho, d.rhoE}};
+  for (const auto& [lo, hi] : c.threadShare(np))
+    for (std::size_t k = lo; k < hi; ++k) {
+      const auto d = st.derived(k);
+      if constexpr (D == 3) {
+        A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.P}};
+        B[k] = {{d.invRho, d.rhoE, d.fluid ? scalar(1) : scalar(0), 0}};
+      } else {
+        A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.P, d.invRho, d.rhoE}};
+      }
     }
-  }
 }
 
 #ifdef SPUME_AVX512_BUILD

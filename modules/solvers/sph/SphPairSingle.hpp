@@ -70,18 +70,19 @@ SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
   SphRecordF* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv;
 #pragma omp parallel
-  for (auto [k, kEnd] = c.threadShare(np); k < kEnd; ++k) {
-    const auto d = st.derived(k);
-    const auto f = [](scalar v) { return static_cast<float>(v); };
-    if constexpr (D == 3) {
-      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]),
-               f(d.signedRho), f(d.P)}};
-      B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
-    } else {
-      A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.P), f(d.invRho),
-               f(d.rhoE)}};
+  for (const auto& [lo, hi] : c.threadShare(np))
+    for (std::size_t k = lo; k < hi; ++k) {
+      const auto d = st.derived(k);
+      const auto f = [](scalar v) { return static_cast<float>(v); };
+      if constexpr (D == 3) {
+        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]),
+                 f(d.signedRho), f(d.P)}};
+        B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
+      } else {
+        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.P), f(d.invRho),
+                 f(d.rhoE)}};
+      }
     }
-  }
 }
 
 // Sixteen records of eight floats, r[k] = (record of lane k | of lane k + 8),

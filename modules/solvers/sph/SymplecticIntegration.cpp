@@ -38,36 +38,38 @@ class SymplecticIntegration final : public SphTimeIntegration {
       const auto& drho = s.densityRates();
       const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
 #pragma omp parallel
-      for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
-        U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
-        if constexpr (withXsph)
-          x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
-        else
-          x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * U0_[i]) : x0_[i];
-        rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
-      }
+      for (const auto& [lo, hi] : s.threadShare())
+        for (std::size_t i = lo; i < hi; ++i) {
+          U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
+          if constexpr (withXsph)
+            x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
+          else
+            x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * U0_[i]) : x0_[i];
+          rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
+        }
     };
     const auto full = [&](auto withXsph) {
       const auto& a = s.accelerations();
       const auto& drho = s.densityRates();
       const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
 #pragma omp parallel
-      for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
-        if (moves[i]) {
-          const Vec3 Unew = U0_[i] + dt * a[i];
-          if constexpr (withXsph)
-            x[i] = x0_[i] + dt * (c[i] + 0.5 * (U0_[i] + Unew));
-          else
-            x[i] = x0_[i] + dt * (0.5 * (U0_[i] + Unew));
-          U[i] = Unew;
+      for (const auto& [lo, hi] : s.threadShare())
+        for (std::size_t i = lo; i < hi; ++i) {
+          if (moves[i]) {
+            const Vec3 Unew = U0_[i] + dt * a[i];
+            if constexpr (withXsph)
+              x[i] = x0_[i] + dt * (c[i] + 0.5 * (U0_[i] + Unew));
+            else
+              x[i] = x0_[i] + dt * (0.5 * (U0_[i] + Unew));
+            U[i] = Unew;
+          }
+          // rho0 (2 - eps)/(2 + eps) with eps = -dt drho / rho, times rho over
+          // rho: one division.
+          if (evolves[i]) {
+            const scalar e = dt * drho[i], r2 = 2 * rho[i];
+            rho[i] = rho0_[i] * (r2 + e) / (r2 - e);
+          }
         }
-        // rho0 (2 - eps)/(2 + eps) with eps = -dt drho / rho, times rho over
-        // rho: one division.
-        if (evolves[i]) {
-          const scalar e = dt * drho[i], r2 = 2 * rho[i];
-          rho[i] = rho0_[i] * (r2 + e) / (r2 - e);
-        }
-      }
     };
     if (s.positionCorrections())
       half(std::true_type{});

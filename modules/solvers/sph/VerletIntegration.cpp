@@ -42,19 +42,20 @@ class VerletIntegration final : public SphTimeIntegration {
     const Vec3* c = s.positionCorrections() ? s.positionCorrections()->data() : nullptr;
     const bool euler = !havePrevious || count_ % interval_ == 0;
 #pragma omp parallel
-    for (auto [i, iEnd] = s.threadShare(); i < iEnd; ++i) {
-      if (moves[i]) {
-        const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold[i] + 2 * dt * a[i]);
-        x[i] += dt * (c ? Vec3(U[i] + c[i]) : U[i]) + 0.5 * dt * dt * a[i];
-        Uold[i] = U[i];
-        U[i] = Unew;
+    for (const auto& [lo, hi] : s.threadShare())
+      for (std::size_t i = lo; i < hi; ++i) {
+        if (moves[i]) {
+          const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold[i] + 2 * dt * a[i]);
+          x[i] += dt * (c ? Vec3(U[i] + c[i]) : U[i]) + 0.5 * dt * dt * a[i];
+          Uold[i] = U[i];
+          U[i] = Unew;
+        }
+        if (evolves[i]) {
+          const scalar rnew = euler ? rho[i] + dt * drho[i] : rhoOld[i] + 2 * dt * drho[i];
+          rhoOld[i] = rho[i];
+          rho[i] = rnew;
+        }
       }
-      if (evolves[i]) {
-        const scalar rnew = euler ? rho[i] + dt * drho[i] : rhoOld[i] + 2 * dt * drho[i];
-        rhoOld[i] = rho[i];
-        rho[i] = rnew;
-      }
-    }
     ++count_;
   }
 

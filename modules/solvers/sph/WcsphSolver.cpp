@@ -424,16 +424,17 @@ void WcsphSolver::postSolve() {
   const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
   scalar largest = 0, u2 = 0, d2 = 0;
 #pragma omp parallel reduction(max : largest, u2, d2)
-  for (auto [i, iEnd] = ctx_.threadShare(np); i < iEnd; ++i) {
-    const bool fluid = type[i] == ctx_.fluid;
-    if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
-    if (!fluid) continue;
-    // NaN counts as over any limit.
-    const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
-    largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
-    u2 = std::max(u2, U[i].squaredNorm());
-    if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
-  }
+  for (const auto& [lo, hi] : ctx_.threadShare(np))
+    for (std::size_t i = lo; i < hi; ++i) {
+      const bool fluid = type[i] == ctx_.fluid;
+      if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+      if (!fluid) continue;
+      // NaN counts as over any limit.
+      const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
+      largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
+      u2 = std::max(u2, U[i].squaredNorm());
+      if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+    }
   ensurePairs(d2);
   boundary_->update(ctx_, p.field<scalar>("rho"), pr, Uv_);
   checkDensity(largest);
@@ -513,18 +514,19 @@ void WcsphSolver::computeRates() {
     Uv_.resize(copyU ? np : 0);
     dxdt_.resize(xsph ? np : 0);
 #pragma omp parallel reduction(max : d2, d2t, top) reduction(min : bottom)
-    for (auto [i, iEnd] = ctx_.threadShare(np); i < iEnd; ++i) {
-      const bool fluid = type[i] == ctx_.fluid;
-      if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
-      if (copyU) Uv_[i] = U[i];
-      if (xsph) dxdt_[i] = Vec3::Zero();
-      if (!fluid) continue;
-      const scalar h = -g.dot(x[i]);
-      top = std::max(top, h);
-      bottom = std::min(bottom, h);
-      if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
-      if (checkTight) d2t = std::max(d2t, (x[i] - xTight_[i]).squaredNorm());
-    }
+    for (const auto& [lo, hi] : ctx_.threadShare(np))
+      for (std::size_t i = lo; i < hi; ++i) {
+        const bool fluid = type[i] == ctx_.fluid;
+        if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
+        if (copyU) Uv_[i] = U[i];
+        if (xsph) dxdt_[i] = Vec3::Zero();
+        if (!fluid) continue;
+        const scalar h = -g.dot(x[i]);
+        top = std::max(top, h);
+        bottom = std::min(bottom, h);
+        if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+        if (checkTight) d2t = std::max(d2t, (x[i] - xTight_[i]).squaredNorm());
+      }
   }
   ensurePairs(d2);
   bindContext();

@@ -99,9 +99,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   const std::vector<Vec3>& accelerations() const override { return dUdt_; }
   const std::vector<scalar>& densityRates() const override { return drhodt_; }
   const std::vector<Vec3>* positionCorrections() const override { return xsph_ ? &dxdt_ : nullptr; }
-  std::pair<std::size_t, std::size_t> threadShare() const override {
-    return ctx_.threadShare(case_.particles().size());
-  }
+  SphBlocks::Ranges threadShare() const override { return ctx_.threadShare(case_.particles().size()); }
   const std::vector<char>& moves() const override { return moves_; }
   const std::vector<char>& evolves() const override { return evolves_; }
 
