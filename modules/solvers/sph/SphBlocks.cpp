@@ -21,7 +21,9 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
   out.rows.resize(nb + 1);
   for (std::size_t b = 0; b < nb; ++b) out.rows[b] = detail::rowBlock(work.data(), np, b, nb).first;
   out.rows[nb] = np;
+  out.fluidBegin = static_cast<std::size_t>(std::upper_bound(work.begin(), work.end(), 0) - work.begin()) - 1;
   out.fluidEnd = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), work[np]) - work.begin());
+  if (work[np] == 0) out.fluidBegin = out.fluidEnd = np;
   const std::size_t* off = half.offsets.data();
   const label* jp = half.j.data();
   detail::resizeWithHeadroom(out.slot, half.pairs());

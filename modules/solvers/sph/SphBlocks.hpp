@@ -38,7 +38,9 @@ inline constexpr std::size_t sphSpareSlots = 16;
 
 struct SphBlocks {
   std::vector<std::size_t> rows;  // block b: rows [rows[b], rows[b+1])
-  std::size_t fluidEnd = 0;       // one past the last fluid row
+  // The first fluid row and one past the last (fluidBegin = fluidEnd = np
+  // without fluid).
+  std::size_t fluidBegin = 0, fluidEnd = 0;
   // Block b's slots: [offset[b], offset[b+1]) of the shared sum buffer, the
   // last sphSpareSlots of them spare.
   std::vector<std::size_t> offset;
@@ -57,12 +59,13 @@ struct SphBlocks {
   // The first of the blocks that thread t of n owns in the pair loop (it
   // runs them first: forEachPairD); t = n gives count().
   std::size_t firstBlock(std::size_t t, std::size_t n) const { return count() * t / n; }
-  // The particles of thread t of n in a per-particle pass, two ranges
-  // [first, second): the rows of the blocks it owns up to the last fluid
-  // row, so that the data of its pairs are in its cache (the blocks hold
-  // equal numbers of fluid rows), and an equal part of the particles after
-  // the last fluid row (the boundary particles, whose rows are empty: all
-  // would go to the last thread's blocks). np: the particles; blocks of
+  // The particles of thread t of n in a per-particle pass, three ranges
+  // [first, second): the rows of the blocks it owns from the first to the
+  // last fluid row, so that the data of its pairs are in its cache (the
+  // blocks hold equal numbers of fluid rows), and an equal part of the
+  // particles before the first fluid row and of those after the last (the
+  // boundary particles, whose rows are empty: they would all go to the
+  // first or the last thread's blocks). np: the particles; blocks of
   // another numbering (not yet built) give an equal split.
   //
   // Measured on a flowing 27 k 2D dam break, 2 threads (perf: each thread's
@@ -71,14 +74,15 @@ struct SphBlocks {
   // the first thread's blocks, whose pairs the other thread ran, and the
   // first thread took 2.7 times as long over its records). The blocks' rows
   // alone (every boundary particle to the last thread): 12% and 10%. These
-  // two ranges: 9% each, and 0.94 of the step of the static halves (median
-  // of 8 alternating rounds).
-  using Ranges = std::array<std::pair<std::size_t, std::size_t>, 2>;
+  // ranges: 9% each, and 0.94 of the step of the static halves (median of 8
+  // alternating rounds).
+  using Ranges = std::array<std::pair<std::size_t, std::size_t>, 3>;
   Ranges share(std::size_t t, std::size_t n, std::size_t np) const {
-    if (count() == 0 || rows.back() != np) return {{{np * t / n, np * (t + 1) / n}, {np, np}}};
-    const std::size_t tail = fluidEnd, rest = np - tail;
-    return {{{rows[firstBlock(t, n)], std::min(rows[firstBlock(t + 1, n)], tail)},
-             {tail + rest * t / n, tail + rest * (t + 1) / n}}};
+    if (count() == 0 || rows.back() != np) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};
+    const std::size_t head = fluidBegin, tail = np - fluidEnd;
+    return {{{head * t / n, head * (t + 1) / n},
+             {std::max(rows[firstBlock(t, n)], fluidBegin), std::min(rows[firstBlock(t + 1, n)], fluidEnd)},
+             {fluidEnd + tail * t / n, fluidEnd + tail * (t + 1) / n}}};
   }
 };
 

@@ -67,14 +67,14 @@ struct SphContext {
   bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
 
   // Inside a parallel region: the particles of np that the calling thread
-  // takes in a per-particle pass, as two ranges [first, second)
-  // (SphBlocks::share: the fluid of its pair blocks, and its part of the
-  // boundary particles after them). Any split gives the same results; this
+  // takes in a per-particle pass, as three ranges [first, second)
+  // (SphBlocks::share: the fluid of its pair blocks, and its parts of the
+  // boundary particles before and after the fluid). Any split gives the same results; this
   // one keeps each thread on the particles it touched in the pair loop.
   SphBlocks::Ranges threadShare(std::size_t np) const {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto n = static_cast<std::size_t>(omp_get_num_threads());
-    if (!blocks) return {{{np * t / n, np * (t + 1) / n}, {np, np}}};
+    if (!blocks) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};
     return blocks->share(t, n, np);
   }
 

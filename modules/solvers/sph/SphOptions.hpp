@@ -85,7 +85,7 @@ class SphStepper {
   // (no array to write and read when the case has no XSPH).
   virtual const std::vector<Vec3>* positionCorrections() const = 0;
   // Inside a parallel region: the particles that the calling thread takes in
-  // a per-particle pass, two ranges [first, second) (SphContext::threadShare).
+  // a per-particle pass, three ranges [first, second) (SphContext::threadShare).
   virtual SphBlocks::Ranges threadShare() const = 0;
   // moves[i]: position and velocity advance (fluid); evolves[i]: density advances.
   virtual const std::vector<char>& moves() const = 0;
