@@ -31,33 +31,36 @@ class SymplecticIntegration final : public SphTimeIntegration {
     x.resize(np);
     U.resize(np);
     rho.resize(np);
-    // Each pass in two versions: with the XSPH correction c of the position
+    // The rates' arrays (the same vectors at both evaluations), and each
+    // pass in two versions: with the XSPH correction c of the position
     // velocity, and without (no array to read).
-    const auto half = [&](auto withXsph) {
-      const auto& a = s.accelerations();
-      const auto& drho = s.densityRates();
-      const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
+    const auto& a = s.accelerations();
+    const auto& drho = s.densityRates();
+    const auto withXsph = [&](const auto& pass) {
+      if (const auto* c = s.positionCorrections())
+        pass(std::true_type{}, c->data());
+      else
+        pass(std::false_type{}, nullptr);
+    };
+    const auto half = [&](auto xsph, const Vec3* c) {
 #pragma omp parallel
       for (const auto& [lo, hi] : s.threadShare())
         for (std::size_t i = lo; i < hi; ++i) {
           U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
-          if constexpr (withXsph)
+          if constexpr (xsph)
             x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
           else
             x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * U0_[i]) : x0_[i];
           rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
         }
     };
-    const auto full = [&](auto withXsph) {
-      const auto& a = s.accelerations();
-      const auto& drho = s.densityRates();
-      const Vec3* c = withXsph ? s.positionCorrections()->data() : nullptr;
+    const auto full = [&](auto xsph, const Vec3* c) {
 #pragma omp parallel
       for (const auto& [lo, hi] : s.threadShare())
         for (std::size_t i = lo; i < hi; ++i) {
           if (moves[i]) {
             const Vec3 Unew = U0_[i] + dt * a[i];
-            if constexpr (withXsph)
+            if constexpr (xsph)
               x[i] = x0_[i] + dt * (c[i] + 0.5 * (U0_[i] + Unew));
             else
               x[i] = x0_[i] + dt * (0.5 * (U0_[i] + Unew));
@@ -71,15 +74,9 @@ class SymplecticIntegration final : public SphTimeIntegration {
           }
         }
     };
-    if (s.positionCorrections())
-      half(std::true_type{});
-    else
-      half(std::false_type{});
+    withXsph(half);
     s.computeRates();
-    if (s.positionCorrections())
-      full(std::true_type{});
-    else
-      full(std::false_type{});
+    withXsph(full);
   }
 
  private:
