@@ -19,6 +19,12 @@
 #                     sixteen float lanes; double: eight double lanes)
 #     --repeat N      run each case N times and report the fastest (default 1:
 #                     on a shared machine the spread of single runs is 20-30%)
+#     --against DIR   another build tree (bin/ and lib/spume) to compare with:
+#                     each of the N runs is a pair, this build then DIR's, on the
+#                     same case; both fastest lines are printed and the median
+#                     over the pairs of ms/step here over ms/step there (a
+#                     shared machine's speed drifts over minutes, and only runs
+#                     side by side tell a change of a few percent)
 #     --keep          keep the temporary case directories
 #
 # Every case runs from rest for the given number of steps with the tutorial's
@@ -56,6 +62,7 @@ threads=2
 steps=200
 timeoutSeconds=300
 repeat=1
+against=""
 scheme=""
 precision=""
 keep=0
@@ -67,6 +74,7 @@ while [ $# -gt 0 ]; do
     --steps) steps="$2"; shift ;;
     --timeout) timeoutSeconds="$2"; shift ;;
     --repeat) repeat="$2"; shift ;;
+    --against) against="$(cd "$2" && pwd)"; shift ;;
     --scheme) scheme="$2"; shift ;;
     --precision) precision="$2"; shift ;;
     --keep) keep=1 ;;
@@ -80,17 +88,36 @@ done
 for app in spumeGen spumeRun spumeDictionary; do
   [ -x "$build/bin/$app" ] || { echo "benchmarkSph: no $build/bin/$app (build first, or --build DIR)" >&2; exit 1; }
 done
+[ -z "$against" ] || [ -x "$against/bin/spumeRun" ] || { echo "benchmarkSph: no $against/bin/spumeRun (--against)" >&2; exit 1; }
 
 export OMP_NUM_THREADS="$threads"
-export SPUME_PLUGIN_PATH="$build/lib/spume${SPUME_PLUGIN_PATH:+:$SPUME_PLUGIN_PATH}"
+pluginPath="${SPUME_PLUGIN_PATH:-}"
+export SPUME_PLUGIN_PATH="$build/lib/spume${pluginPath:+:$pluginPath}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 [ $keep -eq 1 ] && echo "cases in $work" || trap 'rm -rf "$work"' EXIT
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat${against:+ (each run paired with one of --against)}, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
 fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
+# The table's line of a run from its log ($1), with the case's variables.
+summary() {
+  awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v dt="$dt" -v fmt="$fmt" '
+    /^ExecutionTime = / { et[++k] = $3 }
+    /^Steps: / { steps = $2 }
+    /^Wall time: / { wall = $3 }
+    /^Particle interactions: / { pairs = $3 }
+    /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
+    END {
+      ms = (k == steps && steps > 2 ? (et[k - 1] - et[1]) / (steps - 2) : wall / steps) * 1e3
+      pairsPerStep = pairs / steps
+      printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
+        sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
+        sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])
+    }' "$1"
+}
+
 for spec in "${cases[@]}"; do
   dim="${spec%%:*}"
   res="${spec##*:}"
@@ -113,27 +140,28 @@ for spec in "${cases[@]}"; do
   dict -entry writeControl -set timeStep "$c/system/controlDict"
   dict -entry writeInterval -set "$steps" "$c/system/controlDict"
   best=""
+  bestOther=""
+  ratios=""
   for ((run = 1; run <= repeat; ++run)); do
     rm -rf "$c"/[0-9]*[1-9]* "$c"/*.pvd
     status=0
     timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" > "$c/log.spumeRun" 2>&1 || status=$?
     if [ $status -ne 0 ]; then break; fi
-    line=$(awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v dt="$dt" -v fmt="$fmt" '
-      /^ExecutionTime = / { et[++k] = $3 }
-      /^Steps: / { steps = $2 }
-      /^Wall time: / { wall = $3 }
-      /^Particle interactions: / { pairs = $3 }
-      /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
-      END {
-        ms = (k == steps && steps > 2 ? (et[k - 1] - et[1]) / (steps - 2) : wall / steps) * 1e3
-        pairsPerStep = pairs / steps
-        printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
-          sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
-          sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])
-      }' "$c/log.spumeRun")
+    line=$(summary "$c/log.spumeRun")
     ms=$(echo "$line" | awk '{ print $7 }')
     if [ -z "$best" ] || awk -v a="$ms" -v b="$(echo "$best" | awk '{ print $7 }')" 'BEGIN { exit !(a < b) }'; then
       best="$line"
+    fi
+    [ -n "$against" ] || continue
+    rm -rf "$c"/[0-9]*[1-9]* "$c"/*.pvd
+    SPUME_PLUGIN_PATH="$against/lib/spume${pluginPath:+:$pluginPath}" timeout "$timeoutSeconds" \
+      "$against/bin/spumeRun" -case "$c" > "$c/log.against" 2>&1 || status=$?
+    if [ $status -ne 0 ]; then break; fi
+    other=$(summary "$c/log.against")
+    msOther=$(echo "$other" | awk '{ print $7 }')
+    ratios="$ratios $(awk -v a="$ms" -v b="$msOther" 'BEGIN { printf "%.4f", a / b }')"
+    if [ -z "$bestOther" ] || awk -v a="$msOther" -v b="$(echo "$bestOther" | awk '{ print $7 }')" 'BEGIN { exit !(a < b) }'; then
+      bestOther="$other"
     fi
   done
   if [ $status -eq 124 ]; then
@@ -141,10 +169,17 @@ for spec in "${cases[@]}"; do
       "$dim" "$res" "$n" "$nFluid" "$timeoutSeconds" "$steps"
     continue
   elif [ $status -ne 0 ]; then
-    echo "$dim a/$res: spumeRun failed (status $status), see $c/log.spumeRun"
+    echo "$dim a/$res: spumeRun failed (status $status), see $c/log.spumeRun${against:+ and $c/log.against}"
     keep=1
     trap - EXIT
     continue
   fi
   printf "%s\n" "$best"
+  if [ -n "$against" ]; then
+    printf "%s   (--against %s)\n" "$bestOther" "$against"
+    echo "$ratios" | tr ' ' '\n' | sed '/^$/d' | sort -g | awk -v n="$repeat" '
+      { r[++k] = $1 }
+      END { m = k % 2 ? r[(k + 1) / 2] : (r[k / 2] + r[k / 2 + 1]) / 2
+            printf "    ms/step here over --against, median of %d pairs: %.3f (%.3f to %.3f)\n", k, m, r[1], r[k] }'
+  fi
 done
