@@ -6,6 +6,9 @@
 
 namespace Spume {
 
+class Entry;
+class Dictionary;
+
 class FatalError : public std::runtime_error {
  public:
   explicit FatalError(const std::string& message) : std::runtime_error(message) {}
@@ -16,6 +19,9 @@ class FatalIOError : public FatalError {
  public:
   FatalIOError(const std::string& message, std::string file, int line)
       : FatalError(message), file_(std::move(file)), line_(line) {}
+  // Located at an entry, or at a dictionary's opening (Dictionary.cpp).
+  FatalIOError(const std::string& message, const Entry& where);
+  FatalIOError(const std::string& message, const Dictionary& where);
   const std::string& file() const { return file_; }
   int line() const { return line_; }
 

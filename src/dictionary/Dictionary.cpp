@@ -722,4 +722,9 @@ std::vector<std::string> closestMatches(const std::string& name, const std::vect
   return out;
 }
 
+FatalIOError::FatalIOError(const std::string& message, const Entry& where)
+    : FatalIOError(message, where.file(), where.line()) {}
+FatalIOError::FatalIOError(const std::string& message, const Dictionary& where)
+    : FatalIOError(message, where.file(), where.line()) {}
+
 }  // namespace Spume

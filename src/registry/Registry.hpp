@@ -15,6 +15,7 @@ struct KeywordInfo {
   std::string defaultValue;  // "" when the keyword is required
   std::string unit;          // "-" when dimensionless
   std::string meaning;
+  std::string range = "";  // the values accepted ("> 0", "[0, 1]"), "" when any
 };
 
 struct ModelInfo {
