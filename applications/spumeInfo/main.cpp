@@ -10,6 +10,7 @@
 #include "dictionary/Dictionary.hpp"
 #include "registry/PluginLoader.hpp"
 #include "registry/Registry.hpp"
+#include "solver/Runner.hpp"
 
 using namespace Spume;
 
@@ -23,23 +24,26 @@ static void usage() {
 
 static void printModel(const FamilyInfo& f, const ModelInfo& m) {
   std::cout << f.name << " '" << m.name << "' (" << m.library << ")\n  " << m.description << "\n";
-  if (m.keywords.empty()) {
+  const std::vector<KeywordInfo> keywords = m.keywords();
+  if (keywords.empty()) {
     std::cout << "  reads no keyword\n";
     return;
   }
-  std::size_t wk = 8, wd = 8, wu = 5;
-  for (const auto& k : m.keywords) {
+  std::size_t wk = 8, wd = 8, wu = 5, wr = 6;
+  for (const auto& k : keywords) {
     wk = std::max(wk, k.name.size());
     wd = std::max(wd, k.defaultValue.empty() ? std::size_t(10) : k.defaultValue.size());
     wu = std::max(wu, k.unit.size());
+    wr = std::max(wr, k.range.size());
   }
-  const int ck = static_cast<int>(wk + 2), cd = static_cast<int>(wd + 2), cu = static_cast<int>(wu + 2);
+  const int ck = static_cast<int>(wk + 2), cd = static_cast<int>(wd + 2), cu = static_cast<int>(wu + 2),
+            cr = static_cast<int>(wr + 2);
   std::cout << "  " << std::left << std::setw(ck) << "keyword" << std::setw(cd) << "default" << std::setw(cu) << "unit"
-            << "meaning\n";
-  for (const auto& k : m.keywords)
+            << std::setw(cr) << "range" << "meaning\n";
+  for (const auto& k : keywords)
     std::cout << "  " << std::setw(ck) << k.name << std::setw(cd)
-              << (k.defaultValue.empty() ? "(required)" : k.defaultValue) << std::setw(cu) << k.unit << k.meaning
-              << "\n";
+              << (k.defaultValue.empty() ? "(required)" : k.defaultValue) << std::setw(cu) << k.unit << std::setw(cr)
+              << (k.range.empty() ? "-" : k.range) << k.meaning << "\n";
 }
 
 int main(int argc, char** argv) {
@@ -64,6 +68,12 @@ int main(int argc, char** argv) {
   try {
     auto& loader = PluginLoader::global();
     for (const auto& lib : loader.available()) loader.load(lib.string());
+    // The driver's own dictionaries, documented like models.
+    ModelInfo controlDict;
+    controlDict.name = "controlDict";
+    controlDict.description = "system/controlDict: solver, libraries, time and write control, checks, domain";
+    controlDict.keywordsOf = &Runner::keywords;
+    Registry::global().add("caseDictionary", "", std::move(controlDict));
     const auto& reg = Registry::global();
     if (libs) {
       std::cout << "Plugin search path:\n";
@@ -82,7 +92,16 @@ int main(int argc, char** argv) {
         printModel(f, it->second);
         ++shown;
       }
-      if (!shown) throw FatalError("no model '" + model + "'" + (family.empty() ? "" : " in family '" + family + "'"));
+      if (!shown) {
+        std::vector<std::string> all;
+        for (const auto& fname : reg.familyNames())
+          if (family.empty() || fname == family)
+            for (const auto& n : reg.findFamily(fname)->modelNames()) all.push_back(n);
+        const auto close = closestMatches(model, all);
+        std::string msg = "no model '" + model + "'" + (family.empty() ? "" : " in family '" + family + "'");
+        for (std::size_t i = 0; i < close.size(); ++i) msg += (i ? " or '" : "; did you mean '") + close[i] + "'";
+        throw FatalError(msg + (close.empty() ? "" : "?"));
+      }
       return 0;
     }
     if (!family.empty() && !reg.findFamily(family)) {

@@ -1,14 +1,21 @@
 #include "ParticleCount.hpp"
 
+#include "dictionary/Keyword.hpp"
+
 namespace Spume {
 
+namespace {
+const auto boxKw =
+    Keyword<std::vector<Vec3>>::required("box", "m", "two opposite corners ((xmin ymin zmin) (xmax ymax zmax))");
+const Keyword<word> typeKw{"particleType", "fluid", "-", "which particles to count"};
+}  // namespace
+
 ParticleCount::ParticleCount(const std::string& name, const Dictionary& dict, Case& c)
-    : FunctionObject(name, dict, c), type_(dict.getOrDefault<word>("particleType", "fluid")) {
-  const auto box = dict.get<std::vector<Vec3>>("box");
-  if (box.size() != 2) {
-    const Entry& e = dict.lookupEntry("box");
-    throw FatalIOError("particleCount: box takes two corners ((xmin ymin zmin) (xmax ymax zmax))", e.file(), e.line());
-  }
+    : FunctionObject(name, dict, c), type_(typeKw.read(dict)) {
+  const auto box = boxKw.read(dict);
+  if (box.size() != 2)
+    throw FatalIOError("particleCount: box takes two corners ((xmin ymin zmin) (xmax ymax zmax))",
+                       dict.lookupEntry("box"));
   min_ = box[0].cwiseMin(box[1]);
   max_ = box[0].cwiseMax(box[1]);
   out_.open(outputDir() / "particleCount.dat");
@@ -17,8 +24,7 @@ ParticleCount::ParticleCount(const std::string& name, const Dictionary& dict, Ca
 }
 
 std::vector<KeywordInfo> ParticleCount::keywords() {
-  return {{"box", "", "m", "two opposite corners ((xmin ymin zmin) (xmax ymax zmax))"},
-          {"particleType", "fluid", "-", "which particles to count"}};
+  return {boxKw.info(), typeKw.info()};
 }
 
 void ParticleCount::execute() {

@@ -7,12 +7,22 @@
 #include <sstream>
 
 #include "core/selectIndices.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 namespace {
 
 constexpr scalar nan = std::numeric_limits<scalar>::quiet_NaN();
+
+const auto locationsKw = Keyword<std::vector<Vec3>>::required("probeLocations", "m", "points to sample ((x y z) ...)");
+const Keyword<std::vector<word>> fieldsKw{"fields", {"p", "U"}, "-",
+                                          "scalar or vector particle fields to sample, one file each"};
+const Keyword<scalar> radiusKw{"radius", 2.1, "l0", "radius of the Shepard kernel average", Range::positive()};
+const Keyword<std::vector<word>> typesKw{"particleTypes", {"fluid", "wall"}, "-",
+                                         "particle types averaged (not dummy: no solved pressure)"};
+const Keyword<label> writeEveryKw{"writeEvery", 1, "steps", "write a row every this many time steps",
+                                  Range::atLeast(1)};
 
 [[noreturn]] void badEntry(const Dictionary& dict, const std::string& key, const std::string& message) {
   if (const Entry* e = key.empty() ? nullptr : dict.findEntry(key))
@@ -38,16 +48,14 @@ std::string vectorText(const Vec3& v) {
 
 Probes::Probes(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c),
-      locations_(dict.get<std::vector<Vec3>>("probeLocations")),
-      particleTypes_(dict.getOrDefault<std::vector<word>>("particleTypes", {"fluid", "wall"})),
-      radius_(dict.getOrDefault<scalar>("radius", 2.1)),
-      writeEvery_(dict.getOrDefault<label>("writeEvery", 1)) {
+      locations_(locationsKw.read(dict)),
+      particleTypes_(typesKw.read(dict)),
+      radius_(radiusKw.read(dict)),
+      writeEvery_(writeEveryKw.read(dict)) {
   if (locations_.empty()) badEntry(dict, "probeLocations", "probeLocations holds no point");
-  if (!(radius_ > 0)) badEntry(dict, "radius", "radius must be positive (in l0)");
   if (!(c.particleSpacing() > 0))
     badEntry(dict, "", "the particle spacing l0 is unknown (not in the initial state), so the radius is too");
   radius_ *= c.particleSpacing();
-  if (writeEvery_ < 1) badEntry(dict, "writeEvery", "writeEvery must be 1 or more (steps)");
 
   const ParticleSet& p = c.particles();
   // The default types may be absent (a case without walls); a type the user
@@ -61,7 +69,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, Case& c)
     }
   }
 
-  const auto fields = dict.getOrDefault<std::vector<word>>("fields", {"p", "U"});
+  const auto fields = fieldsKw.read(dict);
   if (fields.empty()) badEntry(dict, "fields", "fields lists no field");
   std::vector<std::string> candidates;
   for (const auto& [n, data] : p.fields()) {
@@ -103,11 +111,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, Case& c)
 }
 
 std::vector<KeywordInfo> Probes::keywords() {
-  return {{"probeLocations", "", "m", "points to sample ((x y z) ...)"},
-          {"fields", "(p U)", "-", "scalar or vector particle fields to sample, one file each"},
-          {"radius", "2.1", "l0", "radius of the Shepard kernel average"},
-          {"particleTypes", "(fluid wall)", "-", "particle types averaged (not dummy: no solved pressure)"},
-          {"writeEvery", "1", "steps", "write a row every this many time steps"}};
+  return {locationsKw.info(), fieldsKw.info(), radiusKw.info(), typesKw.info(), writeEveryKw.info()};
 }
 
 const Probes::Output& Probes::output(const std::string& field) const {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/selectIndices.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
@@ -14,22 +15,28 @@ namespace {
 
 constexpr scalar nan = std::numeric_limits<scalar>::quiet_NaN();
 
-Vec3 unitVector(const Dictionary& dict, const std::string& key, const Vec3& deflt) {
-  const Vec3 v = dict.getOrDefault<Vec3>(key, deflt);
-  if (v.norm() == 0) {
-    const Entry& e = dict.lookupEntry(key);
-    throw FatalIOError("surgeFront: " + key + " must not be the zero vector", e.file(), e.line());
-  }
-  return v.normalized();
-}
+const Keyword<Vec3> directionKw{"direction", Vec3(1, 0, 0), "-", "direction in which the front advances (normalised)"};
+const Keyword<Vec3> originKw{"origin", Vec3::Zero(), "m",
+                             "point the front is measured from along direction (the wall behind the column)"};
+const Keyword<Vec3> floorNormalKw{"floorNormal", Vec3(0, 1, 0), "-", "upward normal of the floor (normalised)"};
+const Keyword<scalar> floorLevelKw{"floorLevel", 0, "m", "floor position along floorNormal"};
+const Keyword<scalar> bandHeightKw{"bandHeight", 2, "l0", "height above the floor within which fluid particles count",
+                                   Range::positive()};
+const Keyword<label> minNeighboursKw{"minNeighbours", 2, "-",
+                                     "other fluid particles within 1.5 l0 a particle needs to count (0: all)",
+                                     Range::nonNegative()};
+const auto columnWidthKw = Keyword<scalar>::computed(
+    "columnWidth", "none", "m", "initial column width a; if given, adds Z = front/a and T = t sqrt(2 g/a)",
+    Range::positive());
+const Keyword<label> writeEveryKw{"writeEvery", 1, "steps", "write a row every this many time steps",
+                                  Range::atLeast(1)};
 
-scalar positive(const Dictionary& dict, const std::string& key, scalar deflt) {
-  const scalar v = dict.getOrDefault<scalar>(key, deflt);
-  if (!(v > 0)) {
-    const Entry& e = dict.lookupEntry(key);
-    throw FatalIOError("surgeFront: " + key + " must be positive, not " + e.valueString(), e.file(), e.line());
-  }
-  return v;
+Vec3 unitVector(const Dictionary& dict, const Keyword<Vec3>& k) {
+  const Vec3 v = k.read(dict);
+  if (v.norm() == 0)
+    throw FatalIOError(std::string("surgeFront: ") + k.name() + " must not be the zero vector",
+                       dict.lookupEntry(k.name()));
+  return v.normalized();
 }
 
 // |g| from `g 9.81;` or from a vector `g (0 -9.81 0);` as physicalProperties holds it.
@@ -37,7 +44,7 @@ scalar gravityMagnitude(const Entry& e) {
   const auto& t = e.tokens();
   const scalar g = !t.empty() && t[0].isPunctuation('(') ? Dictionary::convert<Vec3>(e).norm()
                                                          : std::abs(Dictionary::convert<scalar>(e));
-  if (!(g > 0)) throw FatalIOError("surgeFront: g must not be zero", e.file(), e.line());
+  if (!(g > 0 && std::isfinite(g))) throw FatalIOError("surgeFront: g must be finite and not zero", e);
   return g;
 }
 
@@ -59,33 +66,24 @@ std::string vectorText(const Vec3& v) {
 
 SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c),
-      direction_(unitVector(dict, "direction", Vec3(1, 0, 0))),
-      origin_(dict.getOrDefault<Vec3>("origin", Vec3::Zero())),
-      floorNormal_(unitVector(dict, "floorNormal", Vec3(0, 1, 0))),
-      floorLevel_(dict.getOrDefault<scalar>("floorLevel", 0)),
+      direction_(unitVector(dict, directionKw)),
+      origin_(originKw.read(dict)),
+      floorNormal_(unitVector(dict, floorNormalKw)),
+      floorLevel_(floorLevelKw.read(dict)),
       l0_(c.particleSpacing()),
-      bandHeight_(positive(dict, "bandHeight", 2)),
-      minNeighbours_(dict.getOrDefault<label>("minNeighbours", 2)),
-      writeEvery_(dict.getOrDefault<label>("writeEvery", 1)),
+      bandHeight_(bandHeightKw.read(dict)),
+      minNeighbours_(minNeighboursKw.read(dict)),
+      writeEvery_(writeEveryKw.read(dict)),
       front_(nan) {
   if (std::abs(direction_.dot(floorNormal_)) > 1e-6) {
     const Entry& e = dict.lookupEntry(dict.found("direction") ? "direction" : "floorNormal");
-    throw FatalIOError("surgeFront: direction must lie in the floor (perpendicular to floorNormal)", e.file(),
-                       e.line());
-  }
-  if (minNeighbours_ < 0) {
-    const Entry& e = dict.lookupEntry("minNeighbours");
-    throw FatalIOError("surgeFront: minNeighbours must be 0 or more", e.file(), e.line());
-  }
-  if (writeEvery_ < 1) {
-    const Entry& e = dict.lookupEntry("writeEvery");
-    throw FatalIOError("surgeFront: writeEvery must be 1 or more (steps)", e.file(), e.line());
+    throw FatalIOError("surgeFront: direction must lie in the floor (perpendicular to floorNormal)", e);
   }
   if (!(l0_ > 0))
     throw FatalIOError("surgeFront '" + name + "': the particle spacing l0 is unknown (not in the initial state)",
                        dict.file(), dict.line());
   if (dict.found("columnWidth")) {
-    columnWidth_ = positive(dict, "columnWidth", 0);
+    columnWidth_ = columnWidthKw.read(dict, 0);
     if (const Entry* e = dict.findEntry("g")) {
       g_ = gravityMagnitude(*e);
     } else if (const Entry* e = c.hasDict("constant/physicalProperties")
@@ -97,7 +95,7 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
       throw FatalIOError(
           "surgeFront: columnWidth needs g for T = t sqrt(2 g/a): give g here or in "
           "constant/physicalProperties",
-          w.file(), w.line());
+          w);
     }
   }
 
@@ -115,15 +113,12 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
 }
 
 std::vector<KeywordInfo> SurgeFront::keywords() {
-  return {{"direction", "(1 0 0)", "-", "direction in which the front advances (normalised)"},
-          {"origin", "(0 0 0)", "m", "point the front is measured from along direction (the wall behind the column)"},
-          {"floorNormal", "(0 1 0)", "-", "upward normal of the floor (normalised)"},
-          {"floorLevel", "0", "m", "floor position along floorNormal"},
-          {"bandHeight", "2", "l0", "height above the floor within which fluid particles count"},
-          {"minNeighbours", "2", "-", "other fluid particles within 1.5 l0 a particle needs to count (0: all)"},
-          {"columnWidth", "none", "m", "initial column width a; if given, adds Z = front/a and T = t sqrt(2 g/a)"},
-          {"g", "physicalProperties g", "m/s^2", "gravity magnitude (or vector) for T"},
-          {"writeEvery", "1", "steps", "write a row every this many time steps"}};
+  // g is a number or a vector (as physicalProperties holds it): read by
+  // gravityMagnitude, documented here.
+  return {directionKw.info(),     originKw.info(),      floorNormalKw.info(),
+          floorLevelKw.info(),    bandHeightKw.info(),  minNeighboursKw.info(),
+          columnWidthKw.info(),   {"g", "physicalProperties g", "m/s^2", "gravity magnitude (or vector) for T", "!= 0"},
+          writeEveryKw.info()};
 }
 
 scalar SurgeFront::measure() {

@@ -2,23 +2,24 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include "dictionary/Keyword.hpp"
+
 namespace Spume {
 
+namespace {
+const Keyword<scalar> initialShiftKw{"initialShift", 1e-3, "-",
+                                     "first diagonal shift tried when a pivot is not positive", Range::above(0, 1)};
+const Keyword<word> orderingKw{"ordering", "natural", "natural | amd: the order in which the factor is built",
+                               {"natural", "amd"}};
+}  // namespace
+
 IncompleteCholeskyCG::IncompleteCholeskyCG(const Dictionary& dict)
-    : LinearSolver(dict, "iccg"), initialShift_(dict.getOrDefault<scalar>("initialShift", 1e-3)), amd_(false) {
-  if (!(initialShift_ > 0)) throw FatalIOError("iccg: initialShift must be positive", dict.file(), dict.line());
-  if (const Entry* e = dict.findEntry("ordering")) {
-    const auto ordering = Dictionary::convert<word>(*e);
-    if (ordering != "amd" && ordering != "natural")
-      throw FatalIOError("iccg: ordering must be amd or natural, not '" + ordering + "'", e->file(), e->line());
-    amd_ = ordering == "amd";
-  }
-}
+    : LinearSolver(dict, "iccg"), initialShift_(initialShiftKw.read(dict)), amd_(orderingKw.read(dict) == "amd") {}
 
 std::vector<KeywordInfo> IncompleteCholeskyCG::keywords() {
   auto k = LinearSolver::keywords();
-  k.push_back({"initialShift", "1e-3", "-", "first diagonal shift tried when a pivot is not positive"});
-  k.push_back({"ordering", "natural", "-", "natural | amd: the order in which the factor is built"});
+  k.push_back(initialShiftKw.info());
+  k.push_back(orderingKw.info());
   return k;
 }
 

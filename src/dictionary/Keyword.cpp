@@ -75,5 +75,18 @@ void checkKeywordValue(const Entry& e, const Range& r, const std::vector<Vec3>& 
   for (const Vec3& x : v) checkKeywordValue(e, r, x);
 }
 
+void checkKeywordChoice(const Entry& e, const std::vector<std::string>& choices, const word& v) {
+  for (const auto& c : choices)
+    if (c == v) return;
+  const std::string dictName = e.owner() ? e.owner()->name() : std::string("?");
+  std::string msg = "keyword '" + e.keyword() + "' in dictionary '" + dictName + "': unknown value '" + v + "'";
+  const auto close = closestMatches(v, choices, 1);
+  msg += "\n    ";
+  if (!close.empty()) msg += "did you mean '" + close[0] + "'?  ";
+  msg += "accepted:";
+  for (const auto& c : choices) msg += " " + c;
+  throw FatalIOError(msg, e);
+}
+
 }  // namespace detail
 }  // namespace Spume

@@ -32,6 +32,7 @@ class Range {
   static constexpr Range positive() { return Range(0, inf, true, false); }
   static constexpr Range nonNegative() { return Range(0, inf, false, false); }
   static constexpr Range closed(double lo, double hi) { return Range(lo, hi, false, false); }
+  static constexpr Range open(double lo, double hi) { return Range(lo, hi, true, true); }
   static constexpr Range atLeast(double lo) { return Range(lo, inf, false, false); }
   // (lo, hi]: lo itself excluded.
   static constexpr Range above(double lo, double hi = inf) { return Range(lo, hi, true, false); }
@@ -69,6 +70,7 @@ void checkKeywordValue(const Entry& e, const Range& r, label v);
 void checkKeywordValue(const Entry& e, const Range& r, long v);
 void checkKeywordValue(const Entry& e, const Range& r, const Vec3& v);
 void checkKeywordValue(const Entry& e, const Range& r, const std::vector<Vec3>& v);
+void checkKeywordChoice(const Entry& e, const std::vector<std::string>& choices, const word& v);
 inline void checkKeywordValue(const Entry&, const Range&, bool) {}
 inline void checkKeywordValue(const Entry&, const Range&, const word&) {}
 inline void checkKeywordValue(const Entry&, const Range&, const std::vector<word>&) {}
@@ -82,6 +84,12 @@ class Keyword {
       : name_(name), unit_(unit), meaning_(meaning), default_(std::move(deflt)), range_(range), kind_(Kind::fixed) {
     defaultText_ = detail::keywordText(default_);
   }
+  // A word from a fixed list (the error names the list and the closest word).
+  Keyword(const char* name, T deflt, const char* meaning, std::vector<std::string> choices)
+    requires std::is_same_v<T, word>
+      : Keyword(name, std::move(deflt), "-", meaning) {
+    choices_ = std::move(choices);
+  }
   static Keyword required(const char* name, const char* unit, const char* meaning, Range range = {}) {
     return Keyword(name, unit, meaning, range, "", Kind::required);
   }
@@ -92,6 +100,7 @@ class Keyword {
   }
 
   const char* name() const { return name_; }
+  const T& defaultValue() const { return default_; }
   const Range& range() const { return range_; }
 
   // The value in d (a scoped name "a/b" reaches into sub-dictionaries),
@@ -108,7 +117,11 @@ class Keyword {
   // The entry, converted and checked.
   T readEntry(const Entry& e) const {
     T v = Dictionary::convert<T>(e);
-    detail::checkKeywordValue(e, range_, v);
+    if constexpr (std::is_same_v<T, word>) {
+      if (!choices_.empty()) detail::checkKeywordChoice(e, choices_, v);
+    } else {
+      detail::checkKeywordValue(e, range_, v);
+    }
     return v;
   }
 
@@ -119,7 +132,11 @@ class Keyword {
   Keyword(const char* name, const char* unit, const char* meaning, Range range, const char* rule, Kind kind)
       : name_(name), unit_(unit), meaning_(meaning), defaultText_(rule), range_(range), kind_(kind) {}
   std::string rangeText() const {
-    if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, word> || std::is_same_v<T, std::vector<word>>)
+    if constexpr (std::is_same_v<T, word>) {
+      std::string s;
+      for (const auto& c : choices_) s += (s.empty() ? "" : " | ") + c;
+      return s;
+    } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, word> || std::is_same_v<T, std::vector<word>>)
       return "";
     else
       return range_.text();
@@ -131,6 +148,7 @@ class Keyword {
   std::string defaultText_;
   T default_{};
   Range range_;
+  std::vector<std::string> choices_;
   Kind kind_;
 };
 

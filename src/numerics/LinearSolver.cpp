@@ -4,6 +4,8 @@
 #include <ostream>
 #include <sstream>
 
+#include "dictionary/Keyword.hpp"
+
 namespace Spume {
 
 std::ostream& operator<<(std::ostream& os, const SolverPerformance& p) {
@@ -16,14 +18,11 @@ std::unique_ptr<LinearSolver> LinearSolver::New(const Dictionary& dict) { return
 
 namespace {
 
-LinearSolver::OnFailure readOnFailure(const Dictionary& dict) {
-  const Entry* e = dict.findEntry("onFailure");
-  if (!e) return LinearSolver::OnFailure::warn;
-  const auto value = Dictionary::convert<word>(*e);
-  if (value == "warn") return LinearSolver::OnFailure::warn;
-  if (value == "fatal") return LinearSolver::OnFailure::fatal;
-  throw FatalIOError("linear solver: onFailure must be warn or fatal, not '" + value + "'", e->file(), e->line());
-}
+const Keyword<scalar> toleranceKw{"tolerance", 1e-8, "-", "relative residual |b - Ax| / |b| to reach",
+                                  Range::above(0, 1)};
+const Keyword<label> maxIterKw{"maxIter", 1000, "-", "iteration limit", Range::atLeast(1)};
+const Keyword<word> onFailureKw{"onFailure", "warn", "warn | fatal: what a solve that does not converge does",
+                                {"warn", "fatal"}};
 
 // The keyword of a sub-dictionary is the field it solves for.
 std::string fieldOf(const Dictionary& dict) {
@@ -35,19 +34,14 @@ std::string fieldOf(const Dictionary& dict) {
 }  // namespace
 
 LinearSolver::LinearSolver(const Dictionary& dict, std::string type)
-    : tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-8)),
-      maxIter_(dict.getOrDefault<label>("maxIter", 1000)),
-      onFailure_(readOnFailure(dict)),
+    : tolerance_(toleranceKw.read(dict)),
+      maxIter_(maxIterKw.read(dict)),
+      onFailure_(onFailureKw.read(dict) == "fatal" ? OnFailure::fatal : OnFailure::warn),
       type_(std::move(type)),
-      field_(fieldOf(dict)) {
-  if (!(tolerance_ > 0)) throw FatalIOError("linear solver: tolerance must be positive", dict.file(), dict.line());
-  if (maxIter_ < 1) throw FatalIOError("linear solver: maxIter must be at least 1", dict.file(), dict.line());
-}
+      field_(fieldOf(dict)) {}
 
 std::vector<KeywordInfo> LinearSolver::keywords() {
-  return {{"tolerance", "1e-8", "-", "relative residual |b - Ax| / |b| to reach"},
-          {"maxIter", "1000", "-", "iteration limit"},
-          {"onFailure", "warn", "-", "warn | fatal: what a solve that does not converge does"}};
+  return {toleranceKw.info(), maxIterKw.info(), onFailureKw.info()};
 }
 
 SolverPerformance LinearSolver::solve(const Matrix& A, const Vector& b, Vector& x) {

@@ -137,30 +137,4 @@ void ParticleSet::reorder(const std::vector<label>& perm) {
   size_ = perm.size();
 }
 
-void ParticleSet::compact(const std::vector<char>& keep) {
-  std::size_t n = 0;
-  for (auto& [name, data] : fields_) {
-    std::visit(
-        [&](auto& v) {
-          n = 0;
-          for (std::size_t i = 0; i < v.size(); ++i)
-            if (keep[i]) v[n++] = v[i];
-          v.resize(n);
-        },
-        data);
-  }
-  size_ = n;
-}
-
-std::size_t ParticleSet::append(std::size_t n) {
-  std::size_t first = size_;
-  resize(size_ + n);
-  return first;
-}
-
-globalId ParticleSet::nextId() const {
-  const auto& id = ids();
-  return id.empty() ? 0 : *std::max_element(id.begin(), id.end()) + 1;
-}
-
 }  // namespace Spume

@@ -54,19 +54,12 @@ class ParticleSet {
   // Apply a permutation to every field: new[i] = old[perm[i]]; a shorter
   // perm also drops the particles it does not name.
   void reorder(const std::vector<label>& perm);
-  // Keep particles with keep[i] != 0, in order.
-  void compact(const std::vector<char>& keep);
-  // Append n particles (every field grows; new ids are assigned by the caller).
-  std::size_t append(std::size_t n);
 
   // Becomes a copy of o, in its own storage where it can: a field of the
   // same name and type is copied into the vector it has (no allocation when
   // the sizes hold, as for the snapshot a run keeps every few steps; a fresh
   // allocation costs a page fault a page on first touch).
   void copyFrom(const ParticleSet& o);
-
-  // Next unused global id (max id + 1).
-  globalId nextId() const;
 
  private:
   int dimension_;

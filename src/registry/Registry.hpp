@@ -22,7 +22,11 @@ struct ModelInfo {
   std::string name;
   std::string description;
   std::string library;  // the plugin it came from, or "libspumeCore.so"/the program
-  std::vector<KeywordInfo> keywords;
+  // The model's keywords (Model::keywords), asked for when needed: at
+  // registration the keyword objects of other files may not be constructed
+  // yet (the order of static initialisation across files is unspecified).
+  std::vector<KeywordInfo> (*keywordsOf)() = nullptr;
+  std::vector<KeywordInfo> keywords() const { return keywordsOf ? keywordsOf() : std::vector<KeywordInfo>{}; }
   std::shared_ptr<void> factory;  // a RunTimeSelectionTable<...>::Factory
 };
 

@@ -37,7 +37,7 @@ class RunTimeSelectionTable {
     ModelInfo info;
     info.name = name;
     info.description = description;
-    if constexpr (requires { Model::keywords(); }) info.keywords = Model::keywords();
+    if constexpr (requires { Model::keywords(); }) info.keywordsOf = &Model::keywords;
     info.factory = std::make_shared<Factory>(
         [](Args... args) -> std::unique_ptr<Base> { return std::make_unique<Model>(std::forward<Args>(args)...); });
     Registry::global().add(Base::familyName, Base::pluginName, std::move(info));

@@ -2,19 +2,23 @@
 
 #include <iostream>
 
+#include "dictionary/Keyword.hpp"
+
 namespace fs = std::filesystem;
 
 namespace Spume {
+
+namespace {
+const Keyword<label> dimensionsKw{"dimensions", 2, "-", "2 or 3", Range::closed(2, 3)};
+}  // namespace
+
+std::vector<KeywordInfo> Case::keywords() { return {dimensionsKw.info()}; }
 
 Case::Case(const fs::path& dir) : dir_(fs::absolute(dir).lexically_normal()) {
   if (dir_.filename().empty()) dir_ = dir_.parent_path();
   if (!fs::is_directory(dir_)) throw FatalError("case directory '" + dir.string() + "' does not exist");
   const Dictionary& cd = dict("system/controlDict");
-  dimension_ = cd.getOrDefault<label>("dimensions", 2);
-  if (dimension_ != 2 && dimension_ != 3) {
-    const Entry& e = cd.lookupEntry("dimensions");
-    throw FatalIOError("dimensions must be 2 or 3", e.file(), e.line());
-  }
+  dimension_ = dimensionsKw.read(cd);
   time_ = std::make_unique<Time>(cd);
   particles_ = ParticleSet(dimension_);
 }

@@ -16,6 +16,8 @@ class Case {
  public:
   // Reads <dir>/system/controlDict.
   explicit Case(const std::filesystem::path& dir);
+  // The controlDict keywords the case itself reads (dimensions).
+  static std::vector<KeywordInfo> keywords();
 
   const std::filesystem::path& path() const { return dir_; }
   std::string name() const;  // the directory's name

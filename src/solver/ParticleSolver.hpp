@@ -56,8 +56,6 @@ class ParticleSolver {
   virtual void writeState(Dictionary&) const {}
   virtual void readState(const Dictionary&) {}
 
-  Case& simulationCase() { return case_; }
-
  protected:
   Case& case_;
 };

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "dictionary/Keyword.hpp"
 #include "io/TimeDirectory.hpp"
 #include "registry/PluginLoader.hpp"
 #include "solver/Progress.hpp"
@@ -22,6 +23,23 @@ namespace Spume {
 namespace {
 std::atomic<int> stopSignal{0};
 
+// The state file's particle spacing (written by spumeGen and every write).
+const auto particleSpacingKw = Keyword<scalar>::required("particleSpacing", "m", "l0", Range::positive());
+const auto solverKw = Keyword<word>::required("solver", "-", "the solver: loads lib<solver>Solver.so (mps, explicitMps, wcsph)");
+const Keyword<std::vector<word>> libsKw{"libs", {}, "-", "further plugin libraries to load, (\"libX.so\" ...)"};
+const auto minDeltaTKw = Keyword<scalar>::computed("minDeltaT", "1e-6 deltaT", "s",
+                                                   "stop as diverging when the stable step falls below this",
+                                                   Range::positive());
+const Keyword<label> checkIntervalKw{"checkInterval", 10, "steps",
+                                     "check the state for NaN (and keep it as the last good one) this often",
+                                     Range::atLeast(1)};
+const Keyword<word> writeCompressionKw{"writeCompression", "none", "none | lz4 | zlib for the VTK files (off: none, on: zlib)",
+                                       {"none", "lz4", "zlib", "off", "on"}};
+const auto domainMinKw = Keyword<Vec3>::required("domain/min", "m", "lower corner of the domain (optional domain { })");
+const auto domainMaxKw = Keyword<Vec3>::required("domain/max", "m", "upper corner of the domain");
+const Keyword<word> domainOutsideKw{"domain/outside", "error", "a particle outside the domain: error (stop) | remove",
+                                    {"error", "remove"}};
+
 std::string exact(double v) {
   std::ostringstream os;
   os << std::setprecision(17) << v;
@@ -31,36 +49,28 @@ std::string exact(double v) {
 
 void Runner::requestStop(int signal) { stopSignal = signal; }
 
+std::vector<KeywordInfo> Runner::keywords() {
+  std::vector<KeywordInfo> k = {solverKw.info(), libsKw.info()};
+  for (const auto& from : {Case::keywords(), Time::keywords()}) k.insert(k.end(), from.begin(), from.end());
+  k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info(), domainMinKw.info(),
+                     domainMaxKw.info(), domainOutsideKw.info()});
+  k.push_back({"functions", "", "-",
+               "optional: name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
+  return k;
+}
+
 Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   const Dictionary& cd = case_.controlDict();
-  if (const Entry* e = cd.findEntry("writeCompression")) {
-    const word c = Dictionary::convert<word>(*e);
-    if (c == "none" || c == "off")
-      compression_ = VtkCompression::none;
-    else if (c == "lz4")
-      compression_ = VtkCompression::lz4;
-    else if (c == "zlib" || c == "on")
-      compression_ = VtkCompression::zlib;
-    else
-      throw FatalIOError("writeCompression must be none, lz4 or zlib, not '" + c + "'", e->file(), e->line());
-  }
-  minDeltaT_ = cd.getOrDefault<scalar>("minDeltaT", 1e-6 * case_.time().deltaT());
-  if (const Dictionary* dom = cd.findDict("domain")) {
+  const word c = writeCompressionKw.read(cd);
+  compression_ = c == "lz4" ? VtkCompression::lz4 : (c == "zlib" || c == "on") ? VtkCompression::zlib : VtkCompression::none;
+  minDeltaT_ = minDeltaTKw.read(cd, 1e-6 * case_.time().deltaT());
+  if (cd.isDict("domain")) {
     haveDomain_ = true;
-    domainMin_ = dom->get<Vec3>("min");
-    domainMax_ = dom->get<Vec3>("max");
-    const word policy = dom->getOrDefault<word>("outside", "error");
-    if (policy != "error" && policy != "remove") {
-      const Entry& e = dom->lookupEntry("outside");
-      throw FatalIOError("domain/outside must be error or remove, not '" + policy + "'", e.file(), e.line());
-    }
-    removeOutside_ = policy == "remove";
+    domainMin_ = domainMinKw.read(cd);
+    domainMax_ = domainMaxKw.read(cd);
+    removeOutside_ = domainOutsideKw.read(cd) == "remove";
   }
-  checkInterval_ = cd.getOrDefault<label>("checkInterval", 10);
-  if (checkInterval_ < 1) {
-    const Entry& e = cd.lookupEntry("checkInterval");
-    throw FatalIOError("checkInterval must be at least 1", e.file(), e.line());
-  }
+  checkInterval_ = checkIntervalKw.read(cd);
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
@@ -82,6 +92,7 @@ void Runner::loadLibraries() {
   if (const Entry* libs = cd.findEntry("libs")) {
     for (const auto& lib : Dictionary::convert<std::vector<word>>(*libs))
       PluginLoader::global().load(lib, libs->file(), libs->line());
+    libsKw.readEntry(*libs);
   }
 }
 
@@ -105,11 +116,7 @@ void Runner::readInitialState() {
                      "D particles but controlDict says dimensions " + std::to_string(case_.dimension()));
   time.restart(state.getOrDefault<scalar>("time", time.startTime()), state.getOrDefault<globalId>("timeIndex", 0),
                state.getOrDefault<scalar>("deltaT", time.deltaT()), state.getOrDefault<scalar>("adjustedDeltaT", 0));
-  const scalar l0 = state.get<scalar>("particleSpacing");
-  if (!(l0 > 0)) {
-    const Entry& e = state.lookupEntry("particleSpacing");
-    throw FatalIOError("particleSpacing must be positive", e.file(), e.line());
-  }
+  const scalar l0 = particleSpacingKw.read(state);
   case_.setParticleSpacing(l0);
   if (const Dictionary* s = state.findDict("solver")) solver_->readState(*s);
   state.markAllUsed();

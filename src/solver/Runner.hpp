@@ -29,6 +29,9 @@ class Runner {
   RunSummary run();
   // Set by the signal handler; checked once per step.
   static void requestStop(int signal);
+  // Every keyword of system/controlDict (the case's, the time's and the
+  // run's), documented by spumeInfo as the model "controlDict".
+  static std::vector<KeywordInfo> keywords();
 
  private:
   void loadLibraries();

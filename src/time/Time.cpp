@@ -5,66 +5,57 @@
 #include <cmath>
 #include <limits>
 
+#include "dictionary/Keyword.hpp"
+
 namespace Spume {
 
 namespace {
 // Relative tolerance for "this time is that write time".
 constexpr scalar timeTol = 1e-9;
+
+// The keywords of system/controlDict that Time reads.
+const Keyword<word> startFromKw{"startFrom", "startTime", "startTime | latestTime (newest complete time directory)",
+                                {"startTime", "latestTime"}};
+const Keyword<scalar> startTimeKw{"startTime", 0, "s", "time of the initial directory", Range::nonNegative()};
+const auto endTimeKw = Keyword<scalar>::required("endTime", "s", "end of the run", Range::positive());
+const auto deltaTKw =
+    Keyword<scalar>::required("deltaT", "s", "time step (the first one when adjustTimeStep is on)", Range::positive());
+const Keyword<bool> adjustKw{"adjustTimeStep", false, "-", "adapt the step to the solver's stability limits"};
+const Keyword<scalar> maxCourantKw{"maxCourant", 0.2, "-", "Courant number C in the solver's limit",
+                                   Range::above(0, 10)};
+const Keyword<scalar> maxDeltaTKw{"maxDeltaT", std::numeric_limits<scalar>::infinity(), "s",
+                                  "upper bound of an adjusted step", Range::positive().orInfinity()};
+const Keyword<word> writeControlKw{"writeControl", "runTime", "timeStep | runTime (adjustableRunTime: runTime)",
+                                   {"timeStep", "runTime", "adjustableRunTime"}};
+const auto writeIntervalKw = Keyword<scalar>::required("writeInterval", "s or steps",
+                                                       "interval between written time directories", Range::positive());
+const Keyword<label> purgeWriteKw{"purgeWrite", 0, "-", "keep only this many newest written directories (0: all)",
+                                  Range::nonNegative()};
+
 }  // namespace
 
 Time::Time(const Dictionary& d)
-    : startTime_(d.getOrDefault<scalar>("startTime", 0)),
-      endTime_(d.get<scalar>("endTime")),
-      maxCourant_(d.getOrDefault<scalar>("maxCourant", 0.2)),
-      maxDeltaT_(d.getOrDefault<scalar>("maxDeltaT", std::numeric_limits<scalar>::max())),
-      adjust_(d.getOrDefault<bool>("adjustTimeStep", false)),
-      purgeWrite_(d.getOrDefault<label>("purgeWrite", 0)) {
+    : startTime_(startTimeKw.read(d)),
+      endTime_(endTimeKw.read(d)),
+      maxCourant_(maxCourantKw.read(d)),
+      maxDeltaT_(maxDeltaTKw.read(d)),
+      adjust_(adjustKw.read(d)),
+      purgeWrite_(purgeWriteKw.read(d)) {
   t_ = startTime_;
-  dt_ = d.get<scalar>("deltaT");
-  const word from = d.getOrDefault<word>("startFrom", "startTime");
-  if (from != "startTime" && from != "latestTime") {
-    const Entry& e = d.lookupEntry("startFrom");
-    throw FatalIOError("startFrom must be startTime or latestTime, not '" + from + "'", e.file(), e.line());
-  }
-  latest_ = from == "latestTime";
-  const word wc = d.getOrDefault<word>("writeControl", "runTime");
-  if (wc == "timeStep") {
-    writeControl_ = WriteControl::TimeStep;
-  } else if (wc == "runTime" || wc == "adjustableRunTime") {
-    writeControl_ = WriteControl::RunTime;
-  } else {
-    const Entry& e = d.lookupEntry("writeControl");
-    throw FatalIOError("writeControl must be timeStep or runTime, not '" + wc + "'", e.file(), e.line());
-  }
-  writeInterval_ = d.get<scalar>("writeInterval");
-  auto bad = [&](const char* key, const std::string& what) {
-    const Entry* e = d.findEntry(key);
-    throw FatalIOError(std::string(key) + " " + what, e ? e->file() : d.file(), e ? e->line() : d.line());
-  };
-  if (!(dt_ > 0)) bad("deltaT", "must be positive");
-  if (!(endTime_ > startTime_)) bad("endTime", "must be later than startTime");
-  if (!(writeInterval_ > 0)) bad("writeInterval", "must be positive");
+  dt_ = deltaTKw.read(d);
+  latest_ = startFromKw.read(d) == "latestTime";
+  writeControl_ = writeControlKw.read(d) == "timeStep" ? WriteControl::TimeStep : WriteControl::RunTime;
+  writeInterval_ = writeIntervalKw.read(d);
+  if (!(endTime_ > startTime_)) throw FatalIOError("endTime must be later than startTime", d.lookupEntry("endTime"));
   if (writeControl_ == WriteControl::TimeStep && writeInterval_ != std::floor(writeInterval_))
-    bad("writeInterval", "must be a whole number of steps with writeControl timeStep");
-  if (!(maxCourant_ > 0)) bad("maxCourant", "must be positive");
-  if (!(maxDeltaT_ > 0)) bad("maxDeltaT", "must be positive");
-  if (purgeWrite_ < 0) bad("purgeWrite", "must not be negative");
+    throw FatalIOError("writeInterval must be a whole number of steps with writeControl timeStep",
+                       d.lookupEntry("writeInterval"));
 }
 
 std::vector<KeywordInfo> Time::keywords() {
-  return {{"startFrom", "startTime", "-", "startTime | latestTime (newest complete time directory)"},
-          {"startTime", "0", "s", "time of the initial directory"},
-          {"endTime", "", "s", "end of the run"},
-          {"deltaT", "", "s", "time step (the first one when adjustTimeStep is on)"},
-          {"adjustTimeStep", "no", "-", "adapt the step to the solver's stability limits"},
-          {"maxCourant", "0.2", "-", "Courant number C in the solver's limit"},
-          {"maxDeltaT", "unlimited", "s", "upper bound of an adjusted step"},
-          {"writeControl", "runTime", "-", "timeStep | runTime"},
-          {"writeInterval", "", "s or steps", "interval between written time directories"},
-          {"purgeWrite", "0", "-", "keep only this many newest written directories (0: all)"},
-          {"minDeltaT", "1e-6 deltaT", "s", "stop as diverging when the stable step falls below this"},
-          {"checkInterval", "10", "steps", "check the state for NaN (and keep it as the last good one) this often"},
-          {"writeCompression", "none", "-", "none | lz4 | zlib for the VTK files"}};
+  return {startFromKw.info(),    startTimeKw.info(), endTimeKw.info(),      deltaTKw.info(),
+          adjustKw.info(),       maxCourantKw.info(), maxDeltaTKw.info(),   writeControlKw.info(),
+          writeIntervalKw.info(), purgeWriteKw.info()};
 }
 
 void Time::restart(scalar t, std::int64_t index, scalar deltaT, scalar adjustedDeltaT) {

@@ -36,7 +36,8 @@ void lattice(ParticleSet& p, int nx, int ny, bool closed) {
   for (int i = -L; i < nx + L; ++i)
     for (int j = -L; j < ny + (closed ? L : 0); ++j) {
       const int out = std::max({-i, i - (nx - 1), -j, closed ? j - (ny - 1) : 0, 0});
-      const std::size_t k = p.append(1);
+      const std::size_t k = p.size();
+      p.resize(k + 1);
       p.positions()[k] = Vec3((i + 0.5) * l0, (j + 0.5) * l0, 0);
       p.ids()[k] = static_cast<globalId>(k);
       p.types()[k] = out == 0 ? 0 : (out <= 2 ? 1 : 2);

@@ -41,9 +41,9 @@ TEST_F(Plugins, UnknownModelNameLoadsTheFamilyPlugin) {
   const ModelInfo& info = TestModel::Table::lookup("constant");
   EXPECT_EQ(info.library, "libtestFamilyModels.so");
   EXPECT_EQ(info.description, "returns the keyword value");
-  ASSERT_EQ(info.keywords.size(), 1u);
-  EXPECT_EQ(info.keywords[0].name, "value");
-  EXPECT_EQ(info.keywords[0].defaultValue, "1.5");
+  ASSERT_EQ(info.keywords().size(), 1u);
+  EXPECT_EQ(info.keywords()[0].name, "value");
+  EXPECT_EQ(info.keywords()[0].defaultValue, "1.5");
 }
 
 TEST_F(Plugins, UnknownNameSaysWhatWasMeantAndWhere) {

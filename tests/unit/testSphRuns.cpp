@@ -457,7 +457,7 @@ TEST(SphRun, PairMarginOutsideItsRangeIsALocatedError) {
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
   const RunResult r = run(bin + "spumeRun", c);
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find("pairMargin must lie in [0, neighbourSkin]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pairMargin must not exceed neighbourSkin"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("system/schemes"), std::string::npos) << r.out;
   fs::remove_all(c);
 }
@@ -465,8 +465,10 @@ TEST(SphRun, PairMarginOutsideItsRangeIsALocatedError) {
 TEST(SphRun, BadPairPrecisionOrReorderIntervalIsALocatedError) {
   for (const auto& [entry, message] :
        {std::pair<std::string, std::string>{"pairPrecision half;",
-                                            "pairPrecision must be single or double, not 'half'"},
-        {"reorderInterval -5;", "reorderInterval must be 0 (never) or a number of steps"}}) {
+                                            "keyword 'pairPrecision' in dictionary '"},
+        {"pairPrecision half;", "unknown value 'half'"},
+        {"pairPrecision half;", "accepted: single double"},
+        {"reorderInterval -5;", "-5 is out of range; accepted: >= 0"}}) {
     SCOPED_TRACE(entry);
     const fs::path c = freshCase("sphDamBreak2D", "badSchemesEntry");
     std::ofstream(c / "system/schemes", std::ios::app) << entry << "\n";

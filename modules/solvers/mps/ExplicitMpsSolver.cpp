@@ -2,25 +2,29 @@
 
 #include <sstream>
 
+#include "models/PhysicalProperties.hpp"
+#include "registry/selectModel.hpp"
+
 namespace Spume {
 
+namespace {
+// Only written out (the pressure follows from n alone): the plain
+// number-density test, beta 0.97 (Koshizuka & Oka 1996).
+const Keyword<word> surfaceKw{"freeSurface/type", "numberDensity", "-",
+                              "the particles flagged freeSurface in the output: numberDensity (n < beta n0) | "
+                              "neighbourDistribution"};
+}  // namespace
+
 ExplicitMpsSolver::ExplicitMpsSolver(Case& c) : MpsBase(c) {
-  const Dictionary& props = c.dict("constant/physicalProperties");
-  if (props.found("soundSpeed")) {
-    c_ = props.get<scalar>("soundSpeed");
-  } else if (props.found("maxVelocity")) {
-    c_ = 10 * props.get<scalar>("maxVelocity");
-  } else {
-    throw FatalIOError("explicitMps needs soundSpeed, or maxVelocity (then c = 10 maxVelocity)", props.file(),
-                       props.line());
-  }
-  if (!(c_ > 0)) throw FatalIOError("explicitMps: the sound speed must be positive", props.file(), props.line());
+  c_ = PhysicalProperties::soundSpeed(c.dict("constant/physicalProperties"), "explicitMps");
+  surface_ = selectModel<MpsFreeSurface>(c.dict("system/schemes"), surfaceKw);
 }
 
 std::vector<KeywordInfo> ExplicitMpsSolver::keywords() {
   auto k = MpsBase::keywords();
-  k.push_back({"soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c of the equation of state"});
-  k.push_back({"maxVelocity", "", "m/s", "expected largest flow speed (c = 10 maxVelocity when soundSpeed is absent)"});
+  const auto c = PhysicalProperties::soundSpeedKeywords();
+  k.insert(k.end(), c.begin(), c.end());
+  k.push_back(surfaceKw.info());
   return k;
 }
 
@@ -49,11 +53,12 @@ void ExplicitMpsSolver::pressureStep() {
   auto& fs = p.field<label>("freeSurface");
   const scalar k = c_ * c_ * rho_ / ctx_.n0N;
   const std::size_t np = p.size();
+  surface_->detect(ctx_, surfaceFlag_);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     const scalar v = type[i] == ctx_.dummy ? 0 : k * (n[i] - ctx_.n0N);
     pr[i] = v > 0 ? v : 0;
-    fs[i] = type[i] != ctx_.dummy && n[i] < 0.97 * ctx_.n0N;
+    fs[i] = type[i] != ctx_.dummy && surfaceFlag_[i];
   }
 }
 

@@ -25,6 +25,8 @@ class ExplicitMpsSolver : public MpsBase {
 
  private:
   scalar c_;
+  std::unique_ptr<MpsFreeSurface> surface_;
+  std::vector<label> surfaceFlag_;
 };
 
 }  // namespace Spume

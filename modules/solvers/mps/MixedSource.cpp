@@ -5,17 +5,17 @@
 // in the paper), keeps the density from drifting. n^k is the number density at
 // the start of the step.
 #include "MpsOptions.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class MixedSource final : public MpsSourceTerm {
  public:
-  explicit MixedSource(const Dictionary& d) : gamma_(d.getOrDefault<scalar>("gamma", 0.01)) {
-    if (gamma_ < 0 || gamma_ > 1) throw FatalIOError("mixed source: gamma must lie in [0, 1]", d.file(), d.line());
-  }
-  static std::vector<KeywordInfo> keywords() {
-    return {{"gamma", "0.01", "-", "weight of the number-density term (Tanaka & Masunaga 2010)"}};
-  }
+  static inline const Keyword<scalar> gamma{"gamma", 0.01, "-",
+                                             "weight of the number-density term (Tanaka & Masunaga 2010)",
+                                             Range::closed(0, 1)};
+  explicit MixedSource(const Dictionary& d) : gamma_(gamma.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {gamma.info()}; }
   void rhs(const MpsContext& c, const std::vector<label>& row, Eigen::VectorXd& b) const override {
     const auto& L = *c.list;
     const auto& w = *c.wG;

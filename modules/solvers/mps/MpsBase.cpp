@@ -5,6 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "dictionary/Keyword.hpp"
+#include "models/PhysicalProperties.hpp"
+#include "registry/selectModel.hpp"
 #include "particles/CoincidentParticles.hpp"
 
 namespace Spume {
@@ -19,73 +22,85 @@ std::unique_ptr<Kernel> kernelWithRadius(const Dictionary& kernelDict, scalar re
   return Kernel::New(d, dim, l0);
 }
 
-scalar radiusOf(const Case& c, const char* name, scalar deflt) {
-  const Dictionary* radii = c.dict("system/schemes").findDict("radii");
-  return radii ? radii->getOrDefault<scalar>(name, deflt) : deflt;
-}
+const Keyword<scalar> radiusNKw{"radii/numberDensity", 2.1, "l0",
+                                "radius of the number density (eq. 6) and the source term", Range::above(1, 10)};
+const Keyword<scalar> radiusGKw{"radii/gradient", 2.1, "l0",
+                                "radius of the gradient (eq. 7a, 11) and divergence (eq. 7b)", Range::above(1, 10)};
+const Keyword<scalar> radiusLKw{"radii/laplacian", 3.1, "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE",
+                                Range::above(1, 10)};
+const Keyword<word> kernelKw{"kernel/type", "mps", "-", "the weight function of every radius (spumeInfo -family kernel)"};
+const Keyword<word> gradientKw{"gradient/type", "corrected", "-",
+                               "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"};
+const Keyword<word> laplacianKw{"laplacian/type", "standard", "-",
+                                "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2012)"};
+const Keyword<word> wallKw{"wall/type", "particles", "-", "the wall model: particles (wall and dummy particles)"};
+const Keyword<word> viscosityKw{"viscosity/type", "laminar", "-", "the viscous acceleration: laminar (eq. 7c, nu)"};
+const Keyword<label> reorderIntervalKw{"reorderInterval", 20, "steps", "sort the particles by cell every this many steps",
+                                       Range::atLeast(1)};
+const Keyword<scalar> accelerationCourantKw{"accelerationCourant", 0.05, "-",
+                                            "body-force limit dt <= Ca sqrt(l0/|g|)", Range::above(0, 1)};
+const Keyword<scalar> collisionCoeffKw{"collision/coefficient", 0.2, "-",
+                                       "optional collision { }: restitution-like coefficient of approaching pairs",
+                                       Range::closed(0, 1)};
+const Keyword<scalar> collisionDistanceKw{"collision/distance", 0.85, "l0", "pairs closer than this collide",
+                                          Range::above(0, 1)};
 
 }  // namespace
 
 scalar MpsBase::maxRadius(const Case& c) {
-  return std::max({radiusOf(c, "numberDensity", 2.1), radiusOf(c, "gradient", 2.1), radiusOf(c, "laplacian", 3.1)});
+  const Dictionary& s = c.dict("system/schemes");
+  return std::max({radiusNKw.read(s), radiusGKw.read(s), radiusLKw.read(s)});
 }
 
 MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.dimension(), 1.0) {
-  const Dictionary& props = c.dict("constant/physicalProperties");
-  rho_ = props.get<scalar>("rho");
-  nu_ = props.getOrDefault<scalar>("nu", 0);
-  g_ = props.getOrDefault<Vec3>("g", Vec3::Zero());
-  if (!(rho_ > 0)) {
-    const Entry& e = props.lookupEntry("rho");
-    throw FatalIOError("rho must be positive", e.file(), e.line());
-  }
-  if (nu_ < 0) {
-    const Entry& e = props.lookupEntry("nu");
-    throw FatalIOError("nu must not be negative", e.file(), e.line());
-  }
+  const PhysicalProperties phys(c.dict("constant/physicalProperties"));
+  rho_ = phys.rho;
+  nu_ = phys.nu;
+  g_ = phys.g;
   const Dictionary& schemes = c.dict("system/schemes");
-  const Dictionary* gd = schemes.findDict("gradient");
-  const Dictionary* ld = schemes.findDict("laplacian");
-  const Dictionary empty;
-  gradient_ = gd ? MpsGradient::Table::New(*gd, "type", *gd) : MpsGradient::Table::New("corrected", "", 0, empty);
-  laplacian_ = ld ? MpsLaplacian::Table::New(*ld, "type", *ld) : MpsLaplacian::Table::New("standard", "", 0, empty);
-  accelerationCourant_ = schemes.getOrDefault<scalar>("accelerationCourant", 0.05);
-  reorderInterval_ = std::max<label>(1, schemes.getOrDefault<label>("reorderInterval", 20));
-  if (const Dictionary* col = schemes.findDict("collision")) {
-    collisionCoeff_ = col->getOrDefault<scalar>("coefficient", 0.2);
-    collisionDistance_ = col->getOrDefault<scalar>("distance", 0.85);
+  gradient_ = selectModel<MpsGradient>(schemes, gradientKw);
+  laplacian_ = selectModel<MpsLaplacian>(schemes, laplacianKw);
+  wall_ = selectModel<MpsWall>(schemes, wallKw);
+  viscosity_ = selectModel<MpsViscosity>(schemes, viscosityKw);
+  if (const Dictionary* fd = schemes.findDict("forces"))
+    for (const auto& e : fd->entries()) {
+      if (!e->isDict()) throw FatalIOError("forces: '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
+      e->markUsed();
+      forces_.push_back(MpsForce::Table::New(e->dict(), "type", e->dict()));
+    }
+  accelerationCourant_ = accelerationCourantKw.read(schemes);
+  reorderInterval_ = reorderIntervalKw.read(schemes);
+  if (schemes.isDict("collision")) {
+    collisionCoeff_ = collisionCoeffKw.read(schemes);
+    collisionDistance_ = collisionDistanceKw.read(schemes);
   }
 }
 
 std::vector<KeywordInfo> MpsBase::keywords() {
-  return {{"rho", "", "kg/m^3", "density (constant/physicalProperties)"},
-          {"nu", "0", "m^2/s", "kinematic viscosity (constant/physicalProperties)"},
-          {"g", "(0 0 0)", "m/s^2", "gravity (constant/physicalProperties)"},
-          {"kernel", "", "-", "system/schemes: kernel { type mps; } used for every radius"},
-          {"radii/numberDensity", "2.1", "l0", "radius of the number density (eq. 6) and the source term"},
-          {"radii/gradient", "2.1", "l0", "radius of the gradient (eq. 7a, 11) and divergence (eq. 7b)"},
-          {"radii/laplacian", "3.1", "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE"},
-          {"gradient/type", "corrected", "-", "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"},
-          {"laplacian/type", "standard", "-", "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2012)"},
-          {"reorderInterval", "20", "steps", "sort the particles by cell every this many steps"},
-          {"accelerationCourant", "0.05", "-", "body-force limit dt <= Ca sqrt(l0/|g|)"},
-          {"collision", "off", "-", "collision { coefficient 0.2; distance 0.85; }: pairs closer than distance l0"}};
+  auto k = PhysicalProperties::keywords();
+  k.insert(k.end(), {kernelKw.info(), radiusNKw.info(), radiusGKw.info(), radiusLKw.info(), gradientKw.info(),
+                     laplacianKw.info(), reorderIntervalKw.info(), accelerationCourantKw.info(),
+                     wallKw.info(), viscosityKw.info(), collisionCoeffKw.info(), collisionDistanceKw.info()});
+  k.push_back({"forces", "", "-", "optional: name { type ...; } (spumeInfo -family mpsForce)", ""});
+  return k;
 }
 
 void MpsBase::initialise() {
   Case& c = case_;
   l0_ = c.particleSpacing();
   if (!(l0_ > 0)) throw FatalError("mps: the particle spacing (state entry particleSpacing) must be positive");
-  const Dictionary& kd = c.dict("system/schemes").subDict("kernel");
-  kN_ = kernelWithRadius(kd, radiusOf(c, "numberDensity", 2.1), dim_, l0_);
-  kG_ = kernelWithRadius(kd, radiusOf(c, "gradient", 2.1), dim_, l0_);
-  kL_ = kernelWithRadius(kd, radiusOf(c, "laplacian", 3.1), dim_, l0_);
+  const Dictionary& schemes = c.dict("system/schemes");
+  const Dictionary& kd = schemes.subDict("kernel");
+  kN_ = kernelWithRadius(kd, radiusNKw.read(schemes), dim_, l0_);
+  kG_ = kernelWithRadius(kd, radiusGKw.read(schemes), dim_, l0_);
+  kL_ = kernelWithRadius(kd, radiusLKw.read(schemes), dim_, l0_);
   search_ = NeighbourSearch(dim_, maxRadius(c) * l0_);
   const LatticeSums sN = latticeSums(*kN_), sG = latticeSums(*kG_), sL = latticeSums(*kL_);
   ParticleSet& p = c.particles();
   ctx_.dim = dim_;
   ctx_.l0 = l0_;
   ctx_.rho = rho_;
+  ctx_.nu = nu_;
   ctx_.reN = kN_->radius();
   ctx_.reG = kG_->radius();
   ctx_.reL = kL_->radius();
@@ -94,9 +109,7 @@ void MpsBase::initialise() {
   ctx_.n0L = sL.n0;
   ctx_.lambdaL = sL.lambda;
   ctx_.neighbours0 = sN.neighbours;
-  ctx_.fluid = p.typeIndex("fluid");
-  ctx_.wall = p.typeIndex("wall");
-  ctx_.dummy = p.typeIndex("dummy");
+  wall_->assignTypes(p, ctx_);
   p.addField<Vec3>("U", Vec3::Zero());
   p.addField<scalar>("p", 0);
   p.addField<scalar>("n", 0);
@@ -162,6 +175,9 @@ void MpsBase::searchAndWeigh() {
     n[i] = s;
   }
   ctx_.list = &list_;
+  ctx_.x = &p.positions();
+  ctx_.type = &p.types();
+  wall_->addNumberDensity(ctx_, n);
   ctx_.wN = &wN_;
   ctx_.wG = &wG_;
   ctx_.wL = &wL_;
@@ -197,32 +213,29 @@ void MpsBase::explicitStep() {
   auto& U = p.field<Vec3>("U");
   const auto& type = p.types();
   const scalar dt = ctx_.dt;
-  const label fluid = ctx_.fluid, dummy = ctx_.dummy;
+  const label fluid = ctx_.fluid;
   const std::size_t np = p.size();
-  // Viscosity with the Laplacian model of eq. 7c (walls carry their own U,
-  // zero for fixed walls: no slip); dummies do not take part.
-  const scalar lapScale = 2.0 * dim_ / (ctx_.lambdaL * ctx_.n0L);
+  ctx_.Uk = &U;
+  // The forces first: their largest acceleration enters the body-force
+  // limit of the next step (stableDeltaT).
+  accel_.assign(np, Vec3::Zero());
+  if (!forces_.empty()) {
+    for (const auto& f : forces_) f->addAcceleration(ctx_, accel_);
+    scalar a2 = 0;
+    for (std::size_t i = 0; i < np; ++i)
+      if (type[i] == fluid) a2 = std::max(a2, accel_[i].squaredNorm());
+    maxForceAcceleration_ = std::sqrt(a2);
+  }
+  viscosity_->addAcceleration(ctx_, accel_);
+  wall_->addAcceleration(ctx_, accel_);
   Ustar_.resize(np);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i) {
-    if (type[i] != fluid) {
-      Ustar_[i] = U[i];
-      continue;
-    }
-    Vec3 lap = Vec3::Zero();
-    if (nu_ > 0)
-      for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
-        const label j = list_.j[k];
-        if (type[j] != dummy) lap += wL_[k] * (U[j] - U[i]);
-      }
-    Ustar_[i] = U[i] + dt * (nu_ * lapScale * lap + g_);
-  }
+  for (std::size_t i = 0; i < np; ++i) Ustar_[i] = type[i] == fluid ? Vec3(U[i] + dt * (accel_[i] + g_)) : U[i];
   if (collisionCoeff_ > 0) collide();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i)
     if (type[i] == fluid) x[i] += dt * Ustar_[i];
   ctx_.U = &Ustar_;
-  ctx_.Uk = &U;
 }
 
 // Koshizuka et al. (1998) collision model: approaching pairs closer than
@@ -272,6 +285,7 @@ void MpsBase::correct() {
     U[i] = Ustar_[i] + du;
     x[i] += dt * du;
   }
+  wall_->constrain(ctx_, x, U);
 }
 
 void MpsBase::postSolve() {}
@@ -295,10 +309,10 @@ scalar MpsBase::stableDeltaT() const {
   // in one step (g dt^2 / l0 = Ca^2) must stay well below the free-surface
   // threshold. Measured on tutorials/mps/hydrostatic2D: Ca = 0.2 diverges
   // within 0.2 s, Ca = 0.05 runs stably.
-  const scalar a = g_.norm();
+  const scalar a = std::max(g_.norm(), maxForceAcceleration_);
   if (a > 0) dt = std::min(dt, accelerationCourant_ * std::sqrt(l0_ / a));
-  // Explicit viscosity: diffusion number below 0.2 (Koshizuka & Oka 1996).
-  if (nu_ > 0) dt = std::min(dt, 0.2 * l0_ * l0_ / nu_);
+  dt = std::min({dt, viscosity_->deltaTLimit(ctx_), wall_->deltaTLimit(ctx_)});
+  for (const auto& f : forces_) dt = std::min(dt, f->deltaTLimit(ctx_));
   return std::min(dt, extraDeltaTLimit());
 }
 

@@ -7,12 +7,15 @@
 // equation of state (ExplicitMpsSolver).
 //
 // Particle types: fluid (moves), wall (in the pressure equation, fixed),
-// dummy (number density only, fixed), as spumeGen lays them.
+// dummy (number density only, fixed), named by the wall model.
 //
 // system/schemes:
 //   kernel      { type mps; }              the weight function of every radius
 //   radii       { numberDensity 2.1; gradient 2.1; laplacian 3.1; }   in l0
 //   gradient    { type corrected; }        corrected (default: stable) | standard
+//   wall        { type particles; }        the wall model (MpsOptions.hpp)
+//   viscosity   { type laminar; }          the viscous acceleration
+//   forces      { name { type ...; } ... } further accelerations (optional)
 //   collision   { coefficient 0.2; distance 0.85; }   optional, l0 units
 // constant/physicalProperties: rho, nu, g.
 #include <memory>
@@ -57,11 +60,15 @@ class MpsBase : public ParticleSolver {
   std::unique_ptr<Kernel> kN_, kG_, kL_;
   std::unique_ptr<MpsGradient> gradient_;
   std::unique_ptr<MpsLaplacian> laplacian_;
+  std::unique_ptr<MpsWall> wall_;
+  std::unique_ptr<MpsViscosity> viscosity_;
+  std::vector<std::unique_ptr<MpsForce>> forces_;
   NeighbourSearch search_;
   NeighbourList list_;
   std::vector<scalar> wN_, wG_, wL_, lapCoeff_;
   std::vector<scalar> nStart_;
-  std::vector<Vec3> Ustar_, gradP_, collisionDU_;
+  std::vector<Vec3> Ustar_, gradP_, collisionDU_, accel_;
+  scalar maxForceAcceleration_ = 0;  // of the forces, at the last prediction
   MpsContext ctx_;
   scalar accelerationCourant_ = 0.05;
   label reorderInterval_ = 20;

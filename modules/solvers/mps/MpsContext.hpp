@@ -10,7 +10,7 @@ namespace Spume {
 
 struct MpsContext {
   int dim = 2;
-  scalar l0 = 0, rho = 0, dt = 0;
+  scalar l0 = 0, rho = 0, nu = 0, dt = 0;
   const NeighbourList* list = nullptr;
   // Weights per pair of the number-density, gradient and Laplacian radii
   // (zero beyond each radius) and their radii.
@@ -21,9 +21,14 @@ struct MpsContext {
   // Lattice constants of the initial arrangement (eq. 6 and 7c).
   scalar n0N = 0, n0G = 0, n0L = 0, lambdaL = 0;
   long neighbours0 = 0;  // lattice neighbours within reN
-  // Per particle.
+  // Per particle. The type indices of the three parts the operators know
+  // (MpsWall::assignTypes: from the names the case gives them; -1 where the
+  // case has no such particle): fluid moves; wall is fixed (or moved by its
+  // wall model) and in the pressure equation; dummy only adds to the number
+  // density of others.
   const std::vector<label>* type = nullptr;
-  label fluid = 0, wall = 1, dummy = 2;
+  label fluid = 0, wall = -1, dummy = -1;
+  const std::vector<Vec3>* x = nullptr;         // positions
   const std::vector<scalar>* n = nullptr;       // number density at the predicted positions
   const std::vector<scalar>* nStart = nullptr;  // number density at the start of the step
   const std::vector<Vec3>* U = nullptr;         // predicted velocity u*

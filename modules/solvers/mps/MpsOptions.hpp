@@ -5,11 +5,21 @@
 //   freeSurface   which particles carry the Dirichlet condition p = 0
 //   gradient      the pressure gradient (eq. 7a, 11)
 //   laplacian     the Laplacian coefficients of the PPE (eq. 7c)
-// They live in libmpsSolver.so, registered like every other model.
+//   wall          what the walls are: which particle types are fluid, wall
+//                 and dummy, and what the wall adds to the number density,
+//                 the prediction and the positions (particles: wall and
+//                 dummy particles, which the operators see as neighbours)
+//   viscosity     the viscous acceleration of the prediction
+//   forces        further accelerations of the prediction, any number, each
+//                 named in system/schemes forces { name { type ...; } }
+// Those of this plugin live in libmpsSolver.so; another plugin adds a model
+// by registering it in the family (tests/plugins shows a force and a wall).
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 
 #include "MpsContext.hpp"
+#include "particles/ParticleSet.hpp"
 #include "registry/RunTimeSelectionTable.hpp"
 
 namespace Spume {
@@ -42,6 +52,54 @@ class MpsGradient {
   virtual ~MpsGradient() = default;
   // grad p at every fluid particle from fluid and wall neighbours.
   virtual void gradient(const MpsContext& c, const std::vector<scalar>& p, std::vector<Vec3>& grad) const = 0;
+};
+
+// An acceleration of the prediction u* = u + dt (sum a + g): adds to a[i]
+// of every fluid particle i, from the state at the start of the step
+// (MpsContext::Uk: u^k; x and the neighbour lists at the start of the step).
+class MpsAcceleration {
+ public:
+  virtual ~MpsAcceleration() = default;
+  virtual void addAcceleration(const MpsContext& c, std::vector<Vec3>& a) const = 0;
+  // Largest stable step of the term alone (the solver takes the smallest).
+  virtual scalar deltaTLimit(const MpsContext&) const { return std::numeric_limits<scalar>::max(); }
+};
+
+class MpsViscosity : public MpsAcceleration {
+ public:
+  static constexpr const char* familyName = "mpsViscosity";
+  static constexpr const char* pluginName = "mpsSolver";
+  using Table = RunTimeSelectionTable<MpsViscosity, const Dictionary&>;
+};
+
+// Forces enter the body-force limit dt <= Ca sqrt(l0 / |a|) with their
+// largest acceleration, as gravity does.
+class MpsForce : public MpsAcceleration {
+ public:
+  static constexpr const char* familyName = "mpsForce";
+  static constexpr const char* pluginName = "mpsSolver";
+  using Table = RunTimeSelectionTable<MpsForce, const Dictionary&>;
+};
+
+class MpsWall {
+ public:
+  static constexpr const char* familyName = "mpsWall";
+  static constexpr const char* pluginName = "mpsSolver";
+  using Table = RunTimeSelectionTable<MpsWall, const Dictionary&>;
+  virtual ~MpsWall() = default;
+  // Sets c.fluid, c.wall and c.dummy from the case's particle types (a type
+  // index the set does not hold is -1); a type of the set that has no part
+  // is a FatalError naming it.
+  virtual void assignTypes(ParticleSet& p, MpsContext& c) const = 0;
+  // n[i] += the wall's part of the number density (c.n: the solver's sum
+  // over the neighbours), after every search.
+  virtual void addNumberDensity(const MpsContext&, std::vector<scalar>&) const {}
+  // a[i] += the wall's acceleration of fluid particle i in the prediction.
+  virtual void addAcceleration(const MpsContext&, std::vector<Vec3>&) const {}
+  // After the correction: keep fluid particles out of the wall (x and U of
+  // the fluid particles).
+  virtual void constrain(const MpsContext&, std::vector<Vec3>&, std::vector<Vec3>&) const {}
+  virtual scalar deltaTLimit(const MpsContext&) const { return std::numeric_limits<scalar>::max(); }
 };
 
 class MpsLaplacian {

@@ -2,29 +2,34 @@
 
 #include <iostream>
 
+#include "dictionary/Keyword.hpp"
+#include "registry/selectModel.hpp"
+
 namespace Spume {
+
+namespace {
+const Keyword<word> sourceKw{"sourceTerm/type", "numberDensity", "-",
+                             "numberDensity | mixed | higherOrder | errorCompensated"};
+const Keyword<word> surfaceKw{"freeSurface/type", "neighbourDistribution", "-",
+                              "the Dirichlet particles p = 0: numberDensity (beta 0.97) | neighbourDistribution (ASA)"};
+const Keyword<scalar> compressibilityKw{"compressibility", 0, "1/Pa",
+                                        "artificial compressibility alpha on the PPE diagonal", Range::nonNegative()};
+const Keyword<bool> clampKw{"clampNegativePressure", true, "-", "set negative pressures to zero after the solve"};
+}  // namespace
 
 MpsSolver::MpsSolver(Case& c) : MpsBase(c) {
   const Dictionary& schemes = c.dict("system/schemes");
-  const Dictionary empty;
-  const Dictionary* sd = schemes.findDict("sourceTerm");
-  source_ = sd ? MpsSourceTerm::Table::New(*sd, "type", *sd) : MpsSourceTerm::Table::New("numberDensity", "", 0, empty);
-  const Dictionary* fd = schemes.findDict("freeSurface");
-  surface_ = fd ? MpsFreeSurface::Table::New(*fd, "type", *fd)
-                : MpsFreeSurface::Table::New("neighbourDistribution", "", 0, empty);
-  alpha_ = schemes.getOrDefault<scalar>("compressibility", 0);
-  clamp_ = schemes.getOrDefault<bool>("clampNegativePressure", true);
+  source_ = selectModel<MpsSourceTerm>(schemes, sourceKw);
+  surface_ = selectModel<MpsFreeSurface>(schemes, surfaceKw);
+  alpha_ = compressibilityKw.read(schemes);
+  clamp_ = clampKw.read(schemes);
   linearSolver_ = LinearSolver::New(c.dict("system/solution").subDict("p"));
 }
 
 std::vector<KeywordInfo> MpsSolver::keywords() {
   auto k = MpsBase::keywords();
-  k.push_back({"sourceTerm/type", "numberDensity", "-", "numberDensity | mixed | higherOrder | errorCompensated"});
-  k.push_back(
-      {"freeSurface/type", "neighbourDistribution", "-", "numberDensity (beta 0.97) | neighbourDistribution (ASA)"});
-  k.push_back({"compressibility", "0", "1/Pa", "artificial compressibility alpha on the PPE diagonal"});
-  k.push_back({"clampNegativePressure", "yes", "-", "set negative pressures to zero after the solve"});
-  k.push_back({"p", "", "-", "system/solution: linear solver of the PPE (solver, tolerance, maxIter)"});
+  k.insert(k.end(), {sourceKw.info(), surfaceKw.info(), compressibilityKw.info(), clampKw.info()});
+  k.push_back({"p", "", "-", "system/solution: linear solver of the PPE (spumeInfo -family linearSolver)", ""});
   return k;
 }
 

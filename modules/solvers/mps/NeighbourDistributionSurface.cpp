@@ -14,25 +14,26 @@
 // 0.17 for a particle missing one nearest neighbour; a disordered interior
 // gives F of a few hundredths. The default threshold 0.1 lies between.
 #include "MpsOptions.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class NeighbourDistributionSurface final : public MpsFreeSurface {
  public:
+  static inline const Keyword<scalar> beta{"beta", 0.97, "-", "candidate surface particle when n < beta n0",
+                                            Range::open(0, 1)};
+  static inline const Keyword<scalar> threshold{
+      "threshold", 0.1, "-", "a candidate is on the surface when |sum w r/|r|| / n0 exceeds this", Range::above(0, 1)};
+  static inline const Keyword<scalar> betaSplash{
+      "betaSplash", 0.8, "-", "surface whatever the arrangement when n < betaSplash n0 (at most beta)",
+      Range::closed(0, 1)};
   explicit NeighbourDistributionSurface(const Dictionary& d)
-      : beta_(d.getOrDefault<scalar>("beta", 0.97)),
-        betaSplash_(d.getOrDefault<scalar>("betaSplash", 0.8)),
-        threshold_(d.getOrDefault<scalar>("threshold", 0.1)) {
-    if (!(beta_ > 0 && beta_ < 1)) throw FatalIOError("freeSurface: beta must lie in (0, 1)", d.file(), d.line());
-    if (!(betaSplash_ >= 0 && betaSplash_ <= beta_))
-      throw FatalIOError("freeSurface: betaSplash must lie in [0, beta]", d.file(), d.line());
-    if (!(threshold_ > 0)) throw FatalIOError("freeSurface: threshold must be positive", d.file(), d.line());
+      : beta_(beta.read(d)), betaSplash_(betaSplash.read(d)), threshold_(threshold.read(d)) {
+    if (betaSplash_ > beta_)
+      throw FatalIOError("freeSurface: betaSplash must not exceed beta",
+                         d.found("betaSplash") ? d.lookupEntry("betaSplash") : d.lookupEntry("beta"));
   }
-  static std::vector<KeywordInfo> keywords() {
-    return {{"beta", "0.97", "-", "candidate surface particle when n < beta n0"},
-            {"threshold", "0.1", "-", "a candidate is on the surface when |sum w r/|r|| / n0 exceeds this"},
-            {"betaSplash", "0.8", "-", "surface whatever the arrangement when n < betaSplash n0"}};
-  }
+  static std::vector<KeywordInfo> keywords() { return {beta.info(), threshold.info(), betaSplash.info()}; }
   void detect(const MpsContext& c, std::vector<label>& surface) const override {
     const auto& n = *c.n;
     const auto& L = *c.list;

@@ -2,16 +2,17 @@
 // the original source of Koshizuka & Oka (1996), eq. 23 there. Positive where
 // particles are compressed, so a compressed patch gets positive pressure.
 #include "MpsOptions.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class NumberDensitySource final : public MpsSourceTerm {
  public:
-  explicit NumberDensitySource(const Dictionary& d) : relaxation_(d.getOrDefault<scalar>("relaxation", 0.2)) {}
-  static std::vector<KeywordInfo> keywords() {
-    return {{"relaxation", "0.2", "-",
-             "scales the source (1: Koshizuka & Oka 1996; below 1 damps the period-2 overshoot)"}};
-  }
+  static inline const Keyword<scalar> relaxation{
+      "relaxation", 0.2, "-", "scales the source (1: Koshizuka & Oka 1996; below 1 damps the period-2 overshoot)",
+      Range::above(0, 1)};
+  explicit NumberDensitySource(const Dictionary& d) : relaxation_(relaxation.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {relaxation.info()}; }
   void rhs(const MpsContext& c, const std::vector<label>& row, Eigen::VectorXd& b) const override {
     const auto& n = *c.n;
     const scalar k = relaxation_ * c.rho / (c.dt * c.dt * c.n0N);

@@ -8,18 +8,18 @@
 #include <type_traits>
 
 #include "SphOptions.hpp"
+#include "dictionary/Keyword.hpp"
 #include "SphViscousTerm.hpp"
 
 namespace Spume {
 
 class ArtificialViscosity final : public SphViscosity {
  public:
-  explicit ArtificialViscosity(const Dictionary& d) : alpha_(d.getOrDefault<scalar>("alpha", 0.02)) {
-    if (!(alpha_ >= 0 && alpha_ <= 1)) throw FatalIOError("viscosity: alpha must lie in [0, 1]", d.file(), d.line());
-  }
-  static std::vector<KeywordInfo> keywords() {
-    return {{"alpha", "0.02", "-", "artificial viscosity coefficient (0.01 to 0.1 for water)"}};
-  }
+  static inline const Keyword<scalar> alpha{"alpha", 0.02, "-",
+                                             "artificial viscosity coefficient (0.01 to 0.1 for water)",
+                                             Range::closed(0, 1)};
+  explicit ArtificialViscosity(const Dictionary& d) : alpha_(alpha.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {alpha.info()}; }
 
   // The pair term (forEachPair), for this pass and for fused ones.
   struct Term : SphViscousTerm {

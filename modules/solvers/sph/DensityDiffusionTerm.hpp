@@ -6,6 +6,7 @@
 // rhoH_j - rhoH_i is the part of rho_j - rho_i that gravity alone explains
 // (none for Molteni & Colagrossi: rhoH null).
 #include "SphOptions.hpp"
+#include "dictionary/Keyword.hpp"
 #include "SphPairLoop.hpp"
 
 namespace Spume {
@@ -42,11 +43,9 @@ struct DensityDiffusionTerm {
 template <class Derived>
 class DeltaSphDiffusion : public SphDensityDiffusion {
  public:
-  explicit DeltaSphDiffusion(const Dictionary& d) : delta_(d.getOrDefault<scalar>("delta", 0.1)) {
-    if (!(delta_ >= 0 && delta_ <= 1))
-      throw FatalIOError("densityDiffusion: delta must lie in [0, 1]", d.file(), d.line());
-  }
-  static std::vector<KeywordInfo> keywords() { return {{"delta", "0.1", "-", "diffusion coefficient"}}; }
+  static inline const Keyword<scalar> delta{"delta", 0.1, "-", "diffusion coefficient", Range::closed(0, 1)};
+  explicit DeltaSphDiffusion(const Dictionary& d) : delta_(delta.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {delta.info()}; }
   void add(const SphContext& c, std::vector<scalar>& drho) const override {
     if (delta_ == 0) return;
     std::vector<Vec3> none;

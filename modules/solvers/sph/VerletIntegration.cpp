@@ -10,17 +10,16 @@
 #include <string>
 
 #include "SphOptions.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class VerletIntegration final : public SphTimeIntegration {
  public:
-  explicit VerletIntegration(const Dictionary& d) : interval_(d.getOrDefault<label>("eulerInterval", 40)) {
-    if (interval_ < 1) throw FatalIOError("timeIntegration: eulerInterval must be at least 1", d.file(), d.line());
-  }
-  static std::vector<KeywordInfo> keywords() {
-    return {{"eulerInterval", "40", "steps", "an Euler step every so many steps"}};
-  }
+  static inline const Keyword<label> eulerInterval{"eulerInterval", 40, "steps", "an Euler step every so many steps",
+                                                    Range::atLeast(1)};
+  explicit VerletIntegration(const Dictionary& d) : interval_(eulerInterval.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {eulerInterval.info()}; }
   int ratesPerStep() const override { return 1; }
   std::vector<std::string> stateFields() const override { return {"Uprevious", "rhoPrevious"}; }
   void writeState(Dictionary& d) const override { d.add("verletSteps", std::to_string(count_)); }

@@ -9,41 +9,45 @@
 #include <sstream>
 
 #include "SphPressureTerm.hpp"
+#include "dictionary/Keyword.hpp"
+#include "models/PhysicalProperties.hpp"
+#include "registry/selectModel.hpp"
 #include "particles/CoincidentParticles.hpp"
 
 namespace Spume {
 
 namespace {
 
-// An option family's model from `key` in system/schemes: a dictionary with a
-// `type` (missing: the default), a bare name, or nothing (the default).
-// `name` receives the model's name.
-template <class Family>
-std::unique_ptr<Family> select(const Dictionary& schemes, const char* key, const char* deflt, word& name) {
-  static const Dictionary empty;
-  const Entry* e = schemes.findEntry(key);
-  name = deflt;
-  if (!e) return Family::Table::New(deflt, schemes.file(), schemes.line(), empty);
-  if (e->isDict()) {
-    const Dictionary& d = e->dict();
-    if (d.found("type")) {
-      name = d.get<word>("type");
-      return Family::Table::New(d, "type", d);
-    }
-    return Family::Table::New(deflt, d.file(), d.line(), d);
-  }
-  name = Dictionary::convert<word>(*e);
-  return Family::Table::New(name, e->file(), e->line(), empty);
-}
-
-scalar positive(const Dictionary& d, const char* key, scalar value) {
-  if (!(value > 0)) {
-    const Entry* e = d.findEntry(key);
-    throw FatalIOError(std::string("wcsph: ") + key + " must be positive", e ? e->file() : d.file(),
-                       e ? e->line() : d.line());
-  }
-  return value;
-}
+// constant/physicalProperties (beside PhysicalProperties)
+const Keyword<scalar> gammaKw{"gamma", 7, "-", "Tait exponent", Range::positive()};
+const Keyword<scalar> backgroundPressureKw{"backgroundPressure", 0, "Pa", "added to the equation of state"};
+// system/schemes: the models (each documented by spumeInfo -model NAME) and the pair loop's settings
+const Keyword<word> kernelKw{"kernel/type", "wendlandC2", "-", "SPH kernel with h in l0 (spumeInfo -family kernel)"};
+const Keyword<word> boundaryKw{"boundary/type", "dynamic", "-",
+                               "dynamic (dynamic boundary particles) | adami (Adami et al. 2012)"};
+const Keyword<word> diffusionKw{"densityDiffusion/type", "fourtakas", "-",
+                                "none | molteni (Molteni & Colagrossi 2009) | fourtakas (2019)"};
+const Keyword<word> viscosityKw{"viscosity/type", "artificial", "-",
+                                "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"};
+const Keyword<word> integrationKw{"timeIntegration/type", "symplectic", "-",
+                                  "symplectic | verlet (Euler every eulerInterval steps)"};
+const Keyword<scalar> maxDensityVariationKw{"maxDensityVariation", 0.1, "-",
+                                            "stop when some |rho/rho0 - 1| exceeds it", Range::above(0, 1)};
+const Keyword<scalar> skinKw{"neighbourSkin", 0.3, "kernel radii", "Verlet-list skin: 0 searches every evaluation",
+                             Range::closed(0, 1)};
+const auto pairMarginKw =
+    Keyword<scalar>::computed("pairMargin", "min(0.05, neighbourSkin)", "kernel radii",
+                              "margin of the AVX-512 pair loop's own list (0: none), at most neighbourSkin",
+                              Range::closed(0, 1));
+const Keyword<label> reorderIntervalKw{"reorderInterval", 100, "steps",
+                                       "particles sorted by cell every so many steps (0: never)",
+                                       Range::nonNegative()};
+const Keyword<word> pairPrecisionKw{
+    "pairPrecision", "single",
+    "single | double: the AVX-512 pair terms' arithmetic (state, sums and integration stay double)",
+    {"single", "double"}};
+const Keyword<bool> fusedKw{"fusedPairLoop", true, "-",
+                            "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"};
 
 }  // namespace
 
@@ -51,83 +55,57 @@ WcsphSolver::WcsphSolver(Case& c)
     : ParticleSolver(c), c_(c), search_(c.dimension(), 1.0), orderSearch_(c.dimension(), 1.0) {
   const Dictionary& props = c.dict("constant/physicalProperties");
   ctx_.dim = c.dimension();
-  ctx_.rho0 = positive(props, "rho", props.get<scalar>("rho"));
-  ctx_.nu = props.getOrDefault<scalar>("nu", 0);
-  if (ctx_.nu < 0) {
-    const Entry& e = props.lookupEntry("nu");
-    throw FatalIOError("wcsph: nu must not be negative", e.file(), e.line());
-  }
-  ctx_.g = props.getOrDefault<Vec3>("g", Vec3::Zero());
-  if (props.found("soundSpeed"))
-    ctx_.c0 = positive(props, "soundSpeed", props.get<scalar>("soundSpeed"));
-  else if (props.found("maxVelocity"))
-    ctx_.c0 = 10 * positive(props, "maxVelocity", props.get<scalar>("maxVelocity"));
-  else
-    throw FatalIOError("wcsph needs soundSpeed, or maxVelocity (then c0 = 10 maxVelocity)", props.file(), props.line());
-  ctx_.gamma = positive(props, "gamma", props.getOrDefault<scalar>("gamma", 7));
-  ctx_.pb = props.getOrDefault<scalar>("backgroundPressure", 0);
+  const PhysicalProperties phys(props);
+  ctx_.rho0 = phys.rho;
+  ctx_.nu = phys.nu;
+  ctx_.g = phys.g;
+  ctx_.c0 = PhysicalProperties::soundSpeed(props, "wcsph");
+  ctx_.gamma = gammaKw.read(props);
+  ctx_.pb = backgroundPressureKw.read(props);
   ctx_.B = ctx_.c0 * ctx_.c0 * ctx_.rho0 / ctx_.gamma;
 
   const Dictionary& schemes = c.dict("system/schemes");
   word boundary, diffusion, viscosity, integration;
-  boundary_ = select<SphBoundary>(schemes, "boundary", "dynamic", boundary);
-  diffusion_ = select<SphDensityDiffusion>(schemes, "densityDiffusion", "fourtakas", diffusion);
-  viscosity_ = select<SphViscosity>(schemes, "viscosity", "artificial", viscosity);
-  integration_ = select<SphTimeIntegration>(schemes, "timeIntegration", "symplectic", integration);
+  boundary_ = selectModel<SphBoundary>(schemes, boundaryKw, &boundary);
+  diffusion_ = selectModel<SphDensityDiffusion>(schemes, diffusionKw, &diffusion);
+  viscosity_ = selectModel<SphViscosity>(schemes, viscosityKw, &viscosity);
+  integration_ = selectModel<SphTimeIntegration>(schemes, integrationKw, &integration);
   // One pass over the pairs for the pressure, the viscosity and the density
   // diffusion where this plugin has it for the pair of models (and the case
   // does not ask for separate passes); each model's own pass otherwise.
   fusedName_ = viscosity + "+" + diffusion;
-  if (schemes.getOrDefault<bool>("fusedPairLoop", true) && SphFusedRates::Table::found(fusedName_))
+  if (fusedKw.read(schemes) && SphFusedRates::Table::found(fusedName_))
     fused_ = SphFusedRates::Table::New(fusedName_, schemes.file(), schemes.line(), *viscosity_, *diffusion_);
   xsph_ = XsphCorrection::New(schemes);
-  maxDensityVariation_ =
-      positive(schemes, "maxDensityVariation", schemes.getOrDefault<scalar>("maxDensityVariation", 0.1));
-  skin_ = schemes.getOrDefault<scalar>("neighbourSkin", skin_);
-  if (!(skin_ >= 0 && skin_ <= 1)) {
-    const Entry& e = schemes.lookupEntry("neighbourSkin");
-    throw FatalIOError("wcsph: neighbourSkin must lie in [0, 1] (kernel radii)", e.file(), e.line());
-  }
-  pairMargin_ = schemes.getOrDefault<scalar>("pairMargin", std::min<scalar>(0.05, skin_));
-  if (!(pairMargin_ >= 0 && pairMargin_ <= skin_)) {
-    const Entry& e = schemes.lookupEntry("pairMargin");
-    throw FatalIOError("wcsph: pairMargin must lie in [0, neighbourSkin] (kernel radii)", e.file(), e.line());
-  }
-  reorderInterval_ = schemes.getOrDefault<int>("reorderInterval", reorderInterval_);
-  if (reorderInterval_ < 0) {
-    const Entry& e = schemes.lookupEntry("reorderInterval");
-    throw FatalIOError("wcsph: reorderInterval must be 0 (never) or a number of steps", e.file(), e.line());
-  }
-  const std::string precision = schemes.getOrDefault<std::string>("pairPrecision", "single");
-  if (precision != "single" && precision != "double") {
-    const Entry& e = schemes.lookupEntry("pairPrecision");
-    throw FatalIOError("wcsph: pairPrecision must be single or double, not '" + precision + "'", e.file(), e.line());
-  }
+  maxDensityVariation_ = maxDensityVariationKw.read(schemes);
+  skin_ = skinKw.read(schemes);
+  pairMargin_ = pairMarginKw.read(schemes, std::min<scalar>(0.05, skin_));
+  if (pairMargin_ > skin_)
+    throw FatalIOError("wcsph: pairMargin must not exceed neighbourSkin (kernel radii)", schemes.lookupEntry("pairMargin"));
+  reorderInterval_ = reorderIntervalKw.read(schemes);
+  const word precision = pairPrecisionKw.read(schemes);
   ctx_.singlePairs = precision == "single";
 }
 
 std::vector<KeywordInfo> WcsphSolver::keywords() {
-  return {
-      {"rho", "", "kg/m^3", "reference density rho0 (constant/physicalProperties)"},
-      {"nu", "0", "m^2/s", "kinematic viscosity (laminar viscosity)"},
-      {"g", "(0 0 0)", "m/s^2", "gravity"},
-      {"soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c0 of the Tait equation"},
-      {"maxVelocity", "", "m/s", "expected largest flow speed (c0 = 10 maxVelocity without soundSpeed)"},
-      {"gamma", "7", "-", "Tait exponent"},
-      {"backgroundPressure", "0", "Pa", "added to the equation of state"},
-      {"kernel", "{ type wendlandC2; }", "-", "system/schemes: SPH kernel with h in l0 (kernels plugin)"},
-      {"boundary/type", "dynamic", "-", "dynamic (dynamic boundary particles) | adami (Adami et al. 2012)"},
-      {"densityDiffusion/type", "fourtakas", "-", "none | molteni (Molteni & Colagrossi 2009) | fourtakas (2019)"},
-      {"viscosity/type", "artificial", "-", "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"},
-      {"xsph", "off", "-", "off | on | { epsilon 0.5; } (Monaghan 1989)"},
-      {"timeIntegration/type", "symplectic", "-", "symplectic | verlet (Euler every eulerInterval steps)"},
-      {"maxDensityVariation", "0.1", "-", "stop when some |rho/rho0 - 1| exceeds it"},
-      {"neighbourSkin", "0.3", "kernel radii", "Verlet-list skin: 0 searches every evaluation"},
-      {"pairMargin", "0.05", "kernel radii", "margin of the AVX-512 pair loop's own list (0: none)"},
-      {"reorderInterval", "100", "steps", "particles sorted by cell every so many steps (0: never)"},
-      {"pairPrecision", "single", "-",
-       "single | double: the AVX-512 pair terms' arithmetic (state, sums and integration stay double)"},
-      {"fusedPairLoop", "yes", "-", "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"}};
+  auto k = PhysicalProperties::keywords();
+  const auto c = PhysicalProperties::soundSpeedKeywords();
+  k.insert(k.end(), c.begin(), c.end());
+  k.insert(k.end(), {gammaKw.info(),
+          backgroundPressureKw.info(),
+          kernelKw.info(),
+          boundaryKw.info(),
+          diffusionKw.info(),
+          viscosityKw.info(),
+          XsphCorrection::epsilon.info(),
+          integrationKw.info(),
+          maxDensityVariationKw.info(),
+          skinKw.info(),
+          pairMarginKw.info(),
+          reorderIntervalKw.info(),
+          pairPrecisionKw.info(),
+          fusedKw.info()});
+  return k;
 }
 
 void WcsphSolver::initialise() {
@@ -139,7 +117,7 @@ void WcsphSolver::initialise() {
     kernel_ = Kernel::New(*kd, ctx_.dim, ctx_.l0);
   } else {
     Dictionary d;
-    d.add("type", "wendlandC2");
+    d.add("type", kernelKw.defaultValue());
     kernel_ = Kernel::New(d, ctx_.dim, ctx_.l0);
   }
   if (!kernel_->hasGradient()) throw FatalError("wcsph: the kernel has no gradient (choose an SPH kernel)");

@@ -103,8 +103,6 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   const std::vector<char>& moves() const override { return moves_; }
   const std::vector<char>& evolves() const override { return evolves_; }
 
-  const SphContext& context() const { return ctx_; }
-
  private:
   // The Verlet list, rebuilt when a particle has moved half the skin.
   void ensurePairs();

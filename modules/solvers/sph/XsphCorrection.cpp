@@ -4,6 +4,7 @@
 
 #include "SphPairLoop.hpp"
 #include "core/error.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
@@ -41,14 +42,8 @@ struct XsphTerm {
 std::unique_ptr<XsphCorrection> XsphCorrection::New(const Dictionary& schemes) {
   const Entry* e = schemes.findEntry("xsph");
   if (!e) return nullptr;
-  scalar epsilon = 0.5;
-  if (e->isDict()) {
-    epsilon = e->dict().getOrDefault<scalar>("epsilon", 0.5);
-  } else if (!Dictionary::convert<bool>(*e)) {
-    return nullptr;
-  }
-  if (!(epsilon > 0 && epsilon <= 1)) throw FatalIOError("xsph: epsilon must lie in (0, 1]", e->file(), e->line());
-  return std::make_unique<XsphCorrection>(epsilon);
+  if (!e->isDict()) return Dictionary::convert<bool>(*e) ? std::make_unique<XsphCorrection>(epsilon.read({})) : nullptr;
+  return std::make_unique<XsphCorrection>(epsilon.read(e->dict()));
 }
 
 void XsphCorrection::add(const SphContext& c, std::vector<Vec3>& dxdt) const {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "SphContext.hpp"
-#include "dictionary/Dictionary.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
@@ -14,8 +14,10 @@ class XsphCorrection {
  public:
   // `xsph off;`, `xsph on;` or `xsph { epsilon 0.5; }`; absent: off.
   static std::unique_ptr<XsphCorrection> New(const Dictionary& schemes);
+  static inline const Keyword<scalar> epsilon{"xsph/epsilon", 0.5, "-",
+                                              "xsph on | off | { epsilon 0.5; }: the smoothing of the position velocity",
+                                              Range::above(0, 1)};
   explicit XsphCorrection(scalar epsilon) : epsilon_(epsilon) {}
-  scalar epsilon() const { return epsilon_; }
   // dxdt[i] += the correction, for every fluid particle.
   void add(const SphContext& c, std::vector<Vec3>& dxdt) const;
 
