@@ -9,19 +9,21 @@
 //               wallLayers 2; dummyLayers 2; }               // open top
 //   }
 //
-// Types written: fluid, wall (in the pressure equation), dummy (number
-// density only). Regions that overlap (particles closer than l0/2) are an
+// Each region is a Region selected by its `type` from libregions.so
+// (`spumeInfo -family region` lists the types and their keywords). Types
+// written: fluid, wall (in the pressure equation), dummy (number density
+// only). Regions that overlap (particles closer than l0/2) are an
 // error naming both; regions that leave a gap thinner than a particle layer
 // between them are a warning.
 #include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
-#include <map>
+#include <memory>
 #include <sstream>
 
 #include "core/error.hpp"
-#include "geometry/Lattice.hpp"
+#include "geometry/Region.hpp"
 #include "io/TimeDirectory.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/Case.hpp"
@@ -31,65 +33,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Generated {
-  std::vector<Vec3> x;
-  std::vector<Vec3> U;
-  std::vector<scalar> p;
-  std::vector<std::string> type;
-  std::vector<int> region;
-};
-
 std::string exact(double v) {
   std::ostringstream os;
   os << std::setprecision(17) << v;
   return os.str();
 }
 
-void fluidBox(const Case& c, const Dictionary& d, scalar l0, int regionIndex, Generated& g) {
-  const int dim = c.dimension();
-  const Vec3 min = d.get<Vec3>("min"), max = d.get<Vec3>("max");
-  const Vec3 U = d.getOrDefault<Vec3>("velocity", Vec3::Zero());
-  const Entry* pe = d.findEntry("pressure");
-  bool hydrostatic = false;
-  scalar p0 = 0, rho = 0, surface = max.y();
-  Vec3 gravity = Vec3::Zero();
-  if (pe && !pe->tokens().empty() && pe->tokens()[0].text == "hydrostatic") {
-    pe->markUsed();
-    hydrostatic = true;
-    const Dictionary& props = c.dict("constant/physicalProperties");
-    rho = props.get<scalar>("rho");
-    gravity = props.get<Vec3>("g");
-    surface = d.getOrDefault<scalar>("surfaceLevel", max.y());
-  } else if (pe) {
-    p0 = d.get<scalar>("pressure");
-  }
-  for (const Vec3& x : boxLattice(min, max, l0, dim)) {
-    g.x.push_back(x);
-    g.U.push_back(U);
-    // p = rho |g| depth below the free surface (gravity along -y).
-    g.p.push_back(hydrostatic ? rho * gravity.norm() * std::max<scalar>(0, surface - x.y()) : p0);
-    g.type.push_back("fluid");
-    g.region.push_back(regionIndex);
-  }
-}
-
-void tank(const Case& c, const Dictionary& d, scalar l0, int regionIndex, Generated& g) {
-  const int wallLayers = d.getOrDefault<label>("wallLayers", 2);
-  const int dummyLayers = d.getOrDefault<label>("dummyLayers", 2);
-  if (wallLayers < 1 || dummyLayers < 0)
-    throw FatalIOError("tank: wallLayers must be >= 1 and dummyLayers >= 0", d.file(), d.line());
-  for (const auto& pt :
-       tankLattice(d.get<Vec3>("min"), d.get<Vec3>("max"), l0, c.dimension(), wallLayers + dummyLayers)) {
-    g.x.push_back(pt.x);
-    g.U.push_back(Vec3::Zero());
-    g.p.push_back(0);
-    g.type.push_back(pt.layer <= wallLayers ? "wall" : "dummy");
-    g.region.push_back(regionIndex);
-  }
-}
-
 // Overlaps are fatal, gaps thinner than one layer are warned about.
-void checkRegions(const Generated& g, const std::vector<const Entry*>& regions, scalar l0, int dim) {
+void checkRegions(const GeneratedParticles& g, const std::vector<std::unique_ptr<Region>>& regions, scalar l0,
+                  int dim) {
   NeighbourSearch search(dim, 2 * l0);
   NeighbourList list;
   search.build(g.x, list);
@@ -101,9 +53,8 @@ void checkRegions(const Generated& g, const std::vector<const Entry*>& regions, 
       const int a = g.region[i], b = g.region[list.j[k]];
       if (a == b) {
         if (list.dist[k] < 0.5 * l0) {
-          const Entry& e = *regions[a];
-          throw FatalIOError("region '" + e.keyword() + "' has coincident particles (box thinner than l0?)", e.file(),
-                             e.line());
+          const Region& r = *regions[a];
+          throw FatalIOError("region '" + r.name() + "' has coincident particles (box thinner than l0?)", r.dict());
         }
         continue;
       }
@@ -118,18 +69,36 @@ void checkRegions(const Generated& g, const std::vector<const Entry*>& regions, 
       const scalar d = minDist[a * nr + b];
       const Vec3& x = g.x[where[a * nr + b]];
       std::ostringstream msg;
-      msg << "regions '" << regions[a]->keyword() << "' and '" << regions[b]->keyword() << "' ";
+      msg << "regions '" << regions[a]->name() << "' and '" << regions[b]->name() << "' ";
       if (d < 0.5 * l0) {
         msg << "overlap: particles " << d / l0 << " l0 apart near (" << x.x() << ' ' << x.y() << ' ' << x.z()
             << "); make them share a face instead";
-        throw FatalIOError(msg.str(), regions[b]->file(), regions[b]->line());
+        throw FatalIOError(msg.str(), regions[b]->dict());
       }
       if (d > 1.0001 * l0 && d < 2 * l0 * 0.9999) {
         msg << "leave a gap: nearest particles " << d / l0 << " l0 apart near (" << x.x() << ' ' << x.y() << ' '
             << x.z() << "), less than one particle layer";
-        warning(msg.str(), regions[b]->file(), regions[b]->line());
+        warning(msg.str(), regions[b]->dict().file(), regions[b]->dict().line());
       }
     }
+}
+
+// "  region water      fluidBox   800 particles, volume error 0 %": the error
+// of particles x l0^d against the volume the region fills, where it has one.
+void reportRegions(const GeneratedParticles& g, const std::vector<std::unique_ptr<Region>>& regions, scalar l0,
+                   int dim) {
+  std::vector<std::size_t> count(regions.size(), 0);
+  for (int r : g.region) ++count[r];
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    std::cout << "  region " << std::left << std::setw(10) << regions[r]->name() << ' ' << std::setw(10)
+              << regions[r]->dict().get<word>("type") << ' ' << count[r] << " particles";
+    if (const auto v = regions[r]->volume(); v && *v > 0) {
+      const scalar percent = 100 * (count[r] * std::pow(l0, dim) - *v) / *v;
+      // Two decimals, so that round-off in l0^d shows as 0, not -1e-14 (+ 0.0: not -0).
+      std::cout << ", volume error " << std::round(100 * percent) / 100 + 0.0 << " %";
+    }
+    std::cout << "\n";
+  }
 }
 
 }  // namespace
@@ -157,30 +126,16 @@ int main(int argc, char** argv) {
       throw FatalIOError("l0 must be positive", e.file(), e.line());
     }
     const Dictionary& regions = pd.subDict("regions");
-    Generated g;
-    std::vector<const Entry*> regionEntries;
+    GeneratedParticles g;
+    std::vector<std::unique_ptr<Region>> regionModels;
     for (const auto& e : regions.entries()) {
       if (!e->isDict()) throw FatalIOError("regions: '" + e->keyword() + "' is not a dictionary", e->file(), e->line());
       e->markUsed();
-      const Dictionary& d = e->dict();
-      const int idx = static_cast<int>(regionEntries.size());
-      regionEntries.push_back(e.get());
-      const Entry& typeEntry = d.lookupEntry("type");
-      const word type = Dictionary::convert<word>(typeEntry);
-      if (type == "fluidBox")
-        fluidBox(c, d, l0, idx, g);
-      else if (type == "tank")
-        tank(c, d, l0, idx, g);
-      else {
-        auto close = closestMatches(type, {"fluidBox", "tank"});
-        throw FatalIOError("unknown region type '" + type + "'" +
-                               (close.empty() ? "" : "\n    did you mean '" + close[0] + "'?") +
-                               "  known: fluidBox tank",
-                           typeEntry.file(), typeEntry.line());
-      }
+      regionModels.push_back(Region::New(c, e->dict(), e->keyword(), l0));
+      regionModels.back()->generate(static_cast<int>(regionModels.size()) - 1, g);
     }
     if (g.x.empty()) throw FatalIOError("particleDict: the regions hold no particle", pd.file(), pd.line());
-    checkRegions(g, regionEntries, l0, c.dimension());
+    checkRegions(g, regionModels, l0, c.dimension());
 
     ParticleSet& p = c.particles();
     for (const char* t : {"fluid", "wall", "dummy"}) p.typeIndex(t);
@@ -211,6 +166,7 @@ int main(int argc, char** argv) {
       for (auto ti : p.types()) n += ti == static_cast<label>(t);
       std::cout << "  " << std::left << std::setw(8) << p.typeNames()[t] << n << "\n";
     }
+    reportRegions(g, regionModels, l0, c.dimension());
     return 0;
   } catch (const std::exception& e) {
     return reportFatal(e, "spumeGen");
