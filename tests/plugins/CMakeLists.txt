@@ -22,3 +22,6 @@ foreach(f MyKernel.hpp MyKernel.cpp)
                  ${CMAKE_CURRENT_BINARY_DIR}/template/${f} COPYONLY)
 endforeach()
 spume_add_test_plugin(myKernels SOURCES ${CMAKE_CURRENT_BINARY_DIR}/template/MyKernel.cpp)
+# A force and a wall model for the MPS solvers, built as a third party's:
+# against the solver's family headers only.
+spume_add_test_plugin(testMpsModels SOURCES TestMpsModels.cpp LIBS mpsSolverHeaders)

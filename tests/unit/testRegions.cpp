@@ -222,7 +222,7 @@ TEST_F(Regions, TankDefaultsAreTheDocumentedOnes) {
   const ModelInfo& info = Region::Table::lookup("tank");
   EXPECT_EQ(info.library, "libregions.so");
   long wall = -1, dummy = -1;
-  for (const auto& k : info.keywords) {
+  for (const auto& k : info.keywords()) {
     if (k.name == "wallLayers") wall = std::stol(k.defaultValue);
     if (k.name == "dummyLayers") dummy = std::stol(k.defaultValue);
   }
