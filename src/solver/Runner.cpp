@@ -54,8 +54,8 @@ std::vector<KeywordInfo> Runner::keywords() {
   for (const auto& from : {Case::keywords(), Time::keywords()}) k.insert(k.end(), from.begin(), from.end());
   k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info(), domainMinKw.info(),
                      domainMaxKw.info(), domainOutsideKw.info()});
-  k.push_back({"functions", "", "-",
-               "optional: name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
+  k.push_back({"functions", "none", "-",
+               "name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
   return k;
 }
 

@@ -81,7 +81,7 @@ std::vector<KeywordInfo> MpsBase::keywords() {
   k.insert(k.end(), {kernelKw.info(), radiusNKw.info(), radiusGKw.info(), radiusLKw.info(), gradientKw.info(),
                      laplacianKw.info(), reorderIntervalKw.info(), accelerationCourantKw.info(),
                      wallKw.info(), viscosityKw.info(), collisionCoeffKw.info(), collisionDistanceKw.info()});
-  k.push_back({"forces", "", "-", "optional: name { type ...; } (spumeInfo -family mpsForce)", ""});
+  k.push_back({"forces", "none", "-", "name { type ...; } (spumeInfo -family mpsForce)", ""});
   return k;
 }
 
