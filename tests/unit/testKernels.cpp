@@ -21,13 +21,37 @@ std::unique_ptr<Kernel> makeKernel(const std::string& type, int dim, scalar l0, 
   return Kernel::New(d, dim, l0);
 }
 
-const char* sphKernels[] = {"cubicSpline", "wendlandC2", "quinticSpline"};
+// Every registered kernel (libkernels.so, loaded through the registry), or
+// those with a gradient (the SPH kernels): a new kernel is tested here
+// without editing a list.
+std::vector<std::string> kernels(bool withGradient) {
+  Kernel::Table::lookup("mps");
+  std::vector<std::string> names;
+  for (const auto& n : Kernel::Table::family().modelNames())
+    if (!withGradient || makeKernel(n, 2, 0.1)->hasGradient()) names.push_back(n);
+  return names;
+}
+// Asked for inside the tests (not at static initialisation: a kernel
+// plugin that cannot load then fails a test, not the test listing).
+const std::vector<std::string>& sphKernels() {
+  static const auto names = kernels(true);
+  return names;
+}
+const std::vector<std::string>& allKernels() {
+  static const auto names = kernels(false);
+  return names;
+}
 
 }  // namespace
 
+TEST(Kernels, TheRegistryHoldsTheShippedKernels) {
+  EXPECT_GE(sphKernels().size(), 3u);
+  EXPECT_EQ(allKernels().size(), sphKernels().size() + 1);  // and mps, which has no gradient
+}
+
 TEST(Kernels, SphKernelsSumToOneOnALattice) {
   for (int dim : {2, 3})
-    for (const char* type : sphKernels)
+    for (const std::string& type : sphKernels())
       for (const char* h : {"", "h 1.5;", "h 2.0;"}) {  // the default, then wider
         auto k = makeKernel(type, dim, 0.01, h);
         const LatticeSums s = latticeSums(*k);
@@ -38,7 +62,7 @@ TEST(Kernels, SphKernelsSumToOneOnALattice) {
 
 TEST(Kernels, CompactSupportAndPositivity) {
   for (int dim : {2, 3})
-    for (const char* type : {"cubicSpline", "wendlandC2", "quinticSpline", "mps"}) {
+    for (const std::string& type : allKernels()) {
       auto k = makeKernel(type, dim, 0.1);
       const scalar R = k->radius();
       EXPECT_GT(R, 0.1) << type;
@@ -51,7 +75,7 @@ TEST(Kernels, CompactSupportAndPositivity) {
 
 TEST(Kernels, DerivativeMatchesFiniteDifference) {
   for (int dim : {2, 3})
-    for (const char* type : sphKernels) {
+    for (const std::string& type : sphKernels()) {
       auto k = makeKernel(type, dim, 0.1);
       for (int i = 1; i < 50; ++i) {
         const scalar r = k->radius() * i / 50.0, e = 1e-7;
@@ -67,7 +91,7 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
   for (int i = 0; i < 12; ++i)
     for (int j = 0; j < 12; ++j)
       x.emplace_back(0.1 * i + 0.013 * std::sin(7.0 * i + j), 0.1 * j + 0.01 * std::cos(3.0 * j - i), 0);
-  for (const char* type : sphKernels) {
+  for (const std::string& type : sphKernels()) {
     auto k = makeKernel(type, 2, 0.1);
     NeighbourSearch search(2, k->radius());
     NeighbourList list;
@@ -101,10 +125,10 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
 template <class Check>
 void forEachSphKernelBuild(const Check& check) {
   for (const bool avx512 : {true, false})
-    for (const char* type : sphKernels)
+    for (const std::string& type : sphKernels())
       for (int dim : {2, 3}) {
         allowAvx512(avx512);
-        SCOPED_TRACE(std::string(type) + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
+        SCOPED_TRACE(type + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
         auto k = makeKernel(type, dim, 0.1);
         std::vector<scalar> r2;
         for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * k->radius(), 2));
