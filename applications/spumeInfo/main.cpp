@@ -39,7 +39,8 @@ static void printModel(const FamilyInfo& f, const ModelInfo& m) {
   const int ck = static_cast<int>(wk + 2), cd = static_cast<int>(wd + 2), cu = static_cast<int>(wu + 2),
             cr = static_cast<int>(wr + 2);
   std::cout << "  " << std::left << std::setw(ck) << "keyword" << std::setw(cd) << "default" << std::setw(cu) << "unit"
-            << std::setw(cr) << "range" << "meaning\n";
+            << std::setw(cr) << "range"
+            << "meaning\n";
   for (const auto& k : keywords)
     std::cout << "  " << std::setw(ck) << k.name << std::setw(cd)
               << (k.defaultValue.empty() ? "(required)" : k.defaultValue) << std::setw(cu) << k.unit << std::setw(cr)

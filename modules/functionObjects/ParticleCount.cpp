@@ -23,9 +23,7 @@ ParticleCount::ParticleCount(const std::string& name, const Dictionary& dict, Ca
        << ")\n# Time count\n";
 }
 
-std::vector<KeywordInfo> ParticleCount::keywords() {
-  return {boxKw.info(), typeKw.info()};
-}
+std::vector<KeywordInfo> ParticleCount::keywords() { return {boxKw.info(), typeKw.info()}; }
 
 void ParticleCount::execute() {
   const auto& p = case_.particles();

@@ -16,11 +16,11 @@ namespace {
 constexpr scalar nan = std::numeric_limits<scalar>::quiet_NaN();
 
 const auto locationsKw = Keyword<std::vector<Vec3>>::required("probeLocations", "m", "points to sample ((x y z) ...)");
-const Keyword<std::vector<word>> fieldsKw{"fields", {"p", "U"}, "-",
-                                          "scalar or vector particle fields to sample, one file each"};
+const Keyword<std::vector<word>> fieldsKw{
+    "fields", {"p", "U"}, "-", "scalar or vector particle fields to sample, one file each"};
 const Keyword<scalar> radiusKw{"radius", 2.1, "l0", "radius of the Shepard kernel average", Range::positive()};
-const Keyword<std::vector<word>> typesKw{"particleTypes", {"fluid", "wall"}, "-",
-                                         "particle types averaged (not dummy: no solved pressure)"};
+const Keyword<std::vector<word>> typesKw{
+    "particleTypes", {"fluid", "wall"}, "-", "particle types averaged (not dummy: no solved pressure)"};
 const Keyword<label> writeEveryKw{"writeEvery", 1, "steps", "write a row every this many time steps",
                                   Range::atLeast(1)};
 

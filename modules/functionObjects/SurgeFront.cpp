@@ -115,9 +115,10 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
 std::vector<KeywordInfo> SurgeFront::keywords() {
   // g is a number or a vector (as physicalProperties holds it): read by
   // gravityMagnitude, documented here.
-  return {directionKw.info(),     originKw.info(),      floorNormalKw.info(),
-          floorLevelKw.info(),    bandHeightKw.info(),  minNeighboursKw.info(),
-          columnWidthKw.info(),   {"g", "physicalProperties g", "m/s^2", "gravity magnitude (or vector) for T", "!= 0"},
+  return {directionKw.info(),   originKw.info(),
+          floorNormalKw.info(), floorLevelKw.info(),
+          bandHeightKw.info(),  minNeighboursKw.info(),
+          columnWidthKw.info(), {"g", "physicalProperties g", "m/s^2", "gravity magnitude (or vector) for T", "!= 0"},
           writeEveryKw.info()};
 }
 

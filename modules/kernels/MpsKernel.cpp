@@ -12,18 +12,14 @@ const Keyword<scalar> minDistanceKw{"minDistance", 0.01, "l0",
 }  // namespace
 
 MpsKernel::MpsKernel(const Dictionary& dict, int dimension, scalar l0)
-    : KernelBase<MpsKernel>(dimension, l0),
-      re_(reKw.read(dict) * l0),
-      rMin_(minDistanceKw.read(dict) * l0) {
+    : KernelBase<MpsKernel>(dimension, l0), re_(reKw.read(dict) * l0), rMin_(minDistanceKw.read(dict) * l0) {
   if (rMin_ >= re_)
     // (re > 1 >= the default: only a given minDistance gets here)
     throw FatalIOError("mps kernel: minDistance must be below re", dict.lookupEntry("minDistance"));
   radius_ = re_;
 }
 
-std::vector<KeywordInfo> MpsKernel::keywords() {
-  return {reKw.info(), minDistanceKw.info()};
-}
+std::vector<KeywordInfo> MpsKernel::keywords() { return {reKw.info(), minDistanceKw.info()}; }
 
 SPUME_REGISTER(Kernel, MpsKernel, "mps", "MPS weight w = re/r - 1 (Koshizuka & Oka 1996; Tokura eq. 5)")
 

@@ -9,8 +9,8 @@ namespace Spume {
 namespace {
 const Keyword<scalar> initialShiftKw{"initialShift", 1e-3, "-",
                                      "first diagonal shift tried when a pivot is not positive", Range::above(0, 1)};
-const Keyword<word> orderingKw{"ordering", "natural", "natural | amd: the order in which the factor is built",
-                               {"natural", "amd"}};
+const Keyword<word> orderingKw{
+    "ordering", "natural", "natural | amd: the order in which the factor is built", {"natural", "amd"}};
 }  // namespace
 
 IncompleteCholeskyCG::IncompleteCholeskyCG(const Dictionary& dict)

@@ -14,8 +14,8 @@
 // other input (Keyword<T>::computed) documents its rule as text and takes the
 // value when read.
 #include <limits>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dictionary/Dictionary.hpp"
@@ -85,8 +85,8 @@ class Keyword {
     defaultText_ = detail::keywordText(default_);
   }
   // A word from a fixed list (the error names the list and the closest word).
-  Keyword(const char* name, T deflt, const char* meaning, std::vector<std::string> choices)
-    requires std::is_same_v<T, word>
+  Keyword(const char* name, T deflt, const char* meaning,
+          std::vector<std::string> choices) requires std::is_same_v<T, word>
       : Keyword(name, std::move(deflt), "-", meaning) {
     choices_ = std::move(choices);
   }
@@ -94,8 +94,7 @@ class Keyword {
     return Keyword(name, unit, meaning, range, "", Kind::required);
   }
   // Optional, with a default that read(dict, value) is given; documented as `rule`.
-  static Keyword computed(const char* name, const char* rule, const char* unit, const char* meaning,
-                          Range range = {}) {
+  static Keyword computed(const char* name, const char* rule, const char* unit, const char* meaning, Range range = {}) {
     return Keyword(name, unit, meaning, range, rule, Kind::computed);
   }
 
@@ -106,14 +105,13 @@ class Keyword {
   // The value in d (a scoped name "a/b" reaches into sub-dictionaries),
   // checked; the default when absent (FatalIOError for a required keyword).
   T read(const Dictionary& d) const {
-    if (kind_ == Kind::computed) throw FatalError(std::string("keyword '") + name_ + "': its default is computed: read(dict, default)");
+    if (kind_ == Kind::computed)
+      throw FatalError(std::string("keyword '") + name_ + "': its default is computed: read(dict, default)");
     // A required keyword's lookup gives the located "keyword not found".
     return kind_ == Kind::required || d.found(name_) ? readEntry(d.lookupEntry(name_)) : default_;
   }
   // A computed default: `deflt` when absent.
-  T read(const Dictionary& d, const T& deflt) const {
-    return d.found(name_) ? readEntry(d.lookupEntry(name_)) : deflt;
-  }
+  T read(const Dictionary& d, const T& deflt) const { return d.found(name_) ? readEntry(d.lookupEntry(name_)) : deflt; }
   // The entry, converted and checked.
   T readEntry(const Entry& e) const {
     T v = Dictionary::convert<T>(e);

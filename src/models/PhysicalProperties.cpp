@@ -5,13 +5,12 @@
 namespace Spume {
 
 namespace {
-const auto rhoKw = Keyword<scalar>::required("rho", "kg/m^3", "density (wcsph: reference density rho0)",
-                                             Range::positive());
+const auto rhoKw =
+    Keyword<scalar>::required("rho", "kg/m^3", "density (wcsph: reference density rho0)", Range::positive());
 const Keyword<scalar> nuKw{"nu", 0, "m^2/s", "kinematic viscosity", Range::nonNegative()};
 const Keyword<Vec3> gKw{"g", Vec3::Zero(), "m/s^2", "gravity"};
-const auto soundSpeedKw = Keyword<scalar>::computed("soundSpeed", "10 maxVelocity", "m/s",
-                                                    "numerical sound speed c of the equation of state",
-                                                    Range::positive());
+const auto soundSpeedKw = Keyword<scalar>::computed(
+    "soundSpeed", "10 maxVelocity", "m/s", "numerical sound speed c of the equation of state", Range::positive());
 const auto maxVelocityKw =
     Keyword<scalar>::computed("maxVelocity", "(soundSpeed)", "m/s",
                               "expected largest flow speed (c = 10 maxVelocity without soundSpeed)", Range::positive());

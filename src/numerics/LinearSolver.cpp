@@ -21,8 +21,8 @@ namespace {
 const Keyword<scalar> toleranceKw{"tolerance", 1e-8, "-", "relative residual |b - Ax| / |b| to reach",
                                   Range::above(0, 1)};
 const Keyword<label> maxIterKw{"maxIter", 1000, "-", "iteration limit", Range::atLeast(1)};
-const Keyword<word> onFailureKw{"onFailure", "warn", "warn | fatal: what a solve that does not converge does",
-                                {"warn", "fatal"}};
+const Keyword<word> onFailureKw{
+    "onFailure", "warn", "warn | fatal: what a solve that does not converge does", {"warn", "fatal"}};
 
 // The keyword of a sub-dictionary is the field it solves for.
 std::string fieldOf(const Dictionary& dict) {
@@ -40,9 +40,7 @@ LinearSolver::LinearSolver(const Dictionary& dict, std::string type)
       type_(std::move(type)),
       field_(fieldOf(dict)) {}
 
-std::vector<KeywordInfo> LinearSolver::keywords() {
-  return {toleranceKw.info(), maxIterKw.info(), onFailureKw.info()};
-}
+std::vector<KeywordInfo> LinearSolver::keywords() { return {toleranceKw.info(), maxIterKw.info(), onFailureKw.info()}; }
 
 SolverPerformance LinearSolver::solve(const Matrix& A, const Vector& b, Vector& x) {
   SolverPerformance perf;

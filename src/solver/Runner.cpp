@@ -25,20 +25,22 @@ std::atomic<int> stopSignal{0};
 
 // The state file's particle spacing (written by spumeGen and every write).
 const auto particleSpacingKw = Keyword<scalar>::required("particleSpacing", "m", "l0", Range::positive());
-const auto solverKw = Keyword<word>::required("solver", "-", "the solver: loads lib<solver>Solver.so (mps, explicitMps, wcsph)");
+const auto solverKw =
+    Keyword<word>::required("solver", "-", "the solver: loads lib<solver>Solver.so (mps, explicitMps, wcsph)");
 const Keyword<std::vector<word>> libsKw{"libs", {}, "-", "further plugin libraries to load, (\"libX.so\" ...)"};
-const auto minDeltaTKw = Keyword<scalar>::computed("minDeltaT", "1e-6 deltaT", "s",
-                                                   "stop as diverging when the stable step falls below this",
-                                                   Range::positive());
+const auto minDeltaTKw = Keyword<scalar>::computed(
+    "minDeltaT", "1e-6 deltaT", "s", "stop as diverging when the stable step falls below this", Range::positive());
 const Keyword<label> checkIntervalKw{"checkInterval", 10, "steps",
                                      "check the state for NaN (and keep it as the last good one) this often",
                                      Range::atLeast(1)};
-const Keyword<word> writeCompressionKw{"writeCompression", "none", "none | lz4 | zlib for the VTK files (off: none, on: zlib)",
+const Keyword<word> writeCompressionKw{"writeCompression",
+                                       "none",
+                                       "none | lz4 | zlib for the VTK files (off: none, on: zlib)",
                                        {"none", "lz4", "zlib", "off", "on"}};
 const auto domainMinKw = Keyword<Vec3>::required("domain/min", "m", "lower corner of the domain (optional domain { })");
 const auto domainMaxKw = Keyword<Vec3>::required("domain/max", "m", "upper corner of the domain");
-const Keyword<word> domainOutsideKw{"domain/outside", "error", "a particle outside the domain: error (stop) | remove",
-                                    {"error", "remove"}};
+const Keyword<word> domainOutsideKw{
+    "domain/outside", "error", "a particle outside the domain: error (stop) | remove", {"error", "remove"}};
 
 std::string exact(double v) {
   std::ostringstream os;
@@ -54,15 +56,17 @@ std::vector<KeywordInfo> Runner::keywords() {
   for (const auto& from : {Case::keywords(), Time::keywords()}) k.insert(k.end(), from.begin(), from.end());
   k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info(), domainMinKw.info(),
                      domainMaxKw.info(), domainOutsideKw.info()});
-  k.push_back({"functions", "none", "-",
-               "name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
+  k.push_back(
+      {"functions", "none", "-", "name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
   return k;
 }
 
 Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   const Dictionary& cd = case_.controlDict();
   const word c = writeCompressionKw.read(cd);
-  compression_ = c == "lz4" ? VtkCompression::lz4 : (c == "zlib" || c == "on") ? VtkCompression::zlib : VtkCompression::none;
+  compression_ = c == "lz4"                   ? VtkCompression::lz4
+                 : (c == "zlib" || c == "on") ? VtkCompression::zlib
+                                              : VtkCompression::none;
   minDeltaT_ = minDeltaTKw.read(cd, 1e-6 * case_.time().deltaT());
   if (cd.isDict("domain")) {
     haveDomain_ = true;

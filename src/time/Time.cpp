@@ -14,8 +14,8 @@ namespace {
 constexpr scalar timeTol = 1e-9;
 
 // The keywords of system/controlDict that Time reads.
-const Keyword<word> startFromKw{"startFrom", "startTime", "startTime | latestTime (newest complete time directory)",
-                                {"startTime", "latestTime"}};
+const Keyword<word> startFromKw{
+    "startFrom", "startTime", "startTime | latestTime (newest complete time directory)", {"startTime", "latestTime"}};
 const Keyword<scalar> startTimeKw{"startTime", 0, "s", "time of the initial directory", Range::nonNegative()};
 const auto endTimeKw = Keyword<scalar>::required("endTime", "s", "end of the run", Range::positive());
 const auto deltaTKw =
@@ -25,7 +25,9 @@ const Keyword<scalar> maxCourantKw{"maxCourant", 0.2, "-", "Courant number C in 
                                    Range::above(0, 10)};
 const Keyword<scalar> maxDeltaTKw{"maxDeltaT", std::numeric_limits<scalar>::infinity(), "s",
                                   "upper bound of an adjusted step", Range::positive().orInfinity()};
-const Keyword<word> writeControlKw{"writeControl", "runTime", "timeStep | runTime (adjustableRunTime: runTime)",
+const Keyword<word> writeControlKw{"writeControl",
+                                   "runTime",
+                                   "timeStep | runTime (adjustableRunTime: runTime)",
                                    {"timeStep", "runTime", "adjustableRunTime"}};
 const auto writeIntervalKw = Keyword<scalar>::required("writeInterval", "s or steps",
                                                        "interval between written time directories", Range::positive());
@@ -53,9 +55,8 @@ Time::Time(const Dictionary& d)
 }
 
 std::vector<KeywordInfo> Time::keywords() {
-  return {startFromKw.info(),    startTimeKw.info(), endTimeKw.info(),      deltaTKw.info(),
-          adjustKw.info(),       maxCourantKw.info(), maxDeltaTKw.info(),   writeControlKw.info(),
-          writeIntervalKw.info(), purgeWriteKw.info()};
+  return {startFromKw.info(),  startTimeKw.info(), endTimeKw.info(),      deltaTKw.info(),        adjustKw.info(),
+          maxCourantKw.info(), maxDeltaTKw.info(), writeControlKw.info(), writeIntervalKw.info(), purgeWriteKw.info()};
 }
 
 void Time::restart(scalar t, std::int64_t index, scalar deltaT, scalar adjustedDeltaT) {

@@ -318,12 +318,14 @@ TEST_F(FunctionObjects, BadKeywordsAreLocatedErrors) {
   expectIOError(c, "type probes;\nfields (p);\nprobeLocations ();\n", 3, "no point");
   expectIOError(c, "type probes;\nprobeLocations ((1 1 0));\n\nparticleTypes (fluid wal);\n", 4,
                 "unknown particle type 'wal'");
-  expectIOError(c, "type probes;\nprobeLocations ((1 1 0));\nradius -1;\n", 3, "keyword 'radius' in dictionary 'system/controlDict': -1 is out of range; accepted: > 0");
+  expectIOError(c, "type probes;\nprobeLocations ((1 1 0));\nradius -1;\n", 3,
+                "keyword 'radius' in dictionary 'system/controlDict': -1 is out of range; accepted: > 0");
   expectIOError(c, "type probes;\nprobeLocations ((1 1) (2 2));\n", 2, "list of vectors");
   expectIOError(c, "type surgeFront;\ndirection (0 0 0);\n", 2, "zero vector");
   expectIOError(c, "type surgeFront;\n\ndirection (0 1 0);\n", 3, "perpendicular to floorNormal");
   expectIOError(c, "type surgeFront;\nminNeighbours -1;\n", 2, "minNeighbours");
-  expectIOError(c, "type surgeFront;\nbandHeight 0;\n", 2, "keyword 'bandHeight' in dictionary 'system/controlDict': 0 is out of range; accepted: > 0");
+  expectIOError(c, "type surgeFront;\nbandHeight 0;\n", 2,
+                "keyword 'bandHeight' in dictionary 'system/controlDict': 0 is out of range; accepted: > 0");
   expectIOError(c, "type surgeFront;\nwriteEvery 0;\n", 2, "writeEvery");
   // No g here and no constant/physicalProperties in this case.
   expectIOError(c, "type surgeFront;\ncolumnWidth 0.5;\n", 2, "needs g");

@@ -51,8 +51,7 @@ TEST(Keyword, ValuesOutOfRangeOrNotFiniteAreLocatedErrors) {
     EXPECT_NE(e.find("accepted: [0, 1]"), std::string::npos) << e;
     EXPECT_EQ(line, 3);
   }
-  EXPECT_NE(errorOf([] { bound.read(Dictionary::fromString("bound 0;", "d")); }).find("> 0 or inf"),
-            std::string::npos);
+  EXPECT_NE(errorOf([] { bound.read(Dictionary::fromString("bound 0;", "d")); }).find("> 0 or inf"), std::string::npos);
   EXPECT_TRUE(std::isinf(bound.read(Dictionary::fromString("bound inf;", "d"))));
   EXPECT_NE(errorOf([] { bound.read(Dictionary::fromString("bound nan;", "d")); }), "");
   EXPECT_NE(errorOf([] { dir.read(Dictionary::fromString("sub { dir (0 nan 0); }", "d")); }), "");

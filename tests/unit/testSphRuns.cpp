@@ -464,8 +464,7 @@ TEST(SphRun, PairMarginOutsideItsRangeIsALocatedError) {
 
 TEST(SphRun, BadPairPrecisionOrReorderIntervalIsALocatedError) {
   for (const auto& [entry, message] :
-       {std::pair<std::string, std::string>{"pairPrecision half;",
-                                            "keyword 'pairPrecision' in dictionary '"},
+       {std::pair<std::string, std::string>{"pairPrecision half;", "keyword 'pairPrecision' in dictionary '"},
         {"pairPrecision half;", "unknown value 'half'"},
         {"pairPrecision half;", "accepted: single double"},
         {"reorderInterval -5;", "-5 is out of range; accepted: >= 0"}}) {

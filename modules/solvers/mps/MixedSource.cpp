@@ -11,9 +11,8 @@ namespace Spume {
 
 class MixedSource final : public MpsSourceTerm {
  public:
-  static inline const Keyword<scalar> gamma{"gamma", 0.01, "-",
-                                             "weight of the number-density term (Tanaka & Masunaga 2010)",
-                                             Range::closed(0, 1)};
+  static inline const Keyword<scalar> gamma{
+      "gamma", 0.01, "-", "weight of the number-density term (Tanaka & Masunaga 2010)", Range::closed(0, 1)};
   explicit MixedSource(const Dictionary& d) : gamma_(gamma.read(d)) {}
   static std::vector<KeywordInfo> keywords() { return {gamma.info()}; }
   void rhs(const MpsContext& c, const std::vector<label>& row, Eigen::VectorXd& b) const override {

@@ -7,8 +7,8 @@
 
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
-#include "registry/selectModel.hpp"
 #include "particles/CoincidentParticles.hpp"
+#include "registry/selectModel.hpp"
 
 namespace Spume {
 
@@ -28,17 +28,18 @@ const Keyword<scalar> radiusGKw{"radii/gradient", 2.1, "l0",
                                 "radius of the gradient (eq. 7a, 11) and divergence (eq. 7b)", Range::above(1, 10)};
 const Keyword<scalar> radiusLKw{"radii/laplacian", 3.1, "l0", "radius of the Laplacian (eq. 7c): viscosity and PPE",
                                 Range::above(1, 10)};
-const Keyword<word> kernelKw{"kernel/type", "mps", "-", "the weight function of every radius (spumeInfo -family kernel)"};
+const Keyword<word> kernelKw{"kernel/type", "mps", "-",
+                             "the weight function of every radius (spumeInfo -family kernel)"};
 const Keyword<word> gradientKw{"gradient/type", "corrected", "-",
                                "standard (local minimum pressure) | corrected (Khayyer & Gotoh 2008)"};
 const Keyword<word> laplacianKw{"laplacian/type", "standard", "-",
                                 "standard (eq. 7c) | higherOrder (Khayyer & Gotoh 2010, 2012)"};
 const Keyword<word> wallKw{"wall/type", "particles", "-", "the wall model: particles (wall and dummy particles)"};
 const Keyword<word> viscosityKw{"viscosity/type", "laminar", "-", "the viscous acceleration: laminar (eq. 7c, nu)"};
-const Keyword<label> reorderIntervalKw{"reorderInterval", 20, "steps", "sort the particles by cell every this many steps",
-                                       Range::atLeast(1)};
-const Keyword<scalar> accelerationCourantKw{"accelerationCourant", 0.05, "-",
-                                            "body-force limit dt <= Ca sqrt(l0/|g|)", Range::above(0, 1)};
+const Keyword<label> reorderIntervalKw{"reorderInterval", 20, "steps",
+                                       "sort the particles by cell every this many steps", Range::atLeast(1)};
+const Keyword<scalar> accelerationCourantKw{"accelerationCourant", 0.05, "-", "body-force limit dt <= Ca sqrt(l0/|g|)",
+                                            Range::above(0, 1)};
 const Keyword<scalar> collisionCoeffKw{"collision/coefficient", 0.2, "-",
                                        "optional collision { }: restitution-like coefficient of approaching pairs",
                                        Range::closed(0, 1)};
@@ -79,8 +80,8 @@ MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.di
 std::vector<KeywordInfo> MpsBase::keywords() {
   auto k = PhysicalProperties::keywords();
   k.insert(k.end(), {kernelKw.info(), radiusNKw.info(), radiusGKw.info(), radiusLKw.info(), gradientKw.info(),
-                     laplacianKw.info(), reorderIntervalKw.info(), accelerationCourantKw.info(),
-                     wallKw.info(), viscosityKw.info(), collisionCoeffKw.info(), collisionDistanceKw.info()});
+                     laplacianKw.info(), reorderIntervalKw.info(), accelerationCourantKw.info(), wallKw.info(),
+                     viscosityKw.info(), collisionCoeffKw.info(), collisionDistanceKw.info()});
   k.push_back({"forces", "none", "-", "name { type ...; } (spumeInfo -family mpsForce)", ""});
   return k;
 }

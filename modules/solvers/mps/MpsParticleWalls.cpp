@@ -14,9 +14,9 @@ class MpsParticleWalls final : public MpsWall {
  public:
   static inline const Keyword<word> fluidType{"fluidType", "fluid", "-", "the particle type that is the fluid"};
   static inline const Keyword<word> wallType{"wallType", "wall", "-",
-                                              "the type of the wall particles (in the pressure equation)"};
+                                             "the type of the wall particles (in the pressure equation)"};
   static inline const Keyword<word> dummyType{"dummyType", "dummy", "-",
-                                               "the type of the dummy particles (number density only)"};
+                                              "the type of the dummy particles (number density only)"};
   explicit MpsParticleWalls(const Dictionary& d)
       : fluid_(fluidType.read(d)), wall_(wallType.read(d)), dummy_(dummyType.read(d)), dict_(d.name()) {}
   static std::vector<KeywordInfo> keywords() { return {fluidType.info(), wallType.info(), dummyType.info()}; }

@@ -21,7 +21,7 @@ namespace Spume {
 class NeighbourDistributionSurface final : public MpsFreeSurface {
  public:
   static inline const Keyword<scalar> beta{"beta", 0.97, "-", "candidate surface particle when n < beta n0",
-                                            Range::open(0, 1)};
+                                           Range::open(0, 1)};
   static inline const Keyword<scalar> threshold{
       "threshold", 0.1, "-", "a candidate is on the surface when |sum w r/|r|| / n0 exceeds this", Range::above(0, 1)};
   static inline const Keyword<scalar> betaSplash{

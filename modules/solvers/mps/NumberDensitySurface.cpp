@@ -9,7 +9,7 @@ namespace Spume {
 class NumberDensitySurface final : public MpsFreeSurface {
  public:
   static inline const Keyword<scalar> beta{"beta", 0.97, "-", "surface when n < beta n0 (Koshizuka & Oka 1996)",
-                                            Range::open(0, 1)};
+                                           Range::open(0, 1)};
   explicit NumberDensitySurface(const Dictionary& d) : beta_(beta.read(d)) {}
   static std::vector<KeywordInfo> keywords() { return {beta.info()}; }
   void detect(const MpsContext& c, std::vector<label>& surface) const override {

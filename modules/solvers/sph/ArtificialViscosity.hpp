@@ -8,16 +8,15 @@
 #include <type_traits>
 
 #include "SphOptions.hpp"
-#include "dictionary/Keyword.hpp"
 #include "SphViscousTerm.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class ArtificialViscosity final : public SphViscosity {
  public:
-  static inline const Keyword<scalar> alpha{"alpha", 0.02, "-",
-                                             "artificial viscosity coefficient (0.01 to 0.1 for water)",
-                                             Range::closed(0, 1)};
+  static inline const Keyword<scalar> alpha{
+      "alpha", 0.02, "-", "artificial viscosity coefficient (0.01 to 0.1 for water)", Range::closed(0, 1)};
   explicit ArtificialViscosity(const Dictionary& d) : alpha_(alpha.read(d)) {}
   static std::vector<KeywordInfo> keywords() { return {alpha.info()}; }
 

@@ -6,8 +6,8 @@
 // rhoH_j - rhoH_i is the part of rho_j - rho_i that gravity alone explains
 // (none for Molteni & Colagrossi: rhoH null).
 #include "SphOptions.hpp"
-#include "dictionary/Keyword.hpp"
 #include "SphPairLoop.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 

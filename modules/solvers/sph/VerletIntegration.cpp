@@ -17,7 +17,7 @@ namespace Spume {
 class VerletIntegration final : public SphTimeIntegration {
  public:
   static inline const Keyword<label> eulerInterval{"eulerInterval", 40, "steps", "an Euler step every so many steps",
-                                                    Range::atLeast(1)};
+                                                   Range::atLeast(1)};
   explicit VerletIntegration(const Dictionary& d) : interval_(eulerInterval.read(d)) {}
   static std::vector<KeywordInfo> keywords() { return {eulerInterval.info()}; }
   int ratesPerStep() const override { return 1; }

@@ -11,8 +11,8 @@
 #include "SphPressureTerm.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
-#include "registry/selectModel.hpp"
 #include "particles/CoincidentParticles.hpp"
+#include "registry/selectModel.hpp"
 
 namespace Spume {
 
@@ -31,19 +31,18 @@ const Keyword<word> viscosityKw{"viscosity/type", "artificial", "-",
                                 "artificial (Monaghan 1992) | laminar (Morris et al. 1997)"};
 const Keyword<word> integrationKw{"timeIntegration/type", "symplectic", "-",
                                   "symplectic | verlet (Euler every eulerInterval steps)"};
-const Keyword<scalar> maxDensityVariationKw{"maxDensityVariation", 0.1, "-",
-                                            "stop when some |rho/rho0 - 1| exceeds it", Range::above(0, 1)};
+const Keyword<scalar> maxDensityVariationKw{"maxDensityVariation", 0.1, "-", "stop when some |rho/rho0 - 1| exceeds it",
+                                            Range::above(0, 1)};
 const Keyword<scalar> skinKw{"neighbourSkin", 0.3, "kernel radii", "Verlet-list skin: 0 searches every evaluation",
                              Range::closed(0, 1)};
-const auto pairMarginKw =
-    Keyword<scalar>::computed("pairMargin", "min(0.05, neighbourSkin)", "kernel radii",
-                              "margin of the AVX-512 pair loop's own list (0: none), at most neighbourSkin",
-                              Range::closed(0, 1));
+const auto pairMarginKw = Keyword<scalar>::computed(
+    "pairMargin", "min(0.05, neighbourSkin)", "kernel radii",
+    "margin of the AVX-512 pair loop's own list (0: none), at most neighbourSkin", Range::closed(0, 1));
 const Keyword<label> reorderIntervalKw{"reorderInterval", 100, "steps",
-                                       "particles sorted by cell every so many steps (0: never)",
-                                       Range::nonNegative()};
+                                       "particles sorted by cell every so many steps (0: never)", Range::nonNegative()};
 const Keyword<word> pairPrecisionKw{
-    "pairPrecision", "single",
+    "pairPrecision",
+    "single",
     "single | double: the AVX-512 pair terms' arithmetic (state, sums and integration stay double)",
     {"single", "double"}};
 const Keyword<bool> fusedKw{"fusedPairLoop", true, "-",
@@ -81,7 +80,8 @@ WcsphSolver::WcsphSolver(Case& c)
   skin_ = skinKw.read(schemes);
   pairMargin_ = pairMarginKw.read(schemes, std::min<scalar>(0.05, skin_));
   if (pairMargin_ > skin_)
-    throw FatalIOError("wcsph: pairMargin must not exceed neighbourSkin (kernel radii)", schemes.lookupEntry("pairMargin"));
+    throw FatalIOError("wcsph: pairMargin must not exceed neighbourSkin (kernel radii)",
+                       schemes.lookupEntry("pairMargin"));
   reorderInterval_ = reorderIntervalKw.read(schemes);
   const word precision = pairPrecisionKw.read(schemes);
   ctx_.singlePairs = precision == "single";
@@ -91,20 +91,10 @@ std::vector<KeywordInfo> WcsphSolver::keywords() {
   auto k = PhysicalProperties::keywords();
   const auto c = PhysicalProperties::soundSpeedKeywords();
   k.insert(k.end(), c.begin(), c.end());
-  k.insert(k.end(), {gammaKw.info(),
-          backgroundPressureKw.info(),
-          kernelKw.info(),
-          boundaryKw.info(),
-          diffusionKw.info(),
-          viscosityKw.info(),
-          XsphCorrection::epsilon.info(),
-          integrationKw.info(),
-          maxDensityVariationKw.info(),
-          skinKw.info(),
-          pairMarginKw.info(),
-          reorderIntervalKw.info(),
-          pairPrecisionKw.info(),
-          fusedKw.info()});
+  k.insert(k.end(),
+           {gammaKw.info(), backgroundPressureKw.info(), kernelKw.info(), boundaryKw.info(), diffusionKw.info(),
+            viscosityKw.info(), XsphCorrection::epsilon.info(), integrationKw.info(), maxDensityVariationKw.info(),
+            skinKw.info(), pairMarginKw.info(), reorderIntervalKw.info(), pairPrecisionKw.info(), fusedKw.info()});
   return k;
 }
 

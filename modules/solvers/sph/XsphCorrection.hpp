@@ -14,9 +14,9 @@ class XsphCorrection {
  public:
   // `xsph off;`, `xsph on;` or `xsph { epsilon 0.5; }`; absent: off.
   static std::unique_ptr<XsphCorrection> New(const Dictionary& schemes);
-  static inline const Keyword<scalar> epsilon{"xsph/epsilon", 0.5, "-",
-                                              "xsph on | off | { epsilon 0.5; }: the smoothing of the position velocity",
-                                              Range::above(0, 1)};
+  static inline const Keyword<scalar> epsilon{
+      "xsph/epsilon", 0.5, "-", "xsph on | off | { epsilon 0.5; }: the smoothing of the position velocity",
+      Range::above(0, 1)};
   explicit XsphCorrection(scalar epsilon) : epsilon_(epsilon) {}
   // dxdt[i] += the correction, for every fluid particle.
   void add(const SphContext& c, std::vector<Vec3>& dxdt) const;
