@@ -25,3 +25,7 @@ spume_add_test_plugin(myKernels SOURCES ${CMAKE_CURRENT_BINARY_DIR}/template/MyK
 # A force and a wall model for the MPS solvers, built as a third party's:
 # against the solver's family headers only.
 spume_add_test_plugin(testMpsModels SOURCES TestMpsModels.cpp LIBS mpsSolverHeaders)
+# Pair terms for wcsph, built as a third party's: against the solver's
+# family headers only.
+spume_add_test_plugin(testSphTerms SOURCES TestSphTerms.cpp LIBS sphSolverHeaders)
+target_compile_options(testSphTerms PRIVATE -Wno-psabi)

@@ -11,3 +11,8 @@ target_compile_options(sphSolver PRIVATE -fno-trapping-math)
 # function changes the ABI: the pair terms are templates inlined into the
 # AVX-512 rows (SphPairSimd.hpp) and never cross a library boundary.
 target_compile_options(sphSolver PRIVATE -Wno-psabi)
+# The families' headers (SphOptions.hpp, SphPairTerm.hpp, SphContext.hpp)
+# for plugins that add SPH models: target_link_libraries(myPlugin PRIVATE
+# sphSolverHeaders).
+add_library(sphSolverHeaders INTERFACE)
+target_include_directories(sphSolverHeaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,6 +22,8 @@
 
 namespace Spume {
 
+class SphPairTerm;
+
 struct SphContext {
   int dim = 2;
   scalar l0 = 0;
@@ -53,6 +55,9 @@ struct SphContext {
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances
   const Kernel* kernel = nullptr;
+  // The pair terms of other plugins (SphPairTerm.hpp) that the first pass of
+  // an evaluation (SphSumsTo::set) runs besides its own, or null.
+  const std::vector<const SphPairTerm*>* pairTerms = nullptr;
 
   const std::vector<label>* type = nullptr;
   label fluid = 0;

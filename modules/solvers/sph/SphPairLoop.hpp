@@ -68,6 +68,7 @@
 
 #include "SphBlocks.hpp"
 #include "SphContext.hpp"
+#include "SphPairTerm.hpp"
 #include "core/error.hpp"
 #include "numerics/Kernel.hpp"
 
@@ -388,6 +389,44 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
   return inside;
 }
 
+// The pair terms of other plugins (SphPairTerm.hpp) over the rows [lo, hi)
+// of a block, after the block's built-in rows: each row gathered again in
+// double precision, one virtual call a term and a row, and the sums into the
+// same slots (S: double or float), in the same order whatever the build.
+template <int D, class Slot>
+void pairTermRows(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, Slot* S) {
+  const std::vector<const SphPairTerm*>& terms = *c.pairTerms;
+  const label* slot = c.blocks->slot.data();
+  const label* rowSlot = c.blocks->rowSlot.data();
+  const PairIndex& L = *c.halfPairs;
+  const Vec3* x = c.x->data();
+  const std::size_t* off = L.offsets.data();
+  const label* jp = L.j.data();
+  const scalar r2max = c.kernel->radius() * c.kernel->radius();
+  bool needsW = false;
+  for (const SphPairTerm* t : terms) needsW = needsW || t->needsW();
+  static thread_local std::vector<SphTermSum> sj;
+  if (sj.size() < c.longestRow) sj.resize(c.longestRow);
+  const auto add = [](Slot& to, const SphTermSum& s) {
+    using T = std::remove_reference_t<decltype(to.ax)>;
+    to.ax += static_cast<T>(s.ax);
+    to.ay += static_cast<T>(s.ay);
+    if constexpr (D == 3) to.az += static_cast<T>(s.az);
+    to.r += static_cast<T>(s.r);
+  };
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r, slot + off[i]);
+    if (m == 0) continue;
+    c.kernel->values(r.r2, m, needsW ? r.w : nullptr, r.f);
+    const SphPairChunk chunk{i, m, r.j, r.dx, r.dy, D == 3 ? r.dz : nullptr, r.r2, needsW ? r.w : nullptr, r.f};
+    std::fill(sj.begin(), sj.begin() + static_cast<long>(m), SphTermSum{});
+    SphTermSum si;
+    for (const SphPairTerm* t : terms) t->pairs(c, chunk, si, sj.data());
+    for (std::size_t q = 0; q < m; ++q) add(S[r.slot[q]], sj[q]);
+    add(S[rowSlot[i]], si);
+  }
+}
+
 }  // namespace detail
 }  // namespace Spume
 
@@ -427,6 +466,8 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   std::size_t inside = 0;
   scalar a2 = 0;
   BlockShare* share = blockShares(omp_get_max_threads());
+  // Other plugins' terms join the first pass of an evaluation.
+  const bool withPairTerms = mode == SphSumsTo::set && c.pairTerms && !c.pairTerms->empty();
 #pragma omp parallel reduction(+ : inside) reduction(max : a2)
   {
     SphRowBuffer& buffer = rowBuffer();
@@ -450,6 +491,12 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
         inside += single ? pairRowsSingle<D>(c, lo, hi, SF, spare, terms...)
                   : simd ? pairRowsSimd<D>(c, lo, hi, r, S, spare, terms...)
                          : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+        if (withPairTerms) {
+          if (single)
+            pairTermRows<D>(c, lo, hi, r, SF);
+          else
+            pairTermRows<D>(c, lo, hi, r, S);
+        }
       }
     }
 #pragma omp barrier

@@ -76,6 +76,14 @@ WcsphSolver::WcsphSolver(Case& c)
   if (fusedKw.read(schemes) && SphFusedRates::Table::found(fusedName_))
     fused_ = SphFusedRates::Table::New(fusedName_, schemes.file(), schemes.line(), *viscosity_, *diffusion_);
   xsph_ = XsphCorrection::New(schemes);
+  if (const Dictionary* td = schemes.findDict("pairTerms"))
+    for (const auto& e : td->entries()) {
+      if (!e->isDict()) throw FatalIOError("pairTerms: '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
+      e->markUsed();
+      pairTerms_.push_back(SphPairTerm::Table::New(e->dict(), "type", e->dict()));
+      pairTermList_.push_back(pairTerms_.back().get());
+      pairTermNames_ += " + " + e->keyword();
+    }
   maxDensityVariation_ = maxDensityVariationKw.read(schemes);
   skin_ = skinKw.read(schemes);
   pairMargin_ = pairMarginKw.read(schemes, std::min<scalar>(0.05, skin_));
@@ -141,6 +149,14 @@ void WcsphSolver::initialise() {
       rho[i] = p.types()[i] == ctx_.fluid ? ctx_.density(pr[i] + ctx_.pb) : ctx_.rho0;
   }
   if (!restarted_) maxAcceleration_ = ctx_.g.norm();
+  for (const auto& t : pairTerms_) {
+    t->initialise(ctx_, p);
+    for (const auto& f : t->reads())
+      if (!p.hasField(f))
+        throw FatalIOError("pairTerms: a term reads the particle field '" + f + "', which the particles do not hold",
+                           c_.dict("system/schemes").subDict("pairTerms"));
+  }
+  ctx_.pairTerms = pairTermList_.empty() ? nullptr : &pairTermList_;
   // The kernel gradient vanishes at r = 0: a coincident pair would move as
   // one particle of twice the mass, silently.
   checkCoincidentParticles(p, ctx_.dim, ctx_.l0, ctx_.fluid, "wcsph", c_.time().value());
@@ -148,7 +164,8 @@ void WcsphSolver::initialise() {
   c_.log() << "wcsph: " << p.size() << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0
            << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
            << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
-           << (fused_ ? "one pass over the pairs (" + fusedName_ + ")" : "a pass over the pairs per model")
+           << (fused_ ? "one pass over the pairs (" + fusedName_ + pairTermNames_ + ")"
+                      : "a pass over the pairs per model (the first with pressure" + pairTermNames_ + ")")
            << (!detail::simdPairs() ? ", pairs one at a time"
                : ctx_.singlePairs   ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
                                     : ", pairs eight at a time (AVX-512)")
@@ -209,6 +226,8 @@ void WcsphSolver::updateNeighbours() {
 std::vector<std::string> WcsphSolver::writeFields() const {
   std::vector<std::string> f{"U", "p", "rho"};
   for (const auto& s : integration_->stateFields()) f.push_back(s);
+  for (const auto& t : pairTerms_)
+    for (const auto& s : t->stateFields()) f.push_back(s);
   return f;
 }
 
@@ -358,7 +377,8 @@ void WcsphSolver::buildPairs() {
   transposeRows(half_, true, longest);
   // The full list only for models that read whole rows (XSPH, a wall model
   // that says so).
-  fullValid_ = boundary_->readsRows() || xsph_;
+  fullValid_ = boundary_->readsRows() || xsph_ ||
+               std::any_of(pairTerms_.begin(), pairTerms_.end(), [](const auto& t) { return t->wantsRows(); });
   if (fullValid_) transposeRows(pairs_, false, longest);
   ctx_.longestRow = longest;
   buildSphBlocks(half_, type, fluid, blocks_);
@@ -503,6 +523,7 @@ void WcsphSolver::computeRates() {
   ctx_.fluidTop = top;
   ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
+  preparePairTerms();
   const PressureContinuityTerm own;
   scalar a2 = 0;
   if (fused_) {
@@ -522,6 +543,32 @@ void WcsphSolver::computeRates() {
   maxAcceleration_ = std::sqrt(a2);
   // The integrator moves the particles next.
   pairsCurrent_ = false;
+}
+
+namespace {
+// A term's rows() as forEachRow runs terms (SphPairLoop.hpp).
+struct PairTermRows {
+  SphPairTerm& term;
+  const SphContext& c;
+  bool wants(std::size_t) const { return true; }
+  bool needsW() const { return term.needsW(); }
+  template <int D>
+  void row(const SphRow& r) {
+    term.rows(c, SphPairChunk{r.i, r.n, r.j, r.dx, r.dy, D == 3 ? r.dz : nullptr, r.r2, term.needsW() ? r.w : nullptr,
+                              r.f});
+  }
+};
+}  // namespace
+
+void WcsphSolver::preparePairTerms() {
+  ParticleSet& p = c_.particles();
+  for (const auto& t : pairTerms_) {
+    t->prepare(ctx_, p);
+    if (t->wantsRows()) {
+      PairTermRows rows{*t, ctx_};
+      forEachRow(ctx_, rows);
+    }
+  }
 }
 
 scalar WcsphSolver::maxFluidSpeed() const {
@@ -577,6 +624,7 @@ scalar WcsphSolver::stableDeltaT() const {
   // Acoustic (Tokura eq. 1) and body-force limits (Monaghan 1992).
   scalar dt = C * h / (ctx_.c0 + umax_);
   if (maxAcceleration_ > 0) dt = std::min(dt, C * std::sqrt(h / maxAcceleration_));
+  for (const auto& t : pairTerms_) dt = std::min(dt, t->deltaTLimit(ctx_));
   return std::min(dt, viscosity_->deltaTLimit(ctx_));
 }
 

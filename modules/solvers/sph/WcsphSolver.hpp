@@ -30,6 +30,7 @@
 //   pairPrecision    single;                         single | double: the AVX-512 pair terms
 //   reorderInterval  100;                            steps between sorts of the particles by cell
 //   fusedPairLoop    yes;                            one pass over the pairs (SphPressureTerm.hpp)
+//   pairTerms        { name { type X; ... } ... }    other plugins' terms (SphPairTerm.hpp)
 //
 // Pairs come from a Verlet list: the neighbour search runs with the support
 // radius plus a skin and its list serves until some particle has moved half
@@ -104,6 +105,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   const std::vector<char>& evolves() const override { return evolves_; }
 
  private:
+  // The pair terms' per-evaluation work and their rows passes.
+  void preparePairTerms();
   // The Verlet list, rebuilt when a particle has moved half the skin.
   void ensurePairs();
   void buildPairs();
@@ -127,6 +130,11 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::unique_ptr<SphTimeIntegration> integration_;
   std::unique_ptr<XsphCorrection> xsph_;
   std::unique_ptr<SphFusedRates> fused_;  // null: a pass per model
+  // Other plugins' pair terms (system/schemes pairTerms), joining the first
+  // pass of each evaluation (SphPairTerm.hpp).
+  std::vector<std::unique_ptr<SphPairTerm>> pairTerms_;
+  std::vector<const SphPairTerm*> pairTermList_;
+  std::string pairTermNames_;  // " + name" each, for the log
   word fusedName_;
   NeighbourSearch search_;
   NeighbourSearch orderSearch_;  // the cell order of reorderParticles
