@@ -18,12 +18,13 @@ class DynamicBoundary final : public SphBoundary {
               std::vector<Vec3>&) const override {
     const std::size_t np = rho.size();
 #pragma omp parallel
-    for (const auto& [lo, hi] : c.threadShare(np))
+    c.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
         if (c.isFluid(i)) continue;
         if (rho[i] < c.rho0) rho[i] = c.rho0;
         p[i] = c.pressure(rho[i]);
       }
+    });
   }
 };
 

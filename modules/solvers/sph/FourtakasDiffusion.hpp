@@ -42,11 +42,12 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     // std::pow otherwise. A power per particle and evaluation was 7% of a step.
     if (!(k * (top - bottom) <= 0.02)) {
 #pragma omp parallel
-      for (const auto& [lo, hi] : c.threadShare(np))
+      c.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
         for (std::size_t i = lo; i < hi; ++i) {
           const scalar e = k * (gx * xs[3 * i] + gy * xs[3 * i + 1] + gz * xs[3 * i + 2] + top);
           rhoH_[i] = type[i] == fluid ? rho0 * std::pow(1 + e > 0 ? 1 + e : 0, invGamma) : rho0;
         }
+      });
       return Term(c, delta_, rhoH_.data());
     }
     Series s{{}, k, top, gx, gy, gz, rho0, xs, type, fluid, rhoH_.data()};
@@ -55,15 +56,14 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     const bool avx512 = useAvx512();
 #pragma omp parallel
     {
-      // The thread's share (SphContext::threadShare), in AVX-512 where the
-      // CPU has it (eight particles a vector: 2.7% of a step in the baseline
-      // build's scalar code, 0.9% so).
-      for (const auto& [lo, hi] : c.threadShare(np)) {
+      // The thread's ranges, in AVX-512 where the CPU has it (eight
+      // particles a vector).
+      c.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
         if (avx512)
           s.rangeAvx512(lo, hi);
         else
           s.range(lo, hi);
-      }
+      });
     }
     return Term(c, delta_, rhoH_.data());
   }

@@ -106,4 +106,9 @@ void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label
   }
 }
 
+SphParticleRanges sphThreadRanges(const SphPairLoopState* loop, std::size_t t, std::size_t n, std::size_t np) {
+  if (!loop || !loop->blocks) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};
+  return loop->blocks->share(t, n, np);
+}
+
 }  // namespace Spume

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "SphContext.hpp"
 #include "core/types.hpp"
 #include "particles/NeighbourList.hpp"
 
@@ -76,7 +77,7 @@ struct SphBlocks {
   // alone (every boundary particle to the last thread): 12% and 10%. These
   // ranges: 9% each, and 0.94 of the step of the static halves (median of 8
   // alternating rounds).
-  using Ranges = std::array<std::pair<std::size_t, std::size_t>, 3>;
+  using Ranges = SphParticleRanges;
   Ranges share(std::size_t t, std::size_t n, std::size_t np) const {
     if (count() == 0 || rows.back() != np) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};
     const std::size_t head = fluidBegin, tail = np - fluidEnd;
@@ -145,5 +146,17 @@ inline constexpr std::size_t sphMaxBlocks = 32;
 // skin's pairs and all), so neither is the order of the additions: a restart
 // continues bit for bit, whenever the list is rebuilt.
 void buildSphBlocks(const PairIndex& half, const std::vector<label>& type, label fluid, SphBlocks& out);
+
+// What forEachPair keeps besides the lists of SphContext: the blocks of the
+// half list, the AVX-512 rows' tight list (or null: they then read the half
+// list), whether those rows compute in single precision (pairPrecision
+// single, SphPairSingle.hpp; double otherwise, and always in the scalar
+// rows), and the longest row of either list (the row buffers' size).
+struct SphPairLoopState {
+  const SphBlocks* blocks = nullptr;
+  const SphTightList* tight = nullptr;
+  bool singlePairs = false;
+  std::size_t longestRow = 0;
+};
 
 }  // namespace Spume

@@ -16,13 +16,22 @@
 #include <utility>
 #include <vector>
 
-#include "SphBlocks.hpp"
+#include <array>
+
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourList.hpp"
 
 namespace Spume {
 
 class SphPairTerm;
+struct SphPairLoopState;
+
+// Ranges [first, second) of particles.
+using SphParticleRanges = std::array<std::pair<std::size_t, std::size_t>, 3>;
+// The particles of np that thread t of n takes in a per-particle pass
+// (SphBlocks.cpp: from the pair loop's blocks; equal parts before the loop
+// has any).
+SphParticleRanges sphThreadRanges(const SphPairLoopState* loop, std::size_t t, std::size_t n, std::size_t np);
 
 struct SphContext {
   int dim = 2;
@@ -43,15 +52,9 @@ struct SphContext {
   const PairIndex* pairs = nullptr;      // full rows: j in the row of i and i in that of j (only for
                                          // models that read rows: SphBoundary::readsRows, XSPH)
   const PairIndex* halfPairs = nullptr;  // each pair once, in the row of the lower index
-  // The half list's rows in blocks, and the slots of their sums
-  // (forEachPair).
-  const SphBlocks* blocks = nullptr;
-  // The AVX-512 rows' tight list, or null (they then read the half list).
-  const SphTightList* tight = nullptr;
-  // The AVX-512 rows' pair terms in single precision (pairPrecision single:
-  // SphPairSingle.hpp); double otherwise, and always in the scalar rows.
-  bool singlePairs = false;
-  std::size_t longestRow = 0;                  // of either list
+  // The pair loop's own state (its blocks and lists: SphBlocks.hpp), which
+  // only the loop reads.
+  const SphPairLoopState* loop = nullptr;
   const std::vector<char>* moves = nullptr;    // position and velocity advance (fluid)
   const std::vector<char>* evolves = nullptr;  // density advances
   const Kernel* kernel = nullptr;
@@ -71,16 +74,15 @@ struct SphContext {
 
   bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
 
-  // Inside a parallel region: the particles of np that the calling thread
-  // takes in a per-particle pass, as three ranges [first, second)
-  // (SphBlocks::share: the fluid of its pair blocks, and its parts of the
-  // boundary particles before and after the fluid). Any split gives the same results; this
-  // one keeps each thread on the particles it touched in the pair loop.
-  SphBlocks::Ranges threadShare(std::size_t np) const {
+  // Inside a parallel region: f(lo, hi) for each range of the particles of
+  // np that the calling thread takes in a per-particle pass. Any split gives
+  // the same results; this one keeps each thread on the particles it touched
+  // in the pair loop.
+  template <class F>
+  void forThreadRanges(std::size_t np, F&& f) const {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto n = static_cast<std::size_t>(omp_get_num_threads());
-    if (!blocks) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};
-    return blocks->share(t, n, np);
+    for (const auto& [lo, hi] : sphThreadRanges(loop, t, n, np)) f(lo, hi);
   }
 
   // Tait: p = B ((rho/rho0)^gamma - 1) + pb, and its inverse.

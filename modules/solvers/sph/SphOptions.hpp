@@ -84,9 +84,14 @@ class SphStepper {
   // The position velocity is U plus this (XSPH), or U alone where it is null
   // (no array to write and read when the case has no XSPH).
   virtual const std::vector<Vec3>* positionCorrections() const = 0;
-  // Inside a parallel region: the particles that the calling thread takes in
-  // a per-particle pass, three ranges [first, second) (SphContext::threadShare).
-  virtual SphBlocks::Ranges threadShare() const = 0;
+  // The state and the pairs as the models see them (SphContext).
+  virtual const SphContext& context() const = 0;
+  // Inside a parallel region: f(lo, hi) for the ranges of particles that the
+  // calling thread takes in a per-particle pass (SphContext::forThreadRanges).
+  template <class F>
+  void forThreadRanges(F&& f) {
+    context().forThreadRanges(particles().size(), std::forward<F>(f));
+  }
   // moves[i]: position and velocity advance (fluid); evolves[i]: density advances.
   virtual const std::vector<char>& moves() const = 0;
   virtual const std::vector<char>& evolves() const = 0;

@@ -160,7 +160,7 @@ std::size_t forEachRowD(const SphContext& c, Terms&... terms) {
 #pragma omp parallel reduction(+ : inside)
   {
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(c.longestRow);
+    buffer.reserve(c.loop->longestRow);
     SphRow r = buffer.row();
     const auto [lo, hi] = rowBlock(L, omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t i = lo; i < hi; ++i) {
@@ -353,8 +353,8 @@ struct SphState {
 template <int D, class... Terms>
 std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t lo, std::size_t hi, SphRow& r,
                            SphSums* S, const Terms&... terms) {
-  const label* slot = c.blocks->slot.data();
-  const label* rowSlot = c.blocks->rowSlot.data();
+  const label* slot = c.loop->blocks->slot.data();
+  const label* rowSlot = c.loop->blocks->rowSlot.data();
   const PairIndex& L = *c.halfPairs;
   const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
@@ -396,8 +396,8 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
 template <int D, class Slot>
 void pairTermRows(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, Slot* S) {
   const std::vector<const SphPairTerm*>& terms = *c.pairTerms;
-  const label* slot = c.blocks->slot.data();
-  const label* rowSlot = c.blocks->rowSlot.data();
+  const label* slot = c.loop->blocks->slot.data();
+  const label* rowSlot = c.loop->blocks->rowSlot.data();
   const PairIndex& L = *c.halfPairs;
   const Vec3* x = c.x->data();
   const std::size_t* off = L.offsets.data();
@@ -406,7 +406,7 @@ void pairTermRows(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r
   bool needsW = false;
   for (const SphPairTerm* t : terms) needsW = needsW || t->needsW();
   static thread_local std::vector<SphTermSum> sj;
-  if (sj.size() < c.longestRow) sj.resize(c.longestRow);
+  if (sj.size() < c.loop->longestRow) sj.resize(c.loop->longestRow);
   const auto add = [](Slot& to, const SphTermSum& s) {
     using T = std::remove_reference_t<decltype(to.ax)>;
     to.ax += static_cast<T>(s.ax);
@@ -439,7 +439,7 @@ template <int D, class... Terms>
 SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3>& dUdt, std::vector<scalar>& drhodt,
                            const Terms&... terms) {
   const PairIndex& L = *c.halfPairs;
-  const SphBlocks& K = *c.blocks;
+  const SphBlocks& K = *c.loop->blocks;
   const std::size_t np = L.particles();
   if (mode == SphSumsTo::set) {
     dUdt.resize(np);
@@ -450,7 +450,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   const scalar* rhoH = nullptr;
   ((rhoH = rhoH ? rhoH : hydrostaticOf(terms)), ...);
   SphState st(c, rhoH);
-  const bool simd = simdPairs(), single = simd && c.singlePairs;
+  const bool simd = simdPairs(), single = simd && c.loop->singlePairs;
   if (single)
     singleRecords<D>(c, st);
   else if (simd)
@@ -471,7 +471,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
 #pragma omp parallel reduction(+ : inside) reduction(max : a2)
   {
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
+    buffer.reserve(simdBatch + c.loop->longestRow + 2 * simdLanes);
     SphRow r = buffer.row();
     // Each block adds its pairs' sums into its slots (zero from the last
     // call's reduction). Thread t owns a contiguous share of the blocks and

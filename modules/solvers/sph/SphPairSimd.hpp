@@ -88,7 +88,8 @@ SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
   SphRecordB* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho;
 #pragma omp parallel
-  for (const auto& [lo, hi] : c.threadShare(np))
+  for (const auto& [lo, hi] : sphThreadRanges(c.loop, static_cast<std::size_t>(omp_get_thread_num()),
+                                              static_cast<std::size_t>(omp_get_num_threads()), np))
     for (std::size_t k = lo; k < hi; ++k) {
       const auto d = st.derived(k);
       if constexpr (D == 3) {
@@ -291,13 +292,13 @@ template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r,
                                                SphSums* S, label spare, const Terms&... terms) {
   using V = SphV8;
-  const label* slot = c.blocks->slot.data();
-  const label* rowSlot = c.blocks->rowSlot.data();
+  const label* slot = c.loop->blocks->slot.data();
+  const label* rowSlot = c.loop->blocks->rowSlot.data();
   // The rows of the tight list where there is one (the same pairs inside
   // the support, fewer outside).
-  const std::size_t* toff = c.tight ? c.tight->offsets.data() : nullptr;
-  const label* tj = c.tight ? c.tight->j.data() : nullptr;
-  const label* tslot = c.tight ? c.tight->slot.data() : nullptr;
+  const std::size_t* toff = c.loop->tight ? c.loop->tight->offsets.data() : nullptr;
+  const label* tj = c.loop->tight ? c.loop->tight->j.data() : nullptr;
+  const label* tslot = c.loop->tight ? c.loop->tight->slot.data() : nullptr;
   const PairIndex& L = *c.halfPairs;
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
@@ -369,7 +370,7 @@ std::size_t pairRowsSimd(const SphContext& c, std::size_t lo, std::size_t hi, Sp
 template <int D>
 SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius, SphTightList& T) {
   const PairIndex& L = *c.halfPairs;
-  const SphBlocks& K = *c.blocks;
+  const SphBlocks& K = *c.loop->blocks;
   const std::size_t np = L.particles();
   const std::size_t nb = K.count();
   const std::size_t* off = L.offsets.data();
@@ -385,7 +386,7 @@ SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius
 #pragma omp parallel
   {
     SphRowBuffer& buffer = rowBuffer();
-    buffer.reserve(simdBatch + c.longestRow + 2 * simdLanes);
+    buffer.reserve(simdBatch + c.loop->longestRow + 2 * simdLanes);
     const SphRow r = buffer.row();
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t b = 0; b < nb; ++b) {

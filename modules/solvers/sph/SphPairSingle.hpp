@@ -70,7 +70,8 @@ SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
   SphRecordF* B = R.b.data();
   const scalar *U = st.U, *Uv = st.Uv;
 #pragma omp parallel
-  for (const auto& [lo, hi] : c.threadShare(np))
+  for (const auto& [lo, hi] : sphThreadRanges(c.loop, static_cast<std::size_t>(omp_get_thread_num()),
+                                              static_cast<std::size_t>(omp_get_num_threads()), np))
     for (std::size_t k = lo; k < hi; ++k) {
       const auto d = st.derived(k);
       const auto f = [](scalar v) { return static_cast<float>(v); };
@@ -248,18 +249,18 @@ template <int D, class... Terms>
 SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t lo, std::size_t hi, SphSumsF* S,
                                                label spare, const Terms&... terms) {
   using V = SphF16;
-  const label* rowSlot = c.blocks->rowSlot.data();
+  const label* rowSlot = c.loop->blocks->rowSlot.data();
   // The tight list where there is one, else the half list.
-  const std::size_t* off = c.tight ? c.tight->offsets.data() : c.halfPairs->offsets.data();
-  const label* jp = c.tight ? c.tight->j.data() : c.halfPairs->j.data();
-  const label* sp = c.tight ? c.tight->slot.data() : c.blocks->slot.data();
+  const std::size_t* off = c.loop->tight ? c.loop->tight->offsets.data() : c.halfPairs->offsets.data();
+  const label* jp = c.loop->tight ? c.loop->tight->j.data() : c.halfPairs->j.data();
+  const label* sp = c.loop->tight ? c.loop->tight->slot.data() : c.loop->blocks->slot.data();
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
   const SphRecordsF& R = singleRecordStore();
   const SphRecordF* A = R.a.data();
   const SphRecordF* B = R.b.data();
   const Vec3* X = c.x->data();
   SphSingleBuffer& buf = singleBuffer();
-  const std::size_t rowRoom = (c.longestRow + singleLanes - 1) / singleLanes * singleLanes + singleLanes;
+  const std::size_t rowRoom = (c.loop->longestRow + singleLanes - 1) / singleLanes * singleLanes + singleLanes;
   const std::size_t entries = simdBatch + rowRoom;
   buf.reserve(entries);
   // The buffers' storage once (not through buf at every use: its address is

@@ -44,23 +44,24 @@ class SymplecticIntegration final : public SphTimeIntegration {
     };
     const auto half = [&](auto xsph, const Vec3* c) {
 #pragma omp parallel
-      for (const auto& [lo, hi] : s.threadShare())
+      s.forThreadRanges([&](std::size_t lo, std::size_t hi) {
         for (std::size_t i = lo; i < hi; ++i) {
           U[i] = moves[i] ? Vec3(U0_[i] + 0.5 * dt * a[i]) : U0_[i];
-          if constexpr (xsph)
+          if constexpr (decltype(xsph)::value)
             x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * (U0_[i] + c[i])) : x0_[i];
           else
             x[i] = moves[i] ? Vec3(x0_[i] + 0.5 * dt * U0_[i]) : x0_[i];
           rho[i] = evolves[i] ? rho0_[i] + 0.5 * dt * drho[i] : rho0_[i];
         }
+      });
     };
     const auto full = [&](auto xsph, const Vec3* c) {
 #pragma omp parallel
-      for (const auto& [lo, hi] : s.threadShare())
+      s.forThreadRanges([&](std::size_t lo, std::size_t hi) {
         for (std::size_t i = lo; i < hi; ++i) {
           if (moves[i]) {
             const Vec3 Unew = U0_[i] + dt * a[i];
-            if constexpr (xsph)
+            if constexpr (decltype(xsph)::value)
               x[i] = x0_[i] + dt * (c[i] + 0.5 * (U0_[i] + Unew));
             else
               x[i] = x0_[i] + dt * (0.5 * (U0_[i] + Unew));
@@ -73,6 +74,7 @@ class SymplecticIntegration final : public SphTimeIntegration {
             rho[i] = rho0_[i] * (r2 + e) / (r2 - e);
           }
         }
+      });
     };
     withXsph(half);
     s.computeRates();

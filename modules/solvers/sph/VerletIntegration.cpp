@@ -41,7 +41,7 @@ class VerletIntegration final : public SphTimeIntegration {
     const Vec3* c = s.positionCorrections() ? s.positionCorrections()->data() : nullptr;
     const bool euler = !havePrevious || count_ % interval_ == 0;
 #pragma omp parallel
-    for (const auto& [lo, hi] : s.threadShare())
+    s.forThreadRanges([&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
         if (moves[i]) {
           const Vec3 Unew = euler ? Vec3(U[i] + dt * a[i]) : Vec3(Uold[i] + 2 * dt * a[i]);
@@ -55,6 +55,7 @@ class VerletIntegration final : public SphTimeIntegration {
           rho[i] = rnew;
         }
       }
+    });
     ++count_;
   }
 

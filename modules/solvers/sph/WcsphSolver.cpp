@@ -92,7 +92,7 @@ WcsphSolver::WcsphSolver(Case& c)
                        schemes.lookupEntry("pairMargin"));
   reorderInterval_ = reorderIntervalKw.read(schemes);
   const word precision = pairPrecisionKw.read(schemes);
-  ctx_.singlePairs = precision == "single";
+  loop_.singlePairs = precision == "single";
 }
 
 std::vector<KeywordInfo> WcsphSolver::keywords() {
@@ -167,7 +167,7 @@ void WcsphSolver::initialise() {
            << (fused_ ? "one pass over the pairs (" + fusedName_ + pairTermNames_ + ")"
                       : "a pass over the pairs per model (the first with pressure" + pairTermNames_ + ")")
            << (!detail::simdPairs() ? ", pairs one at a time"
-               : ctx_.singlePairs   ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
+               : loop_.singlePairs   ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
                                     : ", pairs eight at a time (AVX-512)")
            << "\n";
   equationOfState();
@@ -380,7 +380,7 @@ void WcsphSolver::buildPairs() {
   fullValid_ = boundary_->readsRows() || xsph_ ||
                std::any_of(pairTerms_.begin(), pairTerms_.end(), [](const auto& t) { return t->wantsRows(); });
   if (fullValid_) transposeRows(pairs_, false, longest);
-  ctx_.longestRow = longest;
+  loop_.longestRow = longest;
   buildSphBlocks(half_, type, fluid, blocks_);
   xBuilt_ = x;
   moves_.resize(np);
@@ -412,7 +412,7 @@ void WcsphSolver::postSolve() {
   const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
   scalar largest = 0, u2 = 0, d2 = 0;
 #pragma omp parallel reduction(max : largest, u2, d2)
-  for (const auto& [lo, hi] : ctx_.threadShare(np))
+  ctx_.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
@@ -423,6 +423,7 @@ void WcsphSolver::postSolve() {
       u2 = std::max(u2, U[i].squaredNorm());
       if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
     }
+  });
   ensurePairs(d2);
   boundary_->update(ctx_, p.field<scalar>("rho"), pr, Uv_);
   checkDensity(largest);
@@ -434,7 +435,7 @@ void WcsphSolver::postSolve() {
 // when that was rebuilt or some fluid particle has moved half the margin
 // (d2t: the largest squared displacement since the last build).
 void WcsphSolver::ensureTightList(scalar d2t) {
-  ctx_.tight = nullptr;
+  loop_.tight = nullptr;
   if (pairMargin_ <= 0) return;
   const scalar radius = kernel_->radius();
   if (!tightValid_ || std::sqrt(d2t) > 0.5 * pairMargin_ * radius) {
@@ -444,7 +445,7 @@ void WcsphSolver::ensureTightList(scalar d2t) {
     tightValid_ = true;
     ++tightBuilds_;
   }
-  ctx_.tight = &tight_;
+  loop_.tight = &tight_;
 }
 
 void WcsphSolver::equationOfState() {
@@ -466,7 +467,8 @@ void WcsphSolver::bindContext() {
   Uv_.resize(own ? 0 : p.size());
   ctx_.pairs = fullValid_ ? &pairs_ : nullptr;
   ctx_.halfPairs = &half_;
-  ctx_.blocks = &blocks_;
+  loop_.blocks = &blocks_;
+  ctx_.loop = &loop_;
   ctx_.moves = &moves_;
   ctx_.evolves = &evolves_;
   ctx_.kernel = kernel_.get();
@@ -502,7 +504,7 @@ void WcsphSolver::computeRates() {
     Uv_.resize(copyU ? np : 0);
     dxdt_.resize(xsph ? np : 0);
 #pragma omp parallel reduction(max : d2, d2t, top) reduction(min : bottom)
-    for (const auto& [lo, hi] : ctx_.threadShare(np))
+    ctx_.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
         const bool fluid = type[i] == ctx_.fluid;
         if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
@@ -515,6 +517,7 @@ void WcsphSolver::computeRates() {
         if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
         if (checkTight) d2t = std::max(d2t, (x[i] - xTight_[i]).squaredNorm());
       }
+    });
   }
   ensurePairs(d2);
   bindContext();

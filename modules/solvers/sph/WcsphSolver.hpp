@@ -57,6 +57,7 @@
 // (SphBlocks.hpp): a run repeats bit for bit at any thread count.
 #include <memory>
 
+#include "SphBlocks.hpp"
 #include "SphOptions.hpp"
 #include "SphPressureTerm.hpp"
 #include "XsphCorrection.hpp"
@@ -100,7 +101,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   const std::vector<Vec3>& accelerations() const override { return dUdt_; }
   const std::vector<scalar>& densityRates() const override { return drhodt_; }
   const std::vector<Vec3>* positionCorrections() const override { return xsph_ ? &dxdt_ : nullptr; }
-  SphBlocks::Ranges threadShare() const override { return ctx_.threadShare(case_.particles().size()); }
+  const SphContext& context() const override { return ctx_; }
   const std::vector<char>& moves() const override { return moves_; }
   const std::vector<char>& evolves() const override { return evolves_; }
 
@@ -150,7 +151,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
-  SphBlocks blocks_;  // SphContext::blocks
+  SphBlocks blocks_;  // SphPairLoopState::blocks
+  SphPairLoopState loop_;  // SphContext::loop
   // SphContext::tight: valid while no fluid particle has moved half of
   // pairMargin_ (kernel radii) since xTight_.
   SphTightList tight_;
