@@ -4,6 +4,6 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphViscosity, ArtificialViscosity, "artificial", "Monaghan (1992) artificial viscosity")
+SPUME_REGISTER(SphViscosity, ArtificialViscosity, ArtificialViscosity::registeredName, "Monaghan (1992) artificial viscosity")
 
 }  // namespace Spume

@@ -15,6 +15,8 @@ namespace Spume {
 
 class ArtificialViscosity final : public SphViscosity {
  public:
+  // Its name in the registry (ArtificialViscosity.cpp) and in the fused evaluations.
+  static constexpr const char* registeredName = "artificial";
   static inline const Keyword<scalar> alpha{
       "alpha", 0.02, "-", "artificial viscosity coefficient (0.01 to 0.1 for water)", Range::closed(0, 1)};
   explicit ArtificialViscosity(const Dictionary& d) : alpha_(alpha.read(d)) {}

@@ -4,7 +4,7 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphDensityDiffusion, FourtakasDiffusion, "fourtakas",
+SPUME_REGISTER(SphDensityDiffusion, FourtakasDiffusion, FourtakasDiffusion::registeredName,
                "delta-SPH on the dynamic density (Fourtakas et al. 2019)")
 
 }  // namespace Spume

@@ -18,6 +18,8 @@ namespace Spume {
 
 class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
  public:
+  // Its name in the registry (FourtakasDiffusion.cpp) and in the fused evaluations.
+  static constexpr const char* registeredName = "fourtakas";
   using DeltaSphDiffusion::DeltaSphDiffusion;
   using Term = DensityDiffusionTerm<true>;
   // The hydrostatic density of each particle below the highest fluid

@@ -13,6 +13,8 @@ namespace Spume {
 
 class LaminarViscosity final : public SphViscosity {
  public:
+  // Its name in the registry (LaminarViscosity.cpp) and in the fused evaluations.
+  static constexpr const char* registeredName = "laminar";
   explicit LaminarViscosity(const Dictionary&) {}
 
   // The pair term (forEachPair), for this pass and for fused ones.

@@ -9,6 +9,8 @@ namespace Spume {
 
 class MolteniDiffusion final : public DeltaSphDiffusion<MolteniDiffusion> {
  public:
+  // Its name in the registry (MolteniDiffusion.cpp) and in the fused evaluations.
+  static constexpr const char* registeredName = "molteni";
   using DeltaSphDiffusion::DeltaSphDiffusion;
   using Term = DensityDiffusionTerm<false>;
   Term term(const SphContext& c) const { return Term(c, delta_, nullptr); }

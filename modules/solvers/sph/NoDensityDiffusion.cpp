@@ -4,6 +4,6 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphDensityDiffusion, NoDensityDiffusion, "none", "no density diffusion")
+SPUME_REGISTER(SphDensityDiffusion, NoDensityDiffusion, NoDensityDiffusion::registeredName, "no density diffusion")
 
 }  // namespace Spume

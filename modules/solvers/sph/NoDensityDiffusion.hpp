@@ -7,6 +7,8 @@ namespace Spume {
 
 class NoDensityDiffusion final : public SphDensityDiffusion {
  public:
+  // Its name in the registry (NoDensityDiffusion.cpp) and in the fused evaluations.
+  static constexpr const char* registeredName = "none";
   explicit NoDensityDiffusion(const Dictionary&) {}
   // A term that adds nothing: fused evaluations without diffusion.
   struct Term {

@@ -1,7 +1,8 @@
 // The fused evaluations of the rates (SphPressureTerm.hpp), one for each pair
-// of this plugin's viscosity and density-diffusion models. A new model of
-// either family that gives a Term joins by a line here; without one it still
-// works, through its own pass.
+// of this plugin's viscosity and density-diffusion models, generated from the
+// two lists below. A new model of either family that gives a Term joins its
+// list; without one it still works, through its own pass, and a force of
+// another plugin joins the pass as a pair term (SphPairTerm.hpp) instead.
 #include "ArtificialViscosity.hpp"
 #include "FourtakasDiffusion.hpp"
 #include "LaminarViscosity.hpp"
@@ -28,20 +29,28 @@ class FusedRates final : public SphFusedRates {
   const Diffusion& d_;
 };
 
-using ArtificialFourtakas = FusedRates<ArtificialViscosity, FourtakasDiffusion>;
-using ArtificialMolteni = FusedRates<ArtificialViscosity, MolteniDiffusion>;
-using ArtificialNone = FusedRates<ArtificialViscosity, NoDensityDiffusion>;
-using LaminarFourtakas = FusedRates<LaminarViscosity, FourtakasDiffusion>;
-using LaminarMolteni = FusedRates<LaminarViscosity, MolteniDiffusion>;
-using LaminarNone = FusedRates<LaminarViscosity, NoDensityDiffusion>;
+template <class... T>
+struct Models {};
+
+// This plugin's models of each family with a pair term: every viscosity with
+// every density diffusion is one fused evaluation, registered as
+// "viscosity+densityDiffusion" under the names the models are registered by.
+using Viscosities = Models<ArtificialViscosity, LaminarViscosity>;
+using Diffusions = Models<FourtakasDiffusion, MolteniDiffusion, NoDensityDiffusion>;
+
+template <class V, class... D>
+void registerWith(Models<D...>) {
+  (SphFusedRates::Table::add<FusedRates<V, D>>(std::string(V::registeredName) + "+" + D::registeredName,
+                                                 "one pass: pressure, viscosity, density diffusion"),
+   ...);
+}
+template <class... V, class... D>
+bool registerAll(Models<V...>, Models<D...> d) {
+  (registerWith<V>(d), ...);
+  return true;
+}
+[[maybe_unused]] const bool registered = registerAll(Viscosities{}, Diffusions{});
 
 }  // namespace
-
-SPUME_REGISTER(SphFusedRates, ArtificialFourtakas, "artificial+fourtakas", "one pass: pressure, viscosity, diffusion")
-SPUME_REGISTER(SphFusedRates, ArtificialMolteni, "artificial+molteni", "one pass: pressure, viscosity, diffusion")
-SPUME_REGISTER(SphFusedRates, ArtificialNone, "artificial+none", "one pass: pressure, viscosity")
-SPUME_REGISTER(SphFusedRates, LaminarFourtakas, "laminar+fourtakas", "one pass: pressure, viscosity, diffusion")
-SPUME_REGISTER(SphFusedRates, LaminarMolteni, "laminar+molteni", "one pass: pressure, viscosity, diffusion")
-SPUME_REGISTER(SphFusedRates, LaminarNone, "laminar+none", "one pass: pressure, viscosity")
 
 }  // namespace Spume

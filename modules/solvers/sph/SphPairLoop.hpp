@@ -201,7 +201,7 @@ struct SphPairT {
 // for the rest,
 template <class T>
 struct SphSideT {
-  T ux, uy, uz, vx, vy, vz, rho, invRho, P, rhoE, fluid;
+  T ux, uy, uz, vx, vy, vz, rho, invRho, mpOverRho2, rhoE, fluid;
 };
 // and what it adds up for a particle: acceleration and density rate over m rho.
 template <class T>
@@ -296,7 +296,7 @@ struct SphState {
   const label* type;
   label fluid;
   scalar rho0, mass;
-  const scalar *invRho = nullptr, *P = nullptr;
+  const scalar *invRho = nullptr, *mpOverRho2 = nullptr;
   SphState(const SphContext& c, const scalar* hydrostatic)
       : U(c.U->data()->data()),
         Uv(c.Uv->data()->data()),
@@ -318,13 +318,13 @@ struct SphState {
       pp[k] = mass * p[k] * ir[k] * ir[k];
     }
     invRho = ir;
-    P = pp;
+    mpOverRho2 = pp;
   }
   // What the AVX-512 records hold of particle k beside U and Uv (SphRecordA,
   // SphRecordF): 1/rho, m p/rho^2, rho - rhoH, and rho signed by the fluid
   // flag (negative for the rest: a density is never negative).
   struct Derived {
-    scalar invRho, P, rhoE, signedRho;
+    scalar invRho, mpOverRho2, rhoE, signedRho;
     bool fluid;
   };
   Derived derived(std::size_t k) const {
@@ -341,7 +341,7 @@ struct SphState {
             Uv[3 * k + 2],
             rho[k],
             invRho[k],
-            P[k],
+            mpOverRho2[k],
             rho[k] - (rhoH ? rhoH[k] : rho0),
             type[k] == fluid ? scalar(1) : scalar(0)};
   }

@@ -56,10 +56,10 @@ inline constexpr std::size_t simdBatch = 256, simdBatchRows = 64;
 // Whether the rows go through the AVX-512 build (core/simd.hpp).
 inline bool simdPairs() { return useAvx512(); }
 
-// A particle's state in records: in 3D A = (ux uy uz vx vy vz rho P) and
-// B = (1/rho rhoE fluid 0); in 2D A alone, (ux uy vx vy rho' P 1/rho rhoE),
+// A particle's state in records: in 3D A = (ux uy uz vx vy vz rho mpOverRho2) and
+// B = (1/rho rhoE fluid 0); in 2D A alone, (ux uy vx vy rho' mpOverRho2 1/rho rhoE),
 // rho' = rho for fluid, -rho for the rest (a density is never negative: the
-// sign is the fluid flag). P = m p/rho^2, rhoE = rho - rhoH (SphSide).
+// sign is the fluid flag). mpOverRho2 = m p/rho^2, rhoE = rho - rhoH (SphSide).
 // Positions are read where they are.
 struct alignas(64) SphRecordA {
   scalar v[8];
@@ -93,10 +93,10 @@ SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
     for (std::size_t k = lo; k < hi; ++k) {
       const auto d = st.derived(k);
       if constexpr (D == 3) {
-        A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.P}};
+        A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.mpOverRho2}};
         B[k] = {{d.invRho, d.rhoE, d.fluid ? scalar(1) : scalar(0), 0}};
       } else {
-        A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.P, d.invRho, d.rhoE}};
+        A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.mpOverRho2, d.invRho, d.rhoE}};
       }
     }
 }

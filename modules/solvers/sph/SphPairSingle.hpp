@@ -45,10 +45,10 @@ typedef float SphF16 __attribute__((vector_size(64)));
 // Pairs a vector of the single-precision rows.
 inline constexpr std::size_t singleLanes = 16;
 
-// A particle's state in float records: in 2D (ux uy vx vy rho' P 1/rho rhoE),
-// in 3D A = (ux uy uz vx vy vz rho' P) and B = (1/rho rhoE 0 0 0 0 0 0);
+// A particle's state in float records: in 2D (ux uy vx vy rho' mpOverRho2 1/rho rhoE),
+// in 3D A = (ux uy uz vx vy vz rho' mpOverRho2) and B = (1/rho rhoE 0 0 0 0 0 0);
 // rho' = rho for fluid, -rho for the rest (the sign is the fluid flag),
-// P = m p/rho^2, rhoE = rho - rhoH (SphSide).
+// mpOverRho2 = m p/rho^2, rhoE = rho - rhoH (SphSide).
 struct alignas(32) SphRecordF {
   float v[8];
 };
@@ -77,10 +77,10 @@ SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
       const auto f = [](scalar v) { return static_cast<float>(v); };
       if constexpr (D == 3) {
         A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]),
-                 f(d.signedRho), f(d.P)}};
+                 f(d.signedRho), f(d.mpOverRho2)}};
         B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
       } else {
-        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.P), f(d.invRho),
+        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.mpOverRho2), f(d.invRho),
                  f(d.rhoE)}};
       }
     }

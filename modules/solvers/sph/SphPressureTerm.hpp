@@ -17,7 +17,7 @@ struct PressureContinuityTerm {
                                    SphSumsT<T>& sj) const {
     const T fx = p.f * p.dx, fy = p.f * p.dy;
     T d = (a.ux - b.ux) * fx + (a.uy - b.uy) * fy;
-    const T pp = a.P + b.P;
+    const T pp = a.mpOverRho2 + b.mpOverRho2;
     si.ax -= pp * fx;
     si.ay -= pp * fy;
     sj.ax += pp * fx;
