@@ -67,16 +67,11 @@ struct SphBlocks {
   // particles before the first fluid row and of those after the last (the
   // boundary particles, whose rows are empty: they would all go to the
   // first or the last thread's blocks). np: the particles; blocks of
-  // another numbering (not yet built) give an equal split.
-  //
-  // Measured on a flowing 27 k 2D dam break, 2 threads (perf: each thread's
-  // samples in libgomp's wait). Static halves of the particles: the second
-  // thread waited 23% of a step, the first 5% (the first half reaches past
-  // the first thread's blocks, whose pairs the other thread ran, and the
-  // first thread took 2.7 times as long over its records). The blocks' rows
-  // alone (every boundary particle to the last thread): 12% and 10%. These
-  // ranges: 9% each, and 0.94 of the step of the static halves (median of 8
-  // alternating rounds).
+  // another numbering (not yet built) give an equal split. Static halves of
+  // the particles would reach past a thread's blocks into pairs the other
+  // thread ran, and the blocks' rows alone would give every boundary
+  // particle to one thread: both leave one thread waiting for the other
+  // (doc/benchmarks.md).
   using Ranges = SphParticleRanges;
   Ranges share(std::size_t t, std::size_t n, std::size_t np) const {
     if (count() == 0 || rows.back() != np) return {{{np * t / n, np * (t + 1) / n}, {np, np}, {np, np}}};

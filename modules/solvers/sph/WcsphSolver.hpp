@@ -41,12 +41,8 @@
 // pass over its pairs, no search) when a particle has moved half the margin:
 // fewer pairs to test, so the skin sets the cost of the searches alone. The
 // particles are sorted by cell every reorderInterval steps, each sort
-// followed by a search. Skin 0.3 and a sort every 100 steps (session 7)
-// against 0.2 and 50: the 27 k 2D dam break (6,000 steps from rest, 4
-// alternating rounds) spent 0.21-0.27 instead of 0.32-0.39 ms a step on its
-// lists, about 4 % of a step, with 135 searches instead of 179 (120 of them
-// after sorts). (Before the tight list the pair loops read the skin's pairs
-// too, and 0.3 was slower than 0.2.)
+// followed by a search. The defaults (skin 0.3, a sort every 100 steps) are
+// the fastest of those measured on the 2D dam break (doc/benchmarks.md).
 
 // The rates come from one pass over the half list (each pair once, adding
 // to both particles: SphPairLoop.hpp) that does the pressure, the
