@@ -3,9 +3,12 @@ include(GoogleTest)
 # Unit tests: one executable per tests/unit/test*.cpp, so a test file can be
 # built and run alone. Labelled "unit".
 file(GLOB SPUME_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test*.cpp)
+# Sources of a plugin that a test compiles in to reach a class the plugin
+# does not export: SPUME_TEST_SOURCES_<file>.
+set(SPUME_TEST_SOURCES_testSphBlocks ${PROJECT_SOURCE_DIR}/modules/solvers/sph/SphBlocks.cpp)
 foreach(src ${SPUME_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+  add_executable(${name} ${src} ${SPUME_TEST_SOURCES_${name}})
   target_link_libraries(${name} PRIVATE spumeCore GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
   # tests/common: helpers shared by the end-to-end tests (CaseRun.hpp).
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
