@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "CaseRun.hpp"
+#include "core/simd.hpp"
 #include "io/TimeDirectory.hpp"
 
 using namespace Spume;
@@ -30,6 +31,15 @@ RunResult run(const std::string& cmd, const fs::path& caseDir, const std::string
 }
 
 fs::path freshCase(const std::string& source, const std::string& name) { return copyCase(source, name, "spumeSph"); }
+
+// Where useAvx512() is false (a CPU without it, or SPUME_SIMD=off) spumeRun
+// takes the scalar rows whatever pairPrecision says, so a comparison of
+// AVX-512 builds would compare the scalar build with itself and pass.
+const char* const noAvx512 = "no AVX-512 on this CPU (or SPUME_SIMD=off): only the scalar build runs";
+
+// What spumeRun says of the build of its rows (WcsphSolver.cpp).
+const std::string scalarRows = "pairs one at a time", doubleRows = "pairs eight at a time (AVX-512)",
+                  singleRows = "pairs sixteen at a time (AVX-512, single-precision terms)";
 
 }  // namespace
 
@@ -307,17 +317,17 @@ TEST(SphRun, FusedPairLoopEqualsAPassPerModel) {
 // without AVX-512, where only the scalar build runs. (The single-precision
 // build: SinglePrecisionPairsAgreeWithDouble.)
 TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
+  if (!useAvx512()) GTEST_SKIP() << noAvx512;
   std::string log;
   int k = 0;
   for (const Combo& m : combos) {
     for (const std::string fused : {"yes", "no"}) {
       SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " fused " + fused);
       const ParticleSet s = runWith(m, fused, "scalar" + std::to_string(k), "SPUME_SIMD=off", log);
-      EXPECT_NE(log.find("pairs one at a time"), std::string::npos) << log;
+      EXPECT_NE(log.find(scalarRows), std::string::npos) << log;
       const ParticleSet v = runWith(m, fused, "avx512" + std::to_string(k), "", log);
       ++k;
-      if (log.find("pairs eight at a time (AVX-512)") == std::string::npos)
-        GTEST_SKIP() << "no AVX-512 on this CPU: only the scalar build runs";
+      ASSERT_NE(log.find(doubleRows), std::string::npos) << log;
       ASSERT_EQ(v.size(), s.size());
       ASSERT_EQ(v.ids(), s.ids());
       std::cout << m.source << " " << m.viscosity << " " << m.diffusion << " " << m.boundary << " fused " << fused
@@ -340,15 +350,16 @@ TEST(SphRun, Avx512PairsEqualTheScalarPairs) {
 // times the largest, and far below any physical difference (without viscosity U moves
 // by 0.7: FusedPairLoopEqualsAPassPerModel). Skipped without AVX-512.
 TEST(SphRun, SinglePrecisionPairsAgreeWithDouble) {
-  std::string log;
+  if (!useAvx512()) GTEST_SKIP() << noAvx512;
+  std::string logD, logF;
   int k = 0;
   for (const Combo& m : combos) {
     SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary);
-    const ParticleSet d = runWith(m, "yes", "double" + std::to_string(k), "", log, "double");
-    const ParticleSet f = runWith(m, "yes", "single" + std::to_string(k), "", log, "single");
+    const ParticleSet d = runWith(m, "yes", "double" + std::to_string(k), "", logD, "double");
+    const ParticleSet f = runWith(m, "yes", "single" + std::to_string(k), "", logF, "single");
     ++k;
-    if (log.find("pairs sixteen at a time (AVX-512, single-precision terms)") == std::string::npos)
-      GTEST_SKIP() << "no AVX-512 on this CPU: the pair terms are double" << log;
+    ASSERT_NE(logD.find(doubleRows), std::string::npos) << logD;
+    ASSERT_NE(logF.find(singleRows), std::string::npos) << logF;
     ASSERT_EQ(d.size(), f.size());
     const scalar dx = differ(d.positions(), inOrderOf(d, f, f.positions()));
     const scalar du = differ(d.field<Vec3>("U"), inOrderOf(d, f, f.field<Vec3>("U")));
@@ -364,20 +375,32 @@ TEST(SphRun, SinglePrecisionPairsAgreeWithDouble) {
 // The pair loop's row blocks go to whichever thread is free, and their sums
 // are added up in block order (SphBlocks.hpp): the motion is the same to the
 // last bit whatever the thread count, for the three builds of the rows
-// (AVX-512 single and double, scalar) and both wall treatments, 2D and 3D.
+// (AVX-512 single and double, scalar) and both wall treatments, 2D and 3D;
+// the AVX-512 builds are skipped where useAvx512() is false.
 TEST(SphRun, ResultsDoNotDependOnTheThreadCount) {
   std::string log;
   int k = 0;
   for (const std::size_t c : {std::size_t{0}, std::size_t{2}, std::size_t{4}}) {
-    // AVX-512 single and double, and the scalar rows.
-    for (const auto& [precision, simd] :
-         {std::pair<std::string, std::string>{"single", ""}, {"double", ""}, {"double", "SPUME_SIMD=off "}}) {
+    // AVX-512 single and double, and the scalar rows: the pairPrecision,
+    // the environment and what spumeRun says of its rows.
+    struct Build {
+      std::string name, precision, simd, says;
+    };
+    for (const Build& b :
+         {Build{"AVX-512 single", "single", "", singleRows}, Build{"AVX-512 double", "double", "", doubleRows},
+          Build{"scalar", "double", "SPUME_SIMD=off ", scalarRows}}) {
       const Combo& m = combos[c];
-      SCOPED_TRACE(m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " " + precision + " " + simd);
+      const std::string variant = m.source + " " + m.viscosity + " " + m.diffusion + " " + m.boundary + " " + b.name;
+      SCOPED_TRACE(variant);
+      if (b.simd.empty() && !useAvx512()) {
+        std::cout << "[ SKIPPED  ] " << variant << ": " << noAvx512 << "\n";
+        continue;
+      }
       const ParticleSet one =
-          runWith(m, "yes", "threads1_" + std::to_string(k), simd + "OMP_NUM_THREADS=1", log, precision);
+          runWith(m, "yes", "threads1_" + std::to_string(k), b.simd + "OMP_NUM_THREADS=1", log, b.precision);
+      EXPECT_NE(log.find(b.says), std::string::npos) << log;
       const ParticleSet three =
-          runWith(m, "yes", "threads3_" + std::to_string(k), simd + "OMP_NUM_THREADS=3", log, precision);
+          runWith(m, "yes", "threads3_" + std::to_string(k), b.simd + "OMP_NUM_THREADS=3", log, b.precision);
       ++k;
       ASSERT_EQ(one.size(), three.size());
       EXPECT_EQ(one.ids(), three.ids());
@@ -390,11 +413,16 @@ TEST(SphRun, ResultsDoNotDependOnTheThreadCount) {
 
 // Nor on when the Verlet list was built: a larger skin rebuilds it less often
 // and holds more pairs outside the support, yet the sums are the same to the
-// last bit (the pair blocks are fixed by the particles, not by the list).
+// last bit (the pair blocks are fixed by the particles, not by the list),
+// with the AVX-512 single-precision rows (skipped where useAvx512() is
+// false) and the scalar ones.
 TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
-  std::string log;
   for (const std::string simd : {"", "SPUME_SIMD=off "}) {
     SCOPED_TRACE(simd);
+    if (simd.empty() && !useAvx512()) {
+      std::cout << "[ SKIPPED  ] the AVX-512 rows: " << noAvx512 << "\n";
+      continue;
+    }
     std::vector<ParticleSet> runs;
     for (const std::string skin : {"0.05", "0.4"}) {
       const fs::path c = freshCase("sphDamBreak2D", "skin" + skin + (simd.empty() ? "" : "scalar"));
@@ -404,6 +432,7 @@ TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
       ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
       const RunResult r = run(bin + "spumeRun", c, simd + "OMP_NUM_THREADS=2");
       ASSERT_EQ(r.code, 0) << r.out;
+      EXPECT_NE(r.out.find(simd.empty() ? singleRows : scalarRows), std::string::npos) << r.out;
       runs.push_back(readTimeDirectory(c / "0.05"));
       fs::remove_all(c);
     }
@@ -419,7 +448,7 @@ TEST(SphRun, ResultsDoNotDependOnTheNeighbourSkin) {
 // with it and without it (pairMargin 0) the motion is the same to the last
 // bit, in 2D and in 3D.
 TEST(SphRun, PairLoopListGivesTheSameResultsAsTheVerletList) {
-  std::string log;
+  if (!useAvx512()) GTEST_SKIP() << noAvx512 << ": the pair loop's own list is not used";
   for (const std::string source : {"sphDamBreak2D", "sphDamBreak3D"}) {
     for (const std::string precision : {"single", "double"}) {
       SCOPED_TRACE(source + " " + precision);
@@ -433,8 +462,7 @@ TEST(SphRun, PairLoopListGivesTheSameResultsAsTheVerletList) {
         ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
         const RunResult r = run(bin + "spumeRun", c, "OMP_NUM_THREADS=2");
         ASSERT_EQ(r.code, 0) << r.out;
-        if (r.out.find("at a time (AVX-512") == std::string::npos)
-          GTEST_SKIP() << "no AVX-512 on this CPU: the pair loop's own list is not used";
+        ASSERT_NE(r.out.find(precision == "single" ? singleRows : doubleRows), std::string::npos) << r.out;
         if (margin != "0") {
           EXPECT_NE(r.out.find("builds of the pair loop's list"), std::string::npos) << r.out;
         }
