@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "core/simd.hpp"
@@ -124,17 +125,21 @@ TEST(Kernels, ListCallsMatchSingleEvaluationsAndAreAntisymmetric) {
 // support radii, the radius itself included.
 template <class Check>
 void forEachSphKernelBuild(const Check& check) {
-  for (const bool avx512 : {true, false})
+  const bool haveAvx512 = useAvx512();
+  if (!haveAvx512) std::cout << "[ SKIPPED  ] the AVX-512 row calls: no AVX-512 here (or SPUME_SIMD=off)\n";
+  for (const bool avx512 : {true, false}) {
+    if (avx512 && !haveAvx512) continue;
     for (const std::string& type : sphKernels())
       for (int dim : {2, 3}) {
         allowAvx512(avx512);
-        SCOPED_TRACE(type + " " + std::to_string(dim) + "D" + (avx512 && useAvx512() ? " AVX-512" : ""));
+        SCOPED_TRACE(type + " " + std::to_string(dim) + "D" + (avx512 ? " AVX-512" : ""));
         auto k = makeKernel(type, dim, 0.1);
         std::vector<scalar> r2;
         for (int a = 0; a <= 130; ++a) r2.push_back(std::pow(a / 100.0 * k->radius(), 2));
         check(*k, r2);
-        allowAvx512(true);
+        allowAvx512(haveAvx512);
       }
+  }
 }
 
 // values (the row call of wcsph's pair loops): from squared distances

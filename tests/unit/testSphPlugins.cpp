@@ -77,7 +77,8 @@ TEST(SphPlugins, APairTermFromAnotherPluginJoinsThePassInEveryBuild) {
     const fs::path ref = tank(b.name + "Reference"), pushed = tank(b.name + "Pushed");
     withTerms(pushed, "50");
     for (const auto& c : {ref, pushed}) {
-      if (!b.precision.empty()) std::ofstream(c / "system/schemes", std::ios::app) << "pairPrecision " << b.precision << ";\n";
+      if (!b.precision.empty())
+        std::ofstream(c / "system/schemes", std::ios::app) << "pairPrecision " << b.precision << ";\n";
       ASSERT_EQ(runWithTestPlugins("spumeGen", c).code, 0);
     }
     const RunResult r0 = runWithTestPlugins("spumeRun", ref, b.env);

@@ -4,6 +4,7 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphViscosity, ArtificialViscosity, ArtificialViscosity::registeredName, "Monaghan (1992) artificial viscosity")
+SPUME_REGISTER(SphViscosity, ArtificialViscosity, ArtificialViscosity::registeredName,
+               "Monaghan (1992) artificial viscosity")
 
 }  // namespace Spume

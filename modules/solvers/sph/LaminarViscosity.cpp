@@ -4,6 +4,7 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphViscosity, LaminarViscosity, LaminarViscosity::registeredName, "laminar viscosity (Morris, Fox & Zhu 1997)")
+SPUME_REGISTER(SphViscosity, LaminarViscosity, LaminarViscosity::registeredName,
+               "laminar viscosity (Morris, Fox & Zhu 1997)")
 
 }  // namespace Spume

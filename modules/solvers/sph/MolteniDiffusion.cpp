@@ -4,6 +4,7 @@
 
 namespace Spume {
 
-SPUME_REGISTER(SphDensityDiffusion, MolteniDiffusion, MolteniDiffusion::registeredName, "delta-SPH (Molteni & Colagrossi 2009)")
+SPUME_REGISTER(SphDensityDiffusion, MolteniDiffusion, MolteniDiffusion::registeredName,
+               "delta-SPH (Molteni & Colagrossi 2009)")
 
 }  // namespace Spume

@@ -12,11 +12,10 @@
 // x_ij = x_i - x_j and kernel values, with grad_i W_ij = f x_ij, f = w'(r)/r.
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
-
-#include <array>
 
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourList.hpp"

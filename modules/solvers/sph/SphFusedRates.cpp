@@ -41,7 +41,7 @@ using Diffusions = Models<FourtakasDiffusion, MolteniDiffusion, NoDensityDiffusi
 template <class V, class... D>
 void registerWith(Models<D...>) {
   (SphFusedRates::Table::add<FusedRates<V, D>>(std::string(V::registeredName) + "+" + D::registeredName,
-                                                 "one pass: pressure, viscosity, density diffusion"),
+                                               "one pass: pressure, viscosity, density diffusion"),
    ...);
 }
 template <class... V, class... D>

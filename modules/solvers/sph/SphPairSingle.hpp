@@ -80,8 +80,8 @@ SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
                  f(d.signedRho), f(d.mpOverRho2)}};
         B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
       } else {
-        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.mpOverRho2), f(d.invRho),
-                 f(d.rhoE)}};
+        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.mpOverRho2),
+                 f(d.invRho), f(d.rhoE)}};
       }
     }
 }

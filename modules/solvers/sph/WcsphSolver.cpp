@@ -166,7 +166,7 @@ void WcsphSolver::initialise() {
            << (fused_ ? "one pass over the pairs (" + fusedName_ + pairTermNames_ + ")"
                       : "a pass over the pairs per model (the first with pressure" + pairTermNames_ + ")")
            << (!detail::simdPairs() ? ", pairs one at a time"
-               : loop_.singlePairs   ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
+               : loop_.singlePairs  ? ", pairs sixteen at a time (AVX-512, single-precision terms)"
                                     : ", pairs eight at a time (AVX-512)")
            << "\n";
   equationOfState();
@@ -556,8 +556,8 @@ struct PairTermRows {
   bool needsW() const { return term.needsW(); }
   template <int D>
   void row(const SphRow& r) {
-    term.rows(c, SphPairChunk{r.i, r.n, r.j, r.dx, r.dy, D == 3 ? r.dz : nullptr, r.r2, term.needsW() ? r.w : nullptr,
-                              r.f});
+    term.rows(
+        c, SphPairChunk{r.i, r.n, r.j, r.dx, r.dy, D == 3 ? r.dz : nullptr, r.r2, term.needsW() ? r.w : nullptr, r.f});
   }
 };
 }  // namespace

@@ -147,7 +147,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   long builds_ = 0;
   bool restarted_ = false;
   std::vector<scalar> drhodt_;
-  SphBlocks blocks_;  // SphPairLoopState::blocks
+  SphBlocks blocks_;       // SphPairLoopState::blocks
   SphPairLoopState loop_;  // SphContext::loop
   // SphContext::tight: valid while no fluid particle has moved half of
   // pairMargin_ (kernel radii) since xTight_.
