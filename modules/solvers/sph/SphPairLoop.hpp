@@ -69,6 +69,7 @@
 #include "SphBlocks.hpp"
 #include "SphContext.hpp"
 #include "SphPairTerm.hpp"
+#include "SphRecords.hpp"
 #include "core/error.hpp"
 #include "numerics/Kernel.hpp"
 
@@ -194,15 +195,7 @@ template <class T>
 struct SphPairT {
   T dx, dy, dz, r2, f;
 };
-// of each particle: velocity, viscous velocity (walls: the wall model's),
-// density, 1/rho, m p/rho^2, the density over the hydrostatic one of the
-// fourtakas diffusion, rho - rhoH (over rho0 where no term gives rhoH: small,
-// so that single-precision lanes keep its differences), and 1 for fluid, 0
-// for the rest,
-template <class T>
-struct SphSideT {
-  T ux, uy, uz, vx, vy, vz, rho, invRho, mpOverRho2, rhoE, fluid;
-};
+// of each particle: SphSideT (SphRecords.hpp),
 // and what it adds up for a particle: acceleration and density rate over m rho.
 template <class T>
 struct SphSumsT {
@@ -288,71 +281,40 @@ const scalar* hydrostaticOf(const Term& t) {
     return nullptr;
 }
 
-// The particle state the pair terms read, as forEachPair finds it; 1/rho
-// and m p/rho^2 once a particle, not once a pair (into arrays of the calling
-// thread for the scalar loop; the AVX-512 one puts them in its records).
-struct SphState {
-  const scalar *U, *Uv, *rho, *p, *rhoH;
-  const label* type;
-  label fluid;
-  scalar rho0, mass;
-  const scalar *invRho = nullptr, *mpOverRho2 = nullptr;
-  SphState(const SphContext& c, const scalar* hydrostatic)
-      : U(c.U->data()->data()),
-        Uv(c.Uv->data()->data()),
-        rho(c.rho->data()),
-        p(c.p->data()),
-        rhoH(hydrostatic),
-        type(c.type->data()),
-        fluid(c.fluid),
-        rho0(c.rho0),
-        mass(c.mass) {}
-  void perParticle(std::size_t np) {
-    static thread_local std::vector<scalar> a, b;
-    a.resize(np);
-    b.resize(np);
-    scalar *ir = a.data(), *pp = b.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < np; ++k) {
-      ir[k] = 1 / rho[k];
-      pp[k] = mass * p[k] * ir[k] * ir[k];
-    }
-    invRho = ir;
-    mpOverRho2 = pp;
-  }
-  // What the AVX-512 records hold of particle k beside U and Uv (SphRecordA,
-  // SphRecordF): 1/rho, m p/rho^2, rho - rhoH, and rho signed by the fluid
-  // flag (negative for the rest: a density is never negative).
-  struct Derived {
-    scalar invRho, mpOverRho2, rhoE, signedRho;
-    bool fluid;
-  };
-  Derived derived(std::size_t k) const {
-    const scalar ir = 1 / rho[k];
-    const bool f = type[k] == fluid;
-    return {ir, mass * p[k] * ir * ir, rho[k] - (rhoH ? rhoH[k] : rho0), f ? rho[k] : -rho[k], f};
-  }
-  SphSide side(std::size_t k) const {
-    return {U[3 * k],
-            U[3 * k + 1],
-            U[3 * k + 2],
-            Uv[3 * k],
-            Uv[3 * k + 1],
-            Uv[3 * k + 2],
-            rho[k],
-            invRho[k],
-            mpOverRho2[k],
-            rho[k] - (rhoH ? rhoH[k] : rho0),
-            type[k] == fluid ? scalar(1) : scalar(0)};
-  }
-};
+// The records of doubles of every particle from the state the terms read
+// (SphRecords.hpp), for the scalar rows and the AVX-512 double ones (whose
+// simdRecords inlines it into a function compiled for AVX-512).
+template <int D>
+[[gnu::always_inline]] inline void writeDoubleRecords(const SphContext& c, const SphState& st) {
+  SphRecords& R = doubleRecordStore();
+  const std::size_t np = c.x->size();
+  R.a.resize(np);
+  R.b.resize(D == 3 ? np : 0);
+  SphRecordA* A = R.a.data();
+  SphRecordB* B = R.b.data();
+#pragma omp parallel
+  for (const auto& [lo, hi] : sphThreadRanges(c.loop, static_cast<std::size_t>(omp_get_thread_num()),
+                                              static_cast<std::size_t>(omp_get_num_threads()), np))
+    for (std::size_t k = lo; k < hi; ++k) packRecord<D, scalar, 4>(st, k, A[k].v, D == 3 ? B[k].v : nullptr);
+}
+template <int D>
+void scalarRecords(const SphContext& c, const SphState& st) {
+  writeDoubleRecords<D>(c, st);
+}
 
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
 // terms, one pair at a time; the sums into the block's slots in S. Returns
 // the pairs inside the support.
 template <int D, class... Terms>
-std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t lo, std::size_t hi, SphRow& r,
-                           SphSums* S, const Terms&... terms) {
+std::size_t pairRowsScalar(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, SphSums* S,
+                           const Terms&... terms) {
+  const SphRecords& R = doubleRecordStore();
+  const SphRecordA* A = R.a.data();
+  const SphRecordB* B = R.b.data();
+  const auto side = [&](std::size_t k) {
+    const SphRecordSlots<D> g{A[k], D == 3 ? B + k : nullptr};
+    return SPUME_SPH_SIDE_FROM_SLOTS(scalar, g);
+  };
   const label* slot = c.loop->blocks->slot.data();
   const label* rowSlot = c.loop->blocks->rowSlot.data();
   const PairIndex& L = *c.halfPairs;
@@ -366,12 +328,12 @@ std::size_t pairRowsScalar(const SphContext& c, const SphState& st, std::size_t 
     if (m == 0) continue;
     c.kernel->values(r.r2, m, nullptr, r.f);
     inside += m;
-    const SphSide a = st.side(i);
+    const SphSide a = side(i);
     SphSumsT<scalar> si;
     for (std::size_t q = 0; q < m; ++q) {
       const label j = r.j[q];
       const SphPair p{r.dx[q], r.dy[q], D == 3 ? r.dz[q] : scalar(0), r.r2[q], r.f[q]};
-      const SphSide b = st.side(static_cast<std::size_t>(j));
+      const SphSide b = side(static_cast<std::size_t>(j));
       SphSumsT<scalar> sj;
       (terms.template pair<D>(a, b, p, si, sj), ...);
       SphSums& t = S[r.slot[q]];
@@ -456,7 +418,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
   else if (simd)
     simdRecords<D>(c, st);
   else
-    st.perParticle(np);
+    scalarRecords<D>(c, st);
   std::vector<SphSums>& slots = blockSums();
   std::vector<SphSumsF>& slotsF = blockSumsF();
   if (!single && slots.size() < K.slots()) slots.resize(K.slots() + K.slots() / 8);
@@ -490,7 +452,7 @@ SphPassResult forEachPairD(const SphContext& c, SphSumsTo mode, std::vector<Vec3
         const label spare = static_cast<label>(K.offset[b + 1] - sphSpareSlots);
         inside += single ? pairRowsSingle<D>(c, lo, hi, SF, spare, terms...)
                   : simd ? pairRowsSimd<D>(c, lo, hi, r, S, spare, terms...)
-                         : pairRowsScalar<D>(c, st, lo, hi, r, S, terms...);
+                         : pairRowsScalar<D>(c, lo, hi, r, S, terms...);
         if (withPairTerms) {
           if (single)
             pairTermRows<D>(c, lo, hi, r, SF);

@@ -6,7 +6,7 @@
 // Why not let the compiler vectorise the scalar loop: the j data would come
 // through gathers, which on this kind of CPU load no faster than one element
 // every two cycles, and a row has 10-20 pairs. Here each particle's state is
-// written once an evaluation into records (SphRecordA, B below); eight
+// written once an evaluation into records (SphRecords.hpp); eight
 // records load as eight vectors and a transposition in registers turns them
 // into eight lanes of each field. The j sums go back the same way: four
 // fields transposed into eight 32-byte sums, each added to its particle (in
@@ -56,49 +56,10 @@ inline constexpr std::size_t simdBatch = 256, simdBatchRows = 64;
 // Whether the rows go through the AVX-512 build (core/simd.hpp).
 inline bool simdPairs() { return useAvx512(); }
 
-// A particle's state in records: in 3D A = (ux uy uz vx vy vz rho mpOverRho2) and
-// B = (1/rho rhoE fluid 0); in 2D A alone, (ux uy vx vy rho' mpOverRho2 1/rho rhoE),
-// rho' = rho for fluid, -rho for the rest (a density is never negative: the
-// sign is the fluid flag). mpOverRho2 = m p/rho^2, rhoE = rho - rhoH (SphSide).
-// Positions are read where they are.
-struct alignas(64) SphRecordA {
-  scalar v[8];
-};
-struct alignas(32) SphRecordB {
-  scalar v[4];
-};
-struct SphRecords {
-  std::vector<SphRecordA> a;
-  std::vector<SphRecordB> b;
-};
-// Written by the calling thread before the rows run, read by all.
-inline SphRecords& simdRecordStore() {
-  static SphRecords r;
-  return r;
-}
-
-// The records of every particle from the state the terms read.
-template <int D, class State>
-SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const State& st) {
-  SphRecords& R = simdRecordStore();
-  const std::size_t np = c.x->size();
-  R.a.resize(np);
-  R.b.resize(D == 3 ? np : 0);
-  SphRecordA* A = R.a.data();
-  SphRecordB* B = R.b.data();
-  const scalar *U = st.U, *Uv = st.Uv, *rho = st.rho;
-#pragma omp parallel
-  for (const auto& [lo, hi] : sphThreadRanges(c.loop, static_cast<std::size_t>(omp_get_thread_num()),
-                                              static_cast<std::size_t>(omp_get_num_threads()), np))
-    for (std::size_t k = lo; k < hi; ++k) {
-      const auto d = st.derived(k);
-      if constexpr (D == 3) {
-        A[k] = {{U[3 * k], U[3 * k + 1], U[3 * k + 2], Uv[3 * k], Uv[3 * k + 1], Uv[3 * k + 2], rho[k], d.mpOverRho2}};
-        B[k] = {{d.invRho, d.rhoE, d.fluid ? scalar(1) : scalar(0), 0}};
-      } else {
-        A[k] = {{U[3 * k], U[3 * k + 1], Uv[3 * k], Uv[3 * k + 1], d.signedRho, d.mpOverRho2, d.invRho, d.rhoE}};
-      }
-    }
+// The records of every particle (SphRecords.hpp), compiled for AVX-512.
+template <int D>
+SPUME_AVX512_TARGET void simdRecords(const SphContext& c, const SphState& st) {
+  writeDoubleRecords<D>(c, st);
 }
 
 #ifdef SPUME_AVX512_BUILD
@@ -231,58 +192,55 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
   return n;
 }
 
+// Slots of records in eight lanes (SphRecords.hpp: unpackSide): those of
+// one particle in every lane (i's side), or of eight particles transposed.
+template <int D>
+struct SphLaneSlots {
+  using T = SphV8;
+  const __m512d* a;  // record A's slots
+  const __m512d* b;  // record B's (3D)
+  template <SphSlot S>
+  SPUME_AVX512_TARGET [[gnu::always_inline]] SphV8 slot() const {
+    constexpr int ia = slotInA<D, S>(), ib = slotInB<D, S>();
+    if constexpr (ia >= 0)
+      return a[ia];
+    else if constexpr (ib >= 0)
+      return b[ib];
+    else
+      return _mm512_setzero_pd();
+  }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphV8 abs(SphV8 v) { return _mm512_abs_pd(v); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphV8 flag(SphV8 v) {
+    return _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ), _mm512_set1_pd(1.0));
+  }
+};
+
 // The side of particle i in every lane.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(const SphRecordA& a,
                                                                                 const SphRecordB* b) {
-  const scalar* v = a.v;
-#define SPUME_ALL(s) _mm512_set1_pd(s)
+  __m512d va[8], vb[4];
+  for (int k = 0; k < 8; ++k) va[k] = _mm512_set1_pd(a.v[k]);
   if constexpr (D == 3)
-    return {SPUME_ALL(v[0]), SPUME_ALL(v[1]),    SPUME_ALL(v[2]),   SPUME_ALL(v[3]),
-            SPUME_ALL(v[4]), SPUME_ALL(v[5]),    SPUME_ALL(v[6]),   SPUME_ALL(b->v[0]),
-            SPUME_ALL(v[7]), SPUME_ALL(b->v[1]), SPUME_ALL(b->v[2])};
-  else
-    return {SPUME_ALL(v[0]),
-            SPUME_ALL(v[1]),
-            _mm512_setzero_pd(),
-            SPUME_ALL(v[2]),
-            SPUME_ALL(v[3]),
-            _mm512_setzero_pd(),
-            SPUME_ALL(std::abs(v[4])),
-            SPUME_ALL(v[6]),
-            SPUME_ALL(v[5]),
-            SPUME_ALL(v[7]),
-            SPUME_ALL(v[4] > 0 ? 1.0 : 0.0)};
-#undef SPUME_ALL
+    for (int k = 0; k < 4; ++k) vb[k] = _mm512_set1_pd(b->v[k]);
+  const SphLaneSlots<D> g{va, vb};
+  return SPUME_SPH_SIDE_FROM_SLOTS(SphV8, g);
 }
 
 // The sides of particles j[0..7], one a lane.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(const SphRecordA* A, const SphRecordB* B,
                                                                             const label* j) {
-  __m512d a[8];
+  __m512d a[8], b[4];
   for (int l = 0; l < 8; ++l) a[l] = _mm512_load_pd(A[j[l]].v);
   transpose8(a);
   if constexpr (D == 3) {
     __m256d rb[8];
     for (int l = 0; l < 8; ++l) rb[l] = _mm256_load_pd(B[j[l]].v);
-    __m512d b[4];
     transpose4(rb, b);
-    return {a[0], a[1], a[2], a[3], a[4], a[5], a[6], b[0], a[7], b[1], b[2]};
-  } else {
-    const __mmask8 fluid = _mm512_cmp_pd_mask(a[4], _mm512_setzero_pd(), _CMP_GT_OQ);
-    return {a[0],
-            a[1],
-            _mm512_setzero_pd(),
-            a[2],
-            a[3],
-            _mm512_setzero_pd(),
-            _mm512_abs_pd(a[4]),
-            a[6],
-            a[5],
-            a[7],
-            _mm512_maskz_mov_pd(fluid, _mm512_set1_pd(1.0))};
   }
+  const SphLaneSlots<D> g{a, b};
+  return SPUME_SPH_SIDE_FROM_SLOTS(SphV8, g);
 }
 
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
@@ -303,7 +261,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
   const std::size_t* off = L.offsets.data();
   const label* jp = L.j.data();
   const scalar r2max = c.kernel->radius() * c.kernel->radius();
-  const SphRecords& R = simdRecordStore();
+  const SphRecords& R = doubleRecordStore();
   const SphRecordA* A = R.a.data();
   const SphRecordB* B = R.b.data();
   const Vec3* X = c.x->data();
@@ -444,8 +402,8 @@ namespace Spume::detail {
 inline bool buildTightList(const SphContext&, scalar, SphTightList&) { return false; }
 
 // No AVX-512 build here: the single-precision rows are never called either.
-template <int D, class State>
-void singleRecords(const SphContext&, const State&) {}
+template <int D>
+void singleRecords(const SphContext&, const SphState&) {}
 template <int D, class... Terms>
 std::size_t pairRowsSingle(const SphContext&, std::size_t, std::size_t, SphSumsF*, label, const Terms&...) {
   return 0;

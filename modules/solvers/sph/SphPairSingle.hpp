@@ -45,10 +45,8 @@ typedef float SphF16 __attribute__((vector_size(64)));
 // Pairs a vector of the single-precision rows.
 inline constexpr std::size_t singleLanes = 16;
 
-// A particle's state in float records: in 2D (ux uy vx vy rho' mpOverRho2 1/rho rhoE),
-// in 3D A = (ux uy uz vx vy vz rho' mpOverRho2) and B = (1/rho rhoE 0 0 0 0 0 0);
-// rho' = rho for fluid, -rho for the rest (the sign is the fluid flag),
-// mpOverRho2 = m p/rho^2, rhoE = rho - rhoH (SphSide).
+// A particle's state in float records, laid out as SphRecords.hpp declares:
+// A, and in 3D B (its unused slots zero).
 struct alignas(32) SphRecordF {
   float v[8];
 };
@@ -60,30 +58,18 @@ inline SphRecordsF& singleRecordStore() {
   return r;
 }
 
-template <int D, class State>
-SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const State& st) {
+template <int D>
+SPUME_AVX512_TARGET void singleRecords(const SphContext& c, const SphState& st) {
   SphRecordsF& R = singleRecordStore();
   const std::size_t np = c.x->size();
   R.a.resize(np);
   R.b.resize(D == 3 ? np : 0);
   SphRecordF* A = R.a.data();
   SphRecordF* B = R.b.data();
-  const scalar *U = st.U, *Uv = st.Uv;
 #pragma omp parallel
   for (const auto& [lo, hi] : sphThreadRanges(c.loop, static_cast<std::size_t>(omp_get_thread_num()),
                                               static_cast<std::size_t>(omp_get_num_threads()), np))
-    for (std::size_t k = lo; k < hi; ++k) {
-      const auto d = st.derived(k);
-      const auto f = [](scalar v) { return static_cast<float>(v); };
-      if constexpr (D == 3) {
-        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(U[3 * k + 2]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(Uv[3 * k + 2]),
-                 f(d.signedRho), f(d.mpOverRho2)}};
-        B[k] = {{f(d.invRho), f(d.rhoE), 0, 0, 0, 0, 0, 0}};
-      } else {
-        A[k] = {{f(U[3 * k]), f(U[3 * k + 1]), f(Uv[3 * k]), f(Uv[3 * k + 1]), f(d.signedRho), f(d.mpOverRho2),
-                 f(d.invRho), f(d.rhoE)}};
-      }
-    }
+    for (std::size_t k = lo; k < hi; ++k) packRecord<D, float, 8>(st, k, A[k].v, D == 3 ? B[k].v : nullptr);
 }
 
 // Sixteen records of eight floats, r[k] = (record of lane k | of lane k + 8),
@@ -115,63 +101,60 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void loadRecordsF(const SphRec
     r[k] = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(R[j[k]].v)), _mm256_load_ps(R[j[k + 8]].v), 1);
 }
 
+// Slots of float records in sixteen lanes (SphRecords.hpp: unpackSide).
+template <int D>
+struct SphLaneSlotsF {
+  using T = SphF16;
+  const __m512* a;  // record A's slots
+  const __m512* b;  // record B's used slots (3D)
+  template <SphSlot S>
+  SPUME_AVX512_TARGET [[gnu::always_inline]] SphF16 slot() const {
+    constexpr int ia = slotInA<D, S>(), ib = slotInB<D, S>();
+    if constexpr (ia >= 0)
+      return a[ia];
+    else if constexpr (ib >= 0)
+      return b[ib];
+    else
+      return _mm512_setzero_ps();
+  }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphF16 abs(SphF16 v) { return _mm512_abs_ps(v); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphF16 flag(SphF16 v) {
+    return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(v, _mm512_setzero_ps(), _CMP_GT_OQ), _mm512_set1_ps(1.0f));
+  }
+};
+
 // The sides of particles j[0..15], one a lane.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphF16> loadSidesF(const SphRecordF* A, const SphRecordF* B,
                                                                               const label* j) {
-  __m512 a[8];
+  __m512 a[8], b[2];
   loadRecordsF(A, j, a);
   transpose16x8(a);
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
   if constexpr (D == 3) {
-    // B: its first two fields only (the first stages of transpose16x8).
-    __m512 b[8];
-    loadRecordsF(B, j, b);
-    const __m512 t0 = _mm512_unpacklo_ps(b[0], b[1]), t2 = _mm512_unpacklo_ps(b[2], b[3]);
-    const __m512 t4 = _mm512_unpacklo_ps(b[4], b[5]), t6 = _mm512_unpacklo_ps(b[6], b[7]);
+    // B: the slots the layout uses (the first stages of transpose16x8).
+    static_assert(SphLayout<3>::b.size() == 2);
+    __m512 r[8];
+    loadRecordsF(B, j, r);
+    const __m512 t0 = _mm512_unpacklo_ps(r[0], r[1]), t2 = _mm512_unpacklo_ps(r[2], r[3]);
+    const __m512 t4 = _mm512_unpacklo_ps(r[4], r[5]), t6 = _mm512_unpacklo_ps(r[6], r[7]);
     const __m512i lo = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
-    const __m512 ir = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0x44), lo, _mm512_shuffle_ps(t4, t6, 0x44));
-    const __m512 e = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0xEE), lo, _mm512_shuffle_ps(t4, t6, 0xEE));
-    const __mmask16 fluid = _mm512_cmp_ps_mask(a[6], zero, _CMP_GT_OQ);
-    return {a[0], a[1], a[2], a[3], a[4], a[5], _mm512_abs_ps(a[6]), ir, a[7], e, _mm512_maskz_mov_ps(fluid, one)};
-  } else {
-    const __mmask16 fluid = _mm512_cmp_ps_mask(a[4], zero, _CMP_GT_OQ);
-    return {a[0], a[1], zero, a[2], a[3], zero, _mm512_abs_ps(a[4]), a[6], a[5], a[7], _mm512_maskz_mov_ps(fluid, one)};
+    b[0] = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0x44), lo, _mm512_shuffle_ps(t4, t6, 0x44));
+    b[1] = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0xEE), lo, _mm512_shuffle_ps(t4, t6, 0xEE));
   }
+  const SphLaneSlotsF<D> g{a, b};
+  return SPUME_SPH_SIDE_FROM_SLOTS(SphF16, g);
 }
 
 // The side of particle i in every lane.
 template <int D>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphF16> broadcastSideF(const SphRecordF& a,
                                                                                   const SphRecordF* b) {
-  const float* v = a.v;
-#define SPUME_ALLF(s) _mm512_set1_ps(s)
-  const __m512 zero = _mm512_setzero_ps();
+  __m512 va[8], vb[2];
+  for (int k = 0; k < 8; ++k) va[k] = _mm512_set1_ps(a.v[k]);
   if constexpr (D == 3)
-    return {SPUME_ALLF(v[0]),
-            SPUME_ALLF(v[1]),
-            SPUME_ALLF(v[2]),
-            SPUME_ALLF(v[3]),
-            SPUME_ALLF(v[4]),
-            SPUME_ALLF(v[5]),
-            SPUME_ALLF(std::abs(v[6])),
-            SPUME_ALLF(b->v[0]),
-            SPUME_ALLF(v[7]),
-            SPUME_ALLF(b->v[1]),
-            SPUME_ALLF(v[6] > 0 ? 1.0f : 0.0f)};
-  else
-    return {SPUME_ALLF(v[0]),
-            SPUME_ALLF(v[1]),
-            zero,
-            SPUME_ALLF(v[2]),
-            SPUME_ALLF(v[3]),
-            zero,
-            SPUME_ALLF(std::abs(v[4])),
-            SPUME_ALLF(v[6]),
-            SPUME_ALLF(v[5]),
-            SPUME_ALLF(v[7]),
-            SPUME_ALLF(v[4] > 0 ? 1.0f : 0.0f)};
-#undef SPUME_ALLF
+    for (int k = 0; k < 2; ++k) vb[k] = _mm512_set1_ps(b->v[k]);
+  const SphLaneSlotsF<D> g{va, vb};
+  return SPUME_SPH_SIDE_FROM_SLOTS(SphF16, g);
 }
 
 // The sixteen lanes of (ax, ay, az, r) as sixteen quads: q[l] = lane l of each.
