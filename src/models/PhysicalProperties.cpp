@@ -19,7 +19,12 @@ const auto maxVelocityKw =
 PhysicalProperties::PhysicalProperties(const Dictionary& props)
     : rho(rhoKw.read(props)), nu(nuKw.read(props)), g(gKw.read(props)) {}
 
-std::vector<KeywordInfo> PhysicalProperties::keywords() { return {rhoKw.info(), nuKw.info(), gKw.info()}; }
+std::vector<KeywordInfo> PhysicalProperties::keywords() {
+  return {rhoKw.info(),
+          nuKw.info(),
+          gKw.info(),
+          {"bodyForces", "none", "-", "name { type uniform|oscillating; ... } (spumeInfo -family bodyForce)", ""}};
+}
 
 scalar PhysicalProperties::soundSpeed(const Dictionary& props, const char* solver) {
   if (props.found("soundSpeed")) return soundSpeedKw.read(props, 0);

@@ -55,6 +55,7 @@ scalar MpsBase::maxRadius(const Case& c) {
 
 MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.dimension(), 1.0) {
   const PhysicalProperties phys(c.dict("constant/physicalProperties"));
+  bodyForces_ = BodyForce::list(c.dict("constant/physicalProperties"));
   rho_ = phys.rho;
   nu_ = phys.nu;
   g_ = phys.g;
@@ -220,8 +221,12 @@ void MpsBase::explicitStep() {
   // The forces first: their largest acceleration enters the body-force
   // limit of the next step (stableDeltaT).
   accel_.assign(np, Vec3::Zero());
-  if (!forces_.empty()) {
+  if (!forces_.empty() || !bodyForces_.empty()) {
     for (const auto& f : forces_) f->addAcceleration(ctx_, accel_);
+    moves_.resize(np);
+    for (std::size_t i = 0; i < np; ++i) moves_[i] = type[i] == fluid;
+    // The scene's accelerations at the start of the step.
+    addBodyForces(bodyForces_, case_.time().value() - dt, x, moves_, accel_);
     scalar a2 = 0;
     for (std::size_t i = 0; i < np; ++i)
       if (type[i] == fluid) a2 = std::max(a2, accel_[i].squaredNorm());

@@ -23,6 +23,7 @@
 #include "MpsContext.hpp"
 #include "MpsOptions.hpp"
 #include "core/PhaseTimer.hpp"
+#include "models/BodyForce.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/ParticleSolver.hpp"
@@ -63,6 +64,8 @@ class MpsBase : public ParticleSolver {
   std::unique_ptr<MpsWall> wall_;
   std::unique_ptr<MpsViscosity> viscosity_;
   std::vector<std::unique_ptr<MpsForce>> forces_;
+  std::vector<std::unique_ptr<BodyForce>> bodyForces_;  // constant/physicalProperties bodyForces
+  std::vector<char> moves_;                             // fluid, for the body forces
   NeighbourSearch search_;
   NeighbourList list_;
   std::vector<scalar> wN_, wG_, wL_, lapCoeff_;

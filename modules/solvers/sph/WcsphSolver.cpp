@@ -55,6 +55,7 @@ WcsphSolver::WcsphSolver(Case& c)
   const Dictionary& props = c.dict("constant/physicalProperties");
   ctx_.dim = c.dimension();
   const PhysicalProperties phys(props);
+  bodyForces_ = BodyForce::list(props);
   ctx_.rho0 = phys.rho;
   ctx_.nu = phys.nu;
   ctx_.g = phys.g;
@@ -538,6 +539,13 @@ void WcsphSolver::computeRates() {
     diffusion_->add(ctx_, drhodt_);
     // The largest acceleration once the models have added theirs.
 #pragma omp parallel for schedule(static) reduction(max : a2)
+    for (std::size_t i = 0; i < np; ++i)
+      if (moves_[i]) a2 = std::max(a2, dUdt_[i].squaredNorm());
+  }
+  if (!bodyForces_.empty()) {
+    // The scene's accelerations, at the start of the step.
+    addBodyForces(bodyForces_, c_.time().value() - c_.time().deltaT(), p.positions(), moves_, dUdt_);
+    a2 = 0;
     for (std::size_t i = 0; i < np; ++i)
       if (moves_[i]) a2 = std::max(a2, dUdt_[i].squaredNorm());
   }

@@ -58,6 +58,7 @@
 #include "SphPressureTerm.hpp"
 #include "XsphCorrection.hpp"
 #include "core/PhaseTimer.hpp"
+#include "models/BodyForce.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/ParticleSolver.hpp"
@@ -131,7 +132,8 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   // pass of each evaluation (SphPairTerm.hpp).
   std::vector<std::unique_ptr<SphPairTerm>> pairTerms_;
   std::vector<const SphPairTerm*> pairTermList_;
-  std::string pairTermNames_;  // " + name" each, for the log
+  std::string pairTermNames_;                           // " + name" each, for the log
+  std::vector<std::unique_ptr<BodyForce>> bodyForces_;  // constant/physicalProperties bodyForces
   word fusedName_;
   NeighbourSearch search_;
   NeighbourSearch orderSearch_;  // the cell order of reorderParticles
