@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "registry/selectModel.hpp"
+
 namespace Spume {
 
 std::vector<std::unique_ptr<BodyForce>> BodyForce::list(const Dictionary& props) {
-  std::vector<std::unique_ptr<BodyForce>> forces;
-  const Dictionary* d = props.findDict("bodyForces");
-  if (!d) return forces;
-  for (const auto& e : d->entries()) {
-    if (!e->isDict()) throw FatalIOError("bodyForces: '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
-    e->markUsed();
-    forces.push_back(Table::New(e->dict(), "type", e->dict()));
-  }
-  return forces;
+  return selectModels<BodyForce>(props, "bodyForces");
 }
 
 scalar addBodyForces(const std::vector<std::unique_ptr<BodyForce>>& forces, scalar t, const std::vector<Vec3>& x,

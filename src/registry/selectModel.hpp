@@ -9,6 +9,7 @@
 // const Dictionary&). `name`, if given, receives the model's name.
 #include <memory>
 #include <string_view>
+#include <vector>
 
 #include "dictionary/Keyword.hpp"
 #include "registry/RunTimeSelectionTable.hpp"
@@ -38,6 +39,23 @@ std::unique_ptr<F> selectModel(const Dictionary& parent, const Keyword<word>& k,
   }
   if (name) *name = chosen;
   return model;
+}
+
+// The models of family F that a dictionary lists under `key`, any number,
+//   key { name { type X; ... } name2 { type Y; ... } }
+// in the order written; none when the entry is absent. An entry of the list
+// that is not a dictionary is a located error.
+template <class F>
+std::vector<std::unique_ptr<F>> selectModels(const Dictionary& parent, const std::string& key) {
+  std::vector<std::unique_ptr<F>> models;
+  const Dictionary* d = parent.findDict(key);
+  if (!d) return models;
+  for (const auto& e : d->entries()) {
+    if (!e->isDict()) throw FatalIOError(key + ": '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
+    e->markUsed();
+    models.push_back(F::Table::New(e->dict(), "type", e->dict()));
+  }
+  return models;
 }
 
 }  // namespace Spume

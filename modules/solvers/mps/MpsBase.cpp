@@ -64,12 +64,7 @@ MpsBase::MpsBase(Case& c) : ParticleSolver(c), dim_(c.dimension()), search_(c.di
   laplacian_ = selectModel<MpsLaplacian>(schemes, laplacianKw);
   wall_ = selectModel<MpsWall>(schemes, wallKw);
   viscosity_ = selectModel<MpsViscosity>(schemes, viscosityKw);
-  if (const Dictionary* fd = schemes.findDict("forces"))
-    for (const auto& e : fd->entries()) {
-      if (!e->isDict()) throw FatalIOError("forces: '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
-      e->markUsed();
-      forces_.push_back(MpsForce::Table::New(e->dict(), "type", e->dict()));
-    }
+  forces_ = selectModels<MpsForce>(schemes, "forces");
   accelerationCourant_ = accelerationCourantKw.read(schemes);
   reorderInterval_ = reorderIntervalKw.read(schemes);
   if (schemes.isDict("collision")) {

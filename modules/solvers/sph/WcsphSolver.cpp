@@ -77,14 +77,10 @@ WcsphSolver::WcsphSolver(Case& c)
   if (fusedKw.read(schemes) && SphFusedRates::Table::found(fusedName_))
     fused_ = SphFusedRates::Table::New(fusedName_, schemes.file(), schemes.line(), *viscosity_, *diffusion_);
   xsph_ = XsphCorrection::New(schemes);
+  pairTerms_ = selectModels<SphPairTerm>(schemes, "pairTerms");
+  for (const auto& t : pairTerms_) pairTermList_.push_back(t.get());
   if (const Dictionary* td = schemes.findDict("pairTerms"))
-    for (const auto& e : td->entries()) {
-      if (!e->isDict()) throw FatalIOError("pairTerms: '" + e->keyword() + "' is not a dictionary { type ...; }", *e);
-      e->markUsed();
-      pairTerms_.push_back(SphPairTerm::Table::New(e->dict(), "type", e->dict()));
-      pairTermList_.push_back(pairTerms_.back().get());
-      pairTermNames_ += " + " + e->keyword();
-    }
+    for (const auto& e : td->entries()) pairTermNames_ += " + " + e->keyword();
   maxDensityVariation_ = maxDensityVariationKw.read(schemes);
   skin_ = skinKw.read(schemes);
   pairMargin_ = pairMarginKw.read(schemes, std::min<scalar>(0.05, skin_));
