@@ -120,21 +120,11 @@ int main(int argc, char** argv) {
   try {
     Case c(caseDir);
     const Dictionary& pd = c.dict("system/particleDict");
-    const scalar l0 = pd.get<scalar>("l0");
-    if (!(l0 > 0)) {
-      const Entry& e = pd.lookupEntry("l0");
-      throw FatalIOError("l0 must be positive", e.file(), e.line());
-    }
-    const Dictionary& regions = pd.subDict("regions");
+    const scalar l0 = Region::spacing(pd);
     GeneratedParticles g;
-    std::vector<std::unique_ptr<Region>> regionModels;
-    for (const auto& e : regions.entries()) {
-      if (!e->isDict()) throw FatalIOError("regions: '" + e->keyword() + "' is not a dictionary", e->file(), e->line());
-      e->markUsed();
-      regionModels.push_back(Region::New(c, e->dict(), e->keyword(), l0));
-      regionModels.back()->generate(static_cast<int>(regionModels.size()) - 1, g);
-    }
-    if (g.x.empty()) throw FatalIOError("particleDict: the regions hold no particle", pd.file(), pd.line());
+    const std::vector<std::unique_ptr<Region>> regionModels = Region::list(c, pd, l0);
+    for (std::size_t k = 0; k < regionModels.size(); ++k) regionModels[k]->generate(static_cast<int>(k), g);
+    if (g.x.empty()) throw FatalIOError("particleDict: the regions hold no particle", pd);
     checkRegions(g, regionModels, l0, c.dimension());
 
     ParticleSet& p = c.particles();

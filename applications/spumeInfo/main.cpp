@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "geometry/Region.hpp"
 #include "registry/PluginLoader.hpp"
 #include "registry/Registry.hpp"
 #include "solver/Runner.hpp"
@@ -75,6 +76,11 @@ int main(int argc, char** argv) {
     controlDict.description = "system/controlDict: solver, libraries, time and write control, checks, domain";
     controlDict.keywordsOf = &Runner::keywords;
     Registry::global().add("caseDictionary", "", std::move(controlDict));
+    ModelInfo particleDict;
+    particleDict.name = "particleDict";
+    particleDict.description = "system/particleDict: what spumeGen fills with particles";
+    particleDict.keywordsOf = &Region::particleDictKeywords;
+    Registry::global().add("caseDictionary", "", std::move(particleDict));
     const auto& reg = Registry::global();
     if (libs) {
       std::cout << "Plugin search path:\n";

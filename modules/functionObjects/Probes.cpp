@@ -25,9 +25,8 @@ const Keyword<label> writeEveryKw{"writeEvery", 1, "steps", "write a row every t
                                   Range::atLeast(1)};
 
 [[noreturn]] void badEntry(const Dictionary& dict, const std::string& key, const std::string& message) {
-  if (const Entry* e = key.empty() ? nullptr : dict.findEntry(key))
-    throw FatalIOError("probes: " + message, e->file(), e->line());
-  throw FatalIOError("probes: " + message, dict.file(), dict.line());
+  if (const Entry* e = key.empty() ? nullptr : dict.findEntry(key)) throw FatalIOError("probes: " + message, *e);
+  throw FatalIOError("probes: " + message, dict);
 }
 
 // "nan" spelt the same on every platform (never "-nan").

@@ -81,7 +81,7 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
   }
   if (!(l0_ > 0))
     throw FatalIOError("surgeFront '" + name + "': the particle spacing l0 is unknown (not in the initial state)",
-                       dict.file(), dict.line());
+                       dict);
   if (dict.found("columnWidth")) {
     columnWidth_ = columnWidthKw.read(dict, 0);
     if (const Entry* e = dict.findEntry("g")) {

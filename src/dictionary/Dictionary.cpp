@@ -93,8 +93,7 @@ bool toInt64(const Token& t, long long& out) {
   }
   const std::string dictName = e.owner() ? e.owner()->name() : std::string("?");
   throw FatalIOError(
-      "keyword '" + e.keyword() + "' in dictionary '" + dictName + "': expected " + expected + ", found " + found,
-      e.file(), e.line());
+      "keyword '" + e.keyword() + "' in dictionary '" + dictName + "': expected " + expected + ", found " + found, e);
 }
 
 const std::vector<Token>& valueTokens(const Entry& e, const char* expected) {

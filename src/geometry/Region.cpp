@@ -1,8 +1,30 @@
 #include "geometry/Region.hpp"
 
+#include "dictionary/Keyword.hpp"
 #include "solver/Case.hpp"
 
 namespace Spume {
+
+namespace {
+const auto l0Kw = Keyword<scalar>::required("l0", "m", "particle spacing", Range::positive());
+}  // namespace
+
+scalar Region::spacing(const Dictionary& particleDict) { return l0Kw.read(particleDict); }
+
+std::vector<std::unique_ptr<Region>> Region::list(const Case& c, const Dictionary& particleDict, scalar l0) {
+  std::vector<std::unique_ptr<Region>> regions;
+  for (const auto& e : particleDict.subDict("regions").entries()) {
+    if (!e->isDict()) throw FatalIOError("regions: '" + e->keyword() + "' is not a dictionary", *e);
+    e->markUsed();
+    regions.push_back(New(c, e->dict(), e->keyword(), l0));
+  }
+  return regions;
+}
+
+std::vector<KeywordInfo> Region::particleDictKeywords() {
+  return {l0Kw.info(),
+          {"regions", "", "-", "name { type fluidBox|tank|...; ... } each (spumeInfo -family region), in order", ""}};
+}
 
 std::unique_ptr<Region> Region::New(const Case& c, const Dictionary& dict, const std::string& name, scalar l0) {
   return Table::New(dict, "type", c, dict, name, l0);

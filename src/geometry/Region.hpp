@@ -26,6 +26,11 @@ class Region {
 
   // Select by the `type` entry of `dict`; the region reads its other entries.
   static std::unique_ptr<Region> New(const Case& c, const Dictionary& dict, const std::string& name, scalar l0);
+  // system/particleDict as spumeGen reads it: l0 (checked) and the regions,
+  // each selected and named after its entry, in the order written.
+  static scalar spacing(const Dictionary& particleDict);
+  static std::vector<std::unique_ptr<Region>> list(const Case& c, const Dictionary& particleDict, scalar l0);
+  static std::vector<KeywordInfo> particleDictKeywords();
 
   Region(const Case& c, const Dictionary& dict, const std::string& name, scalar l0);
   virtual ~Region() = default;

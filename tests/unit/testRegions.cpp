@@ -266,3 +266,21 @@ TEST_F(Regions, SpumeGenReportsEachRegionAndUnknownTypes) {
   EXPECT_NE(r.err.find("system/particleDict"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(c / "0"));
 }
+
+// The particle spacing must be a positive finite length: 0, a negative
+// number, nan or inf stop at the entry's line.
+TEST(RegionsSpacing, AnImpossibleSpacingIsALocatedError) {
+  for (const char* bad : {"0", "-0.01", "nan", "inf"}) {
+    SCOPED_TRACE(bad);
+    const Dictionary pd = Dictionary::fromString(std::string("\nl0 ") + bad + ";\n", "system/particleDict");
+    try {
+      Region::spacing(pd);
+      ADD_FAILURE() << "accepted l0 " << bad;
+    } catch (const FatalIOError& e) {
+      EXPECT_EQ(e.line(), 2);
+      EXPECT_NE(std::string(e.what()).find("keyword 'l0'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("accepted: > 0"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(Region::spacing(Dictionary::fromString("l0 0.01;", "system/particleDict")), 0.01);
+}
