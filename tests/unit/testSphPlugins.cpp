@@ -134,3 +134,33 @@ TEST(SphPlugins, APairTermsAccelerationEntersTheTimeStepLimit) {
   EXPECT_LT(dt[1], 0.9 * dt[0]) << dt[0] << " " << dt[1];
   fs::remove_all(ref.parent_path());
 }
+
+// The terms' own fields are written with each time directory, so a restart
+// continues bit for bit: the colour carried with the particles comes back
+// from the directory, not from the positions of the restart.
+TEST(SphPlugins, ARunWithPairTermsRestartsBitForBit) {
+  const fs::path a = tank("straight"), b = tank("restarted");
+  // With the adjusted step, as the solver's own restart test (a fixed step
+  // that a write time shortens comes back from the state file shortened).
+  for (const auto& c : {a, b}) {
+    withTerms(c, "50");
+    setEntry(c / "system/controlDict", "adjustTimeStep", "yes");
+    setEntry(c / "system/controlDict", "endTime", "2e-3");
+    setEntry(c / "system/controlDict", "writeInterval", "1e-3");
+    ASSERT_EQ(runWithTestPlugins("spumeGen", c).code, 0);
+  }
+  ASSERT_EQ(runWithTestPlugins("spumeRun", a).code, 0);
+  setEntry(b / "system/controlDict", "endTime", "1e-3");
+  ASSERT_EQ(runWithTestPlugins("spumeRun", b).code, 0);
+  setEntry(b / "system/controlDict", "endTime", "2e-3");
+  const RunResult r = runWithTestPlugins("spumeRun", b);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("Starting from time 0.001"), std::string::npos) << r.out;
+  const ParticleSet pa = latest(a), pb = latest(b);
+  ASSERT_EQ(pa.size(), pb.size());
+  EXPECT_EQ(pa.positions(), pb.positions());
+  EXPECT_EQ(pa.field<Vec3>("U"), pb.field<Vec3>("U"));
+  EXPECT_EQ(pa.field<scalar>("colour"), pb.field<scalar>("colour"));
+  EXPECT_EQ(pa.field<Vec3>("colourGradient"), pb.field<Vec3>("colourGradient"));
+  fs::remove_all(a.parent_path());
+}

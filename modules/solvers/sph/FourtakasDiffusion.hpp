@@ -41,7 +41,8 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
     // by its binomial series to e^9 when |e| <= 0.02 for every particle (the
     // usual case: e = gamma g depth / c0^2; the first term left out is below
     // 0.02^10 = 1e-17), in one branch-free loop that vectorises; with
-    // std::pow otherwise. A power per particle and evaluation was 7% of a step.
+    // std::pow otherwise (a power per particle and evaluation costs about 7%
+    // of a step).
     if (!(k * (top - bottom) <= 0.02)) {
 #pragma omp parallel
       c.forThreadRanges(np, [&](std::size_t lo, std::size_t hi) {
