@@ -62,7 +62,9 @@ std::vector<KeywordInfo> Time::keywords() {
 void Time::restart(scalar t, std::int64_t index, scalar deltaT, scalar adjustedDeltaT) {
   t_ = t;
   index_ = index;
-  if (deltaT > 0) dt_ = deltaT;
+  // A fixed step is controlDict's: the state's may be the last step of the
+  // run before, shortened to land on its endTime.
+  if (deltaT > 0 && adjust_) dt_ = deltaT;
   lastDt_ = adjustedDeltaT;
 }
 
@@ -90,8 +92,11 @@ void Time::adjustDeltaT(scalar stable) {
         dt_ = 0.5 * left;
     }
   }
+  // Shortened to land on endTime; a step within round-off of the rest is
+  // kept whole (advance() snaps the time), as a run going on past this
+  // endTime takes it: a restart from here then continues bit for bit.
   const scalar toEnd = endTime_ - t_;
-  if (toEnd < dt_ * (1 + timeTol)) dt_ = toEnd;
+  if (toEnd < dt_ * (1 - timeTol)) dt_ = toEnd;
 }
 
 void Time::advance() {

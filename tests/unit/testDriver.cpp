@@ -111,6 +111,47 @@ TEST(Driver, RestartGivesTheSameParticlesBitForBit) {
   EXPECT_EQ(pa.ids(), pb.ids());
 }
 
+// A fixed step continues as controlDict gives it: the run before ended with
+// a step shortened to land on its endTime (0.09 to 0.1 with deltaT 0.03),
+// which the restart must not take up.
+TEST(Driver, AFixedStepRestartsWithTheStepOfControlDict) {
+  const fs::path c = freshCase("fixedRestart");
+  setEntry(c / "system" / "controlDict", "adjustTimeStep", "no");
+  setEntry(c / "system" / "controlDict", "deltaT", "0.03");
+  setEntry(c / "system" / "controlDict", "endTime", "0.1");
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  auto first = run(bin + "spumeRun", c);
+  ASSERT_EQ(first.code, 0) << first.err;
+  ASSERT_NE(first.out.find("deltaT = 0.01"), std::string::npos) << first.out;
+  setEntry(c / "system" / "controlDict", "endTime", "0.2");
+  auto r = run(bin + "spumeRun", c);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t start = r.out.find("Starting from time 0.1");
+  ASSERT_NE(start, std::string::npos) << r.out;
+  const std::size_t step = r.out.find("deltaT = ", start);
+  ASSERT_NE(step, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(step, 13), "deltaT = 0.03") << r.out;
+}
+
+// And with a fixed step that divides the run, a restart repeats it bit for
+// bit: the step before endTime, within round-off of a whole one, stays whole
+// in both runs.
+TEST(Driver, AFixedStepRestartGivesTheSameParticlesBitForBit) {
+  const fs::path a = freshCase("fixedStraight"), b = freshCase("fixedRestarted");
+  for (const auto& c : {a, b}) {
+    setEntry(c / "system" / "controlDict", "adjustTimeStep", "no");
+    ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  }
+  ASSERT_EQ(run(bin + "spumeRun", a).code, 0);
+  setEntry(b / "system" / "controlDict", "endTime", "0.1");
+  ASSERT_EQ(run(bin + "spumeRun", b).code, 0);
+  setEntry(b / "system" / "controlDict", "endTime", "0.2");
+  ASSERT_EQ(run(bin + "spumeRun", b).code, 0);
+  const ParticleSet pa = readTimeDirectory(a / "0.2"), pb = readTimeDirectory(b / "0.2");
+  EXPECT_EQ(pa.positions(), pb.positions());
+  EXPECT_EQ(pa.field<Vec3>("U"), pb.field<Vec3>("U"));
+}
+
 TEST(Driver, ProgressLineShowsTheTimeLeft) {
   const fs::path c = freshCase("progress");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
