@@ -435,6 +435,7 @@ void Dictionary::reportUnused() const {
     const std::string& dictName = e->owner_ ? e->owner_->name_ : name_;
     warning("keyword '" + e->keyword_ + "' in dictionary '" + dictName + "' was not used (misspelt?)", e->file_,
             e->line_);
+    e->markUsed();  // reported once
   }
 }
 

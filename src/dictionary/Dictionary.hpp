@@ -121,7 +121,8 @@ class Dictionary {
   // Usage tracking: entries (recursively) that no lookup touched. An unused
   // sub-dictionary is one entry; the FoamFile header never counts.
   std::vector<const Entry*> unusedEntries() const;
-  // Warn once per unused entry: "keyword 'X' in dictionary 'N' was not used (misspelt?)".
+  // Warn once per unused entry: "keyword 'X' in dictionary 'N' was not used
+  // (misspelt?)"; a reported entry counts as used from then on.
   void reportUnused() const;
   void markAllUsed() const;
 

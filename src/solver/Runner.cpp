@@ -235,6 +235,9 @@ RunSummary Runner::run() {
     log << "Writing the last good state\n";
     write();
   };
+  // Every model has read its keywords by now: a misspelt one is reported
+  // before the first step, even if the run then stops on an error.
+  case_.reportUnused();
   while (time.running()) {
     if (stopSignal) {
       log << "\nSignal " << stopSignal.load() << " received: writing the current state and stopping\n";

@@ -163,6 +163,25 @@ TEST(Driver, ProgressLineShowsTheTimeLeft) {
   EXPECT_EQ(quiet.err.find("left"), std::string::npos);
 }
 
+// A misspelt keyword is reported before the first step, so a run that then
+// stops on an error still says so, once.
+TEST(Driver, UnusedKeywordsAreReportedBeforeTheFirstStep) {
+  const fs::path c = freshCase("misspelt");
+  ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
+  std::ofstream(c / "system" / "controlDict", std::ios::app) << "maxCourrant 0.3;\n";
+  std::ofstream(c / "constant" / "physicalProperties", std::ios::app) << "failAtTime 0.002;\n";
+  auto r = run(bin + "spumeRun", c);
+  EXPECT_NE(r.code, 0);
+  const std::string warning = "keyword 'maxCourrant' in dictionary";
+  const std::size_t at = r.err.find(warning);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("was not used (misspelt?)", at), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(warning, at + 1), std::string::npos) << r.err;
+  const std::size_t stop = r.err.find("diverged at step");
+  ASSERT_NE(stop, std::string::npos) << r.err;
+  EXPECT_GT(stop, at) << r.err;
+}
+
 TEST(Driver, DivergenceStopsNamingStepParticleAndQuantity) {
   const fs::path c = freshCase("diverging");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
