@@ -106,7 +106,11 @@ void reportRegions(const GeneratedParticles& g, const std::vector<std::unique_pt
 int main(int argc, char** argv) {
   std::string caseDir = ".";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-case") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "-case")) {
+      if (i + 1 >= argc) {
+        std::cerr << "spumeGen: -case needs a case directory\n";
+        return 1;
+      }
       caseDir = argv[++i];
     } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
       std::cout << "Usage: spumeGen [-case DIR]\n  Fills the regions of system/particleDict with particles and "

@@ -18,7 +18,11 @@ static void usage() {
 int main(int argc, char** argv) {
   std::string caseDir = ".";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-case") && i + 1 < argc) {
+    if (!std::strcmp(argv[i], "-case")) {
+      if (i + 1 >= argc) {
+        std::cerr << "spumeRun: -case needs a case directory\n";
+        return 1;
+      }
       caseDir = argv[++i];
     } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
       usage();
@@ -35,7 +39,8 @@ int main(int argc, char** argv) {
   try {
     Spume::Runner runner(caseDir);
     auto summary = runner.run();
-    return summary.interrupted ? 130 : 0;
+    // 128 + the signal, as a shell reports a process the signal stopped.
+    return summary.interrupted ? 128 + summary.signal : 0;
   } catch (const std::exception& e) {
     return Spume::reportFatal(e, "spumeRun");
   }

@@ -250,6 +250,7 @@ RunSummary Runner::run() {
       }
       write();
       summary.interrupted = true;
+      summary.signal = stopSignal.load();
       break;
     }
     const scalar stable = solver_->stableDeltaT();

@@ -20,6 +20,7 @@ struct RunSummary {
   double wallSeconds = 0;
   double interactions = 0;
   bool interrupted = false;
+  int signal = 0;  // the signal that stopped it (SIGINT, SIGTERM) when interrupted
 };
 
 class Runner {

@@ -221,12 +221,25 @@ TEST(Driver, SigtermWritesTheCurrentState) {
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   const std::string out = slurp(c / "log.out");
   EXPECT_NE(out.find("Signal 15 received"), std::string::npos) << out;
   auto dirs = listTimeDirectories(c);
   ASSERT_GE(dirs.size(), 2u);
   EXPECT_GT(dirs.back().time, 0.0);
+}
+
+// -case without its directory is named as such, not as an unknown argument.
+TEST(Driver, CaseWithoutADirectoryIsNamed) {
+  for (const char* app : {"spumeRun", "spumeGen"}) {
+    SCOPED_TRACE(app);
+    const std::string err = (fs::temp_directory_path() / ("spumeNoCase_" + std::to_string(getpid()))).string();
+    const int status = std::system((bin + app + " -case 2> " + err).c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0);
+    const std::string text = slurp(err);
+    EXPECT_NE(text.find("-case needs a case directory"), std::string::npos) << text;
+    fs::remove(err);
+  }
 }
 
 TEST(Driver, BadInputGivesALocatedErrorAndNonZeroExit) {
