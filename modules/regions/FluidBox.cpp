@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "geometry/Lattice.hpp"
+#include "models/PhysicalProperties.hpp"
 #include "solver/Case.hpp"
 
 namespace Spume {
@@ -17,9 +18,9 @@ FluidBox::FluidBox(const Case& c, const Dictionary& dict, const std::string& nam
                                "': expected a number or hydrostatic, found '" + t[0].text + "'",
                            *e);
       hydrostatic_ = true;
-      const Dictionary& props = c.dict("constant/physicalProperties");
       // Gravity is taken along -y: the depth is measured in y.
-      rhoG_ = props.get<scalar>("rho") * props.get<Vec3>("g").norm();
+      const PhysicalProperties phys(c.dict("constant/physicalProperties"));
+      rhoG_ = phys.rho * phys.g.norm();
       surface_ = surfaceLevel.read(dict, max_.y());
     } else {
       p0_ = pressure.readEntry(*e);

@@ -267,6 +267,19 @@ TEST_F(Regions, SpumeGenReportsEachRegionAndUnknownTypes) {
   EXPECT_FALSE(fs::exists(c / "0"));
 }
 
+// A hydrostatic fill reads rho and g as every solver does: a g that is not
+// finite stops at its line, not with NaN pressures.
+TEST_F(Regions, HydrostaticPressureNeedsAFiniteGravity) {
+  const fs::path dir = makeCase(2);
+  std::ofstream(dir / "constant" / "physicalProperties") << "rho 1000;\ng (0 nan 0);\n";
+  const Case c(dir);
+  const FatalIOError e = failure(
+      c, "regions { water { type fluidBox; min (0 0 0); max (0.1 0.1 0); pressure hydrostatic; } }", "water", 0.01);
+  EXPECT_NE(std::string(e.what()).find("keyword 'g'"), std::string::npos) << e.what();
+  EXPECT_NE(e.file().find("physicalProperties"), std::string::npos) << e.file();
+  fs::remove_all(dir.parent_path());
+}
+
 // The particle spacing must be a positive finite length: 0, a negative
 // number, nan or inf stop at the entry's line.
 TEST(RegionsSpacing, AnImpossibleSpacingIsALocatedError) {
