@@ -115,6 +115,12 @@ Token DictionaryParser::makeToken(const RawToken& t, const std::string& file) {
 
 std::string DictionaryParser::readFileText(const std::filesystem::path& file, const std::string& displayName,
                                            const std::string& fromFile, int fromLine) {
+  // A directory opens as an empty stream on Linux: it would read as an
+  // empty dictionary.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw FatalIOError("'" + displayName + "' is a directory, not a dictionary file",
+                       fromFile.empty() ? displayName : fromFile, fromLine);
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw FatalIOError("cannot open file '" + displayName + "'", fromFile.empty() ? displayName : fromFile, fromLine);

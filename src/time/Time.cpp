@@ -49,6 +49,10 @@ Time::Time(const Dictionary& d)
   writeControl_ = writeControlKw.read(d) == "timeStep" ? WriteControl::TimeStep : WriteControl::RunTime;
   writeInterval_ = writeIntervalKw.read(d);
   if (!(endTime_ > startTime_)) throw FatalIOError("endTime must be later than startTime", d.lookupEntry("endTime"));
+  if (dt_ > endTime_ - startTime_)
+    throw FatalIOError("deltaT " + detail::keywordText(dt_) + " s is longer than the run (endTime - startTime = " +
+                           detail::keywordText(endTime_ - startTime_) + " s)",
+                       d.lookupEntry("deltaT"));
   if (writeControl_ == WriteControl::TimeStep && writeInterval_ != std::floor(writeInterval_))
     throw FatalIOError("writeInterval must be a whole number of steps with writeControl timeStep",
                        d.lookupEntry("writeInterval"));

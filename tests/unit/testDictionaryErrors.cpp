@@ -142,3 +142,15 @@ TEST(DictionaryErrors, WrongTypes) {
   check([&] { d.subDict("a"); }, "is not a sub-dictionary", 1);
   EXPECT_EQ(d.get<globalId>("g"), 99999999999LL);
 }
+
+// A directory where a dictionary file is expected is an error, not an
+// empty dictionary (Linux opens a directory as an empty stream).
+TEST(DictionaryErrors, ADirectoryIsNotADictionary) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  try {
+    Dictionary::fromFile(dir);
+    ADD_FAILURE() << "read a directory as a dictionary";
+  } catch (const FatalIOError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+}

@@ -68,6 +68,10 @@ TEST(Time, BadEntriesAreLocatedErrors) {
   EXPECT_THROW(makeTime("endTime 1; deltaT 0.1; writeInterval 1; writeControl sometimes;"), FatalIOError);
   EXPECT_THROW(makeTime("endTime 1; deltaT 0.1; writeInterval 1; startFrom middle;"), FatalIOError);
   EXPECT_THROW(makeTime("deltaT 0.1; writeInterval 1;"), FatalIOError);
+  // Not finite, or a step longer than the run (which would run no step).
+  EXPECT_THROW(makeTime("endTime inf; deltaT 0.1; writeInterval 1;"), FatalIOError);
+  EXPECT_THROW(makeTime("endTime 1; deltaT 1e10; writeInterval 1;"), FatalIOError);
+  EXPECT_THROW(makeTime("endTime 1; deltaT inf; writeInterval 1;"), FatalIOError);
   try {
     makeTime("endTime 1;\ndeltaT 0.1;\nwriteInterval 0;\n");
     FAIL();
