@@ -19,14 +19,15 @@ constexpr const char* usage =
     "  -entry NAME      select one entry; NAME may be scoped, e.g. solvers/p\n"
     "  -value           with -entry: print only the value\n"
     "  -keywords        print the keywords of the dictionary (of NAME with -entry)\n"
-    "  -set VALUE       with -entry: set the value in the file, keeping the rest\n"
-    "                   of the file byte for byte; adds the entry if absent\n"
+    "  -set VALUE       with -entry: set the value of an entry the file has,\n"
+    "                   keeping the rest of the file byte for byte\n"
+    "  -add VALUE       with -entry: the same, adding the entry if absent\n"
     "  -help            print this message\n"
     "\n"
     "Without -entry, the whole dictionary is printed (always expanded).\n";
 
 struct Options {
-  bool expand = false, value = false, keywords = false, set = false;
+  bool expand = false, value = false, keywords = false, set = false, add = false;
   std::string entry, setValue, file;
 };
 
@@ -47,8 +48,9 @@ Options parse(int argc, char** argv) {
       o.keywords = true;
     } else if (a == "-entry") {
       o.entry = operand();
-    } else if (a == "-set") {
+    } else if (a == "-set" || a == "-add") {
       o.set = true;
+      o.add = a == "-add";
       o.setValue = operand();
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       throw Spume::FatalError("unknown option '" + a + "'\n\n" + usage);
@@ -59,7 +61,7 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.file.empty()) throw Spume::FatalError(std::string("no dictionary file given\n\n") + usage);
-  if ((o.set || o.value) && o.entry.empty()) throw Spume::FatalError("-set and -value need -entry NAME");
+  if ((o.set || o.value) && o.entry.empty()) throw Spume::FatalError("-set, -add and -value need -entry NAME");
   return o;
 }
 
@@ -85,6 +87,13 @@ int main(int argc, char** argv) {
     }
     const Options o = parse(argc, argv);
     if (o.set) {
+      // One value, as it would stand between the keyword and its ';' (a
+      // value holding "; other entry" would write a second entry).
+      const Spume::Dictionary probe = Spume::Dictionary::fromString("value " + o.setValue + ";", "the value of -set");
+      if (probe.size() != 1 || !probe.found("value"))
+        throw Spume::FatalError("the value '" + o.setValue + "' is not the value of one entry");
+      // A mistyped entry is not silently added (foamDictionary adds only with -add).
+      if (!o.add) Spume::Dictionary::fromFile(o.file).lookupEntry(o.entry);
       Spume::setEntryInFile(o.file, o.entry, o.setValue);
       return 0;
     }

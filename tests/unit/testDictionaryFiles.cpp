@@ -306,6 +306,19 @@ TEST_F(TempDir, SpumeDictionaryApplication) {
   std::tie(rc, text) = run("-entry endTime -set 2.5 " + (dir / "controlDict").string());
   EXPECT_EQ(rc, 0) << text;
   EXPECT_DOUBLE_EQ(Dictionary::fromFile(dir / "controlDict").get<scalar>("endTime"), 2.5);
+  // -set changes an entry the file has; a mistyped one is an error naming
+  // the entry (-add adds), and a value of more than one entry is refused.
+  std::tie(rc, text) = run("-entry endTme -set 3 " + (dir / "controlDict").string());
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("endTme"), std::string::npos) << text;
+  EXPECT_FALSE(Dictionary::fromFile(dir / "controlDict").found("endTme"));
+  std::tie(rc, text) = run("-entry endTime -set '0.1; solver bogus' " + (dir / "controlDict").string());
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("is not the value of one entry"), std::string::npos) << text;
+  EXPECT_DOUBLE_EQ(Dictionary::fromFile(dir / "controlDict").get<scalar>("endTime"), 2.5);
+  std::tie(rc, text) = run("-entry newEntry -add 4 " + (dir / "controlDict").string());
+  EXPECT_EQ(rc, 0) << text;
+  EXPECT_DOUBLE_EQ(Dictionary::fromFile(dir / "controlDict").get<scalar>("newEntry"), 4);
   std::tie(rc, text) = run("-bogus " + bm);
   EXPECT_EQ(rc, 1);
 }
