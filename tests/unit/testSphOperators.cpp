@@ -157,35 +157,40 @@ TEST(SphOperators, PressureGradientOfALinearField) {
 // at interior particles (the first moment sum_j V dy W_ij vanishes by
 // symmetry), the lattice's second moment computed here from the kernel.
 // Pressure zero, no viscosity, no gravity: nothing else moves them.
+// The default epsilon and another one (the value given must be the one used).
 TEST(SphOperators, XsphCorrectionOfAQuadraticVelocity) {
-  const scalar dt = 1e-6, epsilon = 0.5, A = 1, l0 = latticeL0, L = latticeL;
-  ParticleSet p;
-  const ParticleSet q = latticeStep(
-      "Xsph", dt,
-      "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\n"
-      "viscosity { type artificial; alpha 0; }\nxsph { epsilon 0.5; }\n",
-      "rho 1000; g (0 0 0); soundSpeed 100;\n",
-      [&](const Vec3& x, scalar&, Vec3& U) { U = Vec3(A * x.y() * x.y(), 0, 0); }, p);
-  const auto& x = p.positions();
-  Dictionary kd;
-  kd.add("type", "wendlandC2");
-  kd.add("h", "1.5");
-  const auto kernel = Kernel::New(kd, 2, l0);
-  scalar M2 = 0;  // sum_j V dy^2 W over the lattice
-  for (int a = -5; a <= 5; ++a)
-    for (int b = -5; b <= 5; ++b) M2 += l0 * l0 * std::pow(b * l0, 2) * kernel->w(std::hypot(a * l0, b * l0));
-  ASSERT_GT(M2, 0);
-  int checked = 0;
-  scalar worst = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    if (!interior(x[i], L, 3.1 * l0, 2)) continue;
-    const Vec3 moved = (q.positions()[i] - x[i]) / dt;
-    const Vec3 expected(A * x[i].y() * x[i].y() + epsilon * A * M2, 0, 0);
-    worst = std::max(worst, (moved - expected).norm() / (epsilon * A * M2));
-    ++checked;
+  for (const scalar epsilon : {0.5, 0.25}) {
+    SCOPED_TRACE(epsilon);
+    const scalar dt = 1e-6, A = 1, l0 = latticeL0, L = latticeL;
+    ParticleSet p;
+    const ParticleSet q = latticeStep(
+        "Xsph", dt,
+        "kernel { type wendlandC2; h 1.5; }\ndensityDiffusion { type none; }\n"
+        "viscosity { type artificial; alpha 0; }\nxsph { epsilon " +
+            std::to_string(epsilon) + "; }\n",
+        "rho 1000; g (0 0 0); soundSpeed 100;\n",
+        [&](const Vec3& x, scalar&, Vec3& U) { U = Vec3(A * x.y() * x.y(), 0, 0); }, p);
+    const auto& x = p.positions();
+    Dictionary kd;
+    kd.add("type", "wendlandC2");
+    kd.add("h", "1.5");
+    const auto kernel = Kernel::New(kd, 2, l0);
+    scalar M2 = 0;  // sum_j V dy^2 W over the lattice
+    for (int a = -5; a <= 5; ++a)
+      for (int b = -5; b <= 5; ++b) M2 += l0 * l0 * std::pow(b * l0, 2) * kernel->w(std::hypot(a * l0, b * l0));
+    ASSERT_GT(M2, 0);
+    int checked = 0;
+    scalar worst = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (!interior(x[i], L, 3.1 * l0, 2)) continue;
+      const Vec3 moved = (q.positions()[i] - x[i]) / dt;
+      const Vec3 expected(A * x[i].y() * x[i].y() + epsilon * A * M2, 0, 0);
+      worst = std::max(worst, (moved - expected).norm() / (epsilon * A * M2));
+      ++checked;
+    }
+    EXPECT_GT(checked, 400);
+    EXPECT_LT(worst, 1e-4) << "error of the XSPH velocity relative to the correction";
   }
-  EXPECT_GT(checked, 400);
-  EXPECT_LT(worst, 1e-4) << "error of the XSPH velocity relative to the correction";
 }
 
 // The laminar viscous term (Morris et al. 1997) on the lattice, through one

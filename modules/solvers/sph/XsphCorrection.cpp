@@ -42,8 +42,10 @@ struct XsphTerm {
 std::unique_ptr<XsphCorrection> XsphCorrection::New(const Dictionary& schemes) {
   const Entry* e = schemes.findEntry("xsph");
   if (!e) return nullptr;
-  if (!e->isDict()) return Dictionary::convert<bool>(*e) ? std::make_unique<XsphCorrection>(epsilon.read({})) : nullptr;
-  return std::make_unique<XsphCorrection>(epsilon.read(e->dict()));
+  // epsilon's name is scoped ("xsph/epsilon"): read from schemes, it is the
+  // default for `xsph on;` and the entry of `xsph { epsilon ...; }`.
+  if (!e->isDict() && !Dictionary::convert<bool>(*e)) return nullptr;
+  return std::make_unique<XsphCorrection>(epsilon.read(schemes));
 }
 
 void XsphCorrection::add(const SphContext& c, std::vector<Vec3>& dxdt) const {
