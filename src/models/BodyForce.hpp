@@ -29,10 +29,9 @@ class BodyForce {
   static std::vector<std::unique_ptr<BodyForce>> list(const Dictionary& props);
 };
 
-// The sum of the body forces at t, on a whole set: a[i] = sum of the forces
-// for moving particles (0 elsewhere); returns the largest |a|. Empty
-// `forces`: a untouched, 0.
-scalar addBodyForces(const std::vector<std::unique_ptr<BodyForce>>& forces, scalar t, const std::vector<Vec3>& x,
-                     const std::vector<char>& moves, std::vector<Vec3>& a);
+// a[i] += every body force at t, for the moving particles (each solver then
+// takes the largest |a| of all its accelerations for its time-step limit).
+void addBodyForces(const std::vector<std::unique_ptr<BodyForce>>& forces, scalar t, const std::vector<Vec3>& x,
+                   const std::vector<char>& moves, std::vector<Vec3>& a);
 
 }  // namespace Spume

@@ -302,6 +302,37 @@ void scalarRecords(const SphContext& c, const SphState& st) {
   writeDoubleRecords<D>(c, st);
 }
 
+// What a pass over the rows of the half list reads of it and of the
+// blocks, once a call.
+struct SphHalfRows {
+  const label *slot, *rowSlot, *j;
+  const std::size_t* off;
+  const Vec3* x;
+  scalar r2max;
+  explicit SphHalfRows(const SphContext& c)
+      : slot(c.loop->blocks->slot.data()),
+        rowSlot(c.loop->blocks->rowSlot.data()),
+        j(c.halfPairs->j.data()),
+        off(c.halfPairs->offsets.data()),
+        x(c.x->data()),
+        r2max(c.kernel->radius() * c.kernel->radius()) {}
+  // Row i's pairs inside the support into r (gatherRow), with their slots.
+  template <int D>
+  std::size_t gather(std::size_t i, const SphRow& r) const {
+    return gatherRow<D>(x, i, j + off[i], j + off[i + 1], r2max, r, slot + off[i]);
+  }
+};
+
+// to += s, in the precision of the slot (double or float).
+template <int D, class Slot, class Sums>
+[[gnu::always_inline]] inline void accumulate(Slot& to, const Sums& s) {
+  using T = std::remove_reference_t<decltype(to.ax)>;
+  to.ax += static_cast<T>(s.ax);
+  to.ay += static_cast<T>(s.ay);
+  if constexpr (D == 3) to.az += static_cast<T>(s.az);
+  to.r += static_cast<T>(s.r);
+}
+
 // The rows [lo, hi) of the half list (a block of SphBlocks) through the
 // terms, one pair at a time; the sums into the block's slots in S. Returns
 // the pairs inside the support.
@@ -315,16 +346,10 @@ std::size_t pairRowsScalar(const SphContext& c, std::size_t lo, std::size_t hi, 
     const SphRecordSlots<D> g{A[k], D == 3 ? B + k : nullptr};
     return SPUME_SPH_SIDE_FROM_SLOTS(scalar, g);
   };
-  const label* slot = c.loop->blocks->slot.data();
-  const label* rowSlot = c.loop->blocks->rowSlot.data();
-  const PairIndex& L = *c.halfPairs;
-  const Vec3* x = c.x->data();
-  const std::size_t* off = L.offsets.data();
-  const label* jp = L.j.data();
-  const scalar r2max = c.kernel->radius() * c.kernel->radius();
+  const SphHalfRows h(c);
   std::size_t inside = 0;
   for (std::size_t i = lo; i < hi; ++i) {
-    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r, slot + off[i]);
+    const std::size_t m = h.gather<D>(i, r);
     if (m == 0) continue;
     c.kernel->values(r.r2, m, nullptr, r.f);
     inside += m;
@@ -336,17 +361,9 @@ std::size_t pairRowsScalar(const SphContext& c, std::size_t lo, std::size_t hi, 
       const SphSide b = side(static_cast<std::size_t>(j));
       SphSumsT<scalar> sj;
       (terms.template pair<D>(a, b, p, si, sj), ...);
-      SphSums& t = S[r.slot[q]];
-      t.ax += sj.ax;
-      t.ay += sj.ay;
-      if constexpr (D == 3) t.az += sj.az;
-      t.r += sj.r;
+      accumulate<D>(S[r.slot[q]], sj);
     }
-    SphSums& t = S[rowSlot[i]];
-    t.ax += si.ax;
-    t.ay += si.ay;
-    if constexpr (D == 3) t.az += si.az;
-    t.r += si.r;
+    accumulate<D>(S[h.rowSlot[i]], si);
   }
   return inside;
 }
@@ -358,34 +375,22 @@ std::size_t pairRowsScalar(const SphContext& c, std::size_t lo, std::size_t hi, 
 template <int D, class Slot>
 void pairTermRows(const SphContext& c, std::size_t lo, std::size_t hi, SphRow& r, Slot* S) {
   const std::vector<const SphPairTerm*>& terms = *c.pairTerms;
-  const label* slot = c.loop->blocks->slot.data();
-  const label* rowSlot = c.loop->blocks->rowSlot.data();
-  const PairIndex& L = *c.halfPairs;
-  const Vec3* x = c.x->data();
-  const std::size_t* off = L.offsets.data();
-  const label* jp = L.j.data();
-  const scalar r2max = c.kernel->radius() * c.kernel->radius();
+  const SphHalfRows h(c);
   bool needsW = false;
   for (const SphPairTerm* t : terms) needsW = needsW || t->needsW();
   static thread_local std::vector<SphTermSum> sj;
   if (sj.size() < c.loop->longestRow) sj.resize(c.loop->longestRow);
-  const auto add = [](Slot& to, const SphTermSum& s) {
-    using T = std::remove_reference_t<decltype(to.ax)>;
-    to.ax += static_cast<T>(s.ax);
-    to.ay += static_cast<T>(s.ay);
-    if constexpr (D == 3) to.az += static_cast<T>(s.az);
-    to.r += static_cast<T>(s.r);
-  };
+
   for (std::size_t i = lo; i < hi; ++i) {
-    const std::size_t m = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r, slot + off[i]);
+    const std::size_t m = h.gather<D>(i, r);
     if (m == 0) continue;
     c.kernel->values(r.r2, m, needsW ? r.w : nullptr, r.f);
     const SphPairChunk chunk{i, m, r.j, r.dx, r.dy, D == 3 ? r.dz : nullptr, r.r2, needsW ? r.w : nullptr, r.f};
     std::fill(sj.begin(), sj.begin() + static_cast<long>(m), SphTermSum{});
     SphTermSum si;
     for (const SphPairTerm* t : terms) t->pairs(c, chunk, si, sj.data());
-    for (std::size_t q = 0; q < m; ++q) add(S[r.slot[q]], sj[q]);
-    add(S[rowSlot[i]], si);
+    for (std::size_t q = 0; q < m; ++q) accumulate<D>(S[r.slot[q]], sj[q]);
+    accumulate<D>(S[h.rowSlot[i]], si);
   }
 }
 

@@ -192,25 +192,36 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
   return n;
 }
 
-// Slots of records in eight lanes (SphRecords.hpp: unpackSide): those of
-// one particle in every lane (i's side), or of eight particles transposed.
-template <int D>
+// Slots of records in the lanes of a vector (SphRecords.hpp:
+// SPUME_SPH_SIDE_FROM_SLOTS): those of one particle in every lane (i's
+// side), or of a vector's worth of particles transposed. Lanes gives the
+// terms' type T, the register type V and zero, abs and flag in it: eight
+// doubles here, sixteen floats in SphPairSingle.hpp.
+template <int D, class Lanes>
 struct SphLaneSlots {
-  using T = SphV8;
-  const __m512d* a;  // record A's slots
-  const __m512d* b;  // record B's (3D)
+  using T = typename Lanes::T;
+  const typename Lanes::V* a;  // record A's slots
+  const typename Lanes::V* b;  // record B's (3D)
   template <SphSlot S>
-  SPUME_AVX512_TARGET [[gnu::always_inline]] SphV8 slot() const {
+  SPUME_AVX512_TARGET [[gnu::always_inline]] T slot() const {
     constexpr int ia = slotInA<D, S>(), ib = slotInB<D, S>();
     if constexpr (ia >= 0)
       return a[ia];
     else if constexpr (ib >= 0)
       return b[ib];
     else
-      return _mm512_setzero_pd();
+      return Lanes::zero();
   }
-  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphV8 abs(SphV8 v) { return _mm512_abs_pd(v); }
-  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphV8 flag(SphV8 v) {
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T abs(T v) { return Lanes::abs(v); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T flag(T v) { return Lanes::flag(v); }
+};
+
+struct SphDoubleLanes {
+  using T = SphV8;
+  using V = __m512d;
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T zero() { return _mm512_setzero_pd(); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T abs(T v) { return _mm512_abs_pd(v); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T flag(T v) {
     return _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ), _mm512_set1_pd(1.0));
   }
 };
@@ -223,7 +234,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> broadcastSide(
   for (int k = 0; k < 8; ++k) va[k] = _mm512_set1_pd(a.v[k]);
   if constexpr (D == 3)
     for (int k = 0; k < 4; ++k) vb[k] = _mm512_set1_pd(b->v[k]);
-  const SphLaneSlots<D> g{va, vb};
+  const SphLaneSlots<D, SphDoubleLanes> g{va, vb};
   return SPUME_SPH_SIDE_FROM_SLOTS(SphV8, g);
 }
 
@@ -239,7 +250,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphV8> loadSides(cons
     for (int l = 0; l < 8; ++l) rb[l] = _mm256_load_pd(B[j[l]].v);
     transpose4(rb, b);
   }
-  const SphLaneSlots<D> g{a, b};
+  const SphLaneSlots<D, SphDoubleLanes> g{a, b};
   return SPUME_SPH_SIDE_FROM_SLOTS(SphV8, g);
 }
 

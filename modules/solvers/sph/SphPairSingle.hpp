@@ -101,24 +101,13 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void loadRecordsF(const SphRec
     r[k] = _mm512_insertf32x8(_mm512_castps256_ps512(_mm256_load_ps(R[j[k]].v)), _mm256_load_ps(R[j[k + 8]].v), 1);
 }
 
-// Slots of float records in sixteen lanes (SphRecords.hpp: unpackSide).
-template <int D>
-struct SphLaneSlotsF {
+// Sixteen floats as SphLaneSlots (SphPairSimd.hpp) reads them.
+struct SphFloatLanes {
   using T = SphF16;
-  const __m512* a;  // record A's slots
-  const __m512* b;  // record B's used slots (3D)
-  template <SphSlot S>
-  SPUME_AVX512_TARGET [[gnu::always_inline]] SphF16 slot() const {
-    constexpr int ia = slotInA<D, S>(), ib = slotInB<D, S>();
-    if constexpr (ia >= 0)
-      return a[ia];
-    else if constexpr (ib >= 0)
-      return b[ib];
-    else
-      return _mm512_setzero_ps();
-  }
-  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphF16 abs(SphF16 v) { return _mm512_abs_ps(v); }
-  SPUME_AVX512_TARGET [[gnu::always_inline]] static SphF16 flag(SphF16 v) {
+  using V = __m512;
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T zero() { return _mm512_setzero_ps(); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T abs(T v) { return _mm512_abs_ps(v); }
+  SPUME_AVX512_TARGET [[gnu::always_inline]] static T flag(T v) {
     return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(v, _mm512_setzero_ps(), _CMP_GT_OQ), _mm512_set1_ps(1.0f));
   }
 };
@@ -141,7 +130,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphF16> loadSidesF(co
     b[0] = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0x44), lo, _mm512_shuffle_ps(t4, t6, 0x44));
     b[1] = _mm512_permutex2var_ps(_mm512_shuffle_ps(t0, t2, 0xEE), lo, _mm512_shuffle_ps(t4, t6, 0xEE));
   }
-  const SphLaneSlotsF<D> g{a, b};
+  const SphLaneSlots<D, SphFloatLanes> g{a, b};
   return SPUME_SPH_SIDE_FROM_SLOTS(SphF16, g);
 }
 
@@ -153,7 +142,7 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline SphSideT<SphF16> broadcastSide
   for (int k = 0; k < 8; ++k) va[k] = _mm512_set1_ps(a.v[k]);
   if constexpr (D == 3)
     for (int k = 0; k < 2; ++k) vb[k] = _mm512_set1_ps(b->v[k]);
-  const SphLaneSlotsF<D> g{va, vb};
+  const SphLaneSlots<D, SphFloatLanes> g{va, vb};
   return SPUME_SPH_SIDE_FROM_SLOTS(SphF16, g);
 }
 

@@ -5,7 +5,7 @@
 // rows read records of doubles one at a time, the AVX-512 rows eight records
 // of doubles or sixteen of floats, transposed into lanes (SphPairSimd.hpp,
 // SphPairSingle.hpp). A new field of SphSideT is a new SphSlot, a place in the
-// layouts, its value in sphSlotValue and its place in unpackSide.
+// layouts, its value in sphSlotValue and its place in SPUME_SPH_SIDE_FROM_SLOTS.
 //
 // Record A has eight slots; record B, in 3D only, the slots that do not fit
 // (four doubles or eight floats, the unused ones zero). The fluid flag is the
