@@ -3,6 +3,7 @@
 // min + (i + 1/2) l0 inside [min, max], at rest or moving with one velocity,
 // at one pressure or hydrostatic below a free surface.
 #include "dictionary/Keyword.hpp"
+#include "geometry/InitialState.hpp"
 #include "geometry/Region.hpp"
 
 namespace Spume {
@@ -20,20 +21,8 @@ class FluidBox final : public Region {
       Keyword<Vec3>::required("min", "m", "lower corner of the box (z unused in 2D)")};
   static inline const Keyword<Vec3> upperCorner{
       Keyword<Vec3>::required("max", "m", "upper corner of the box (z unused in 2D)")};
-  static inline const Keyword<Vec3> velocity{"velocity", Vec3::Zero(), "m/s", "initial velocity of every particle"};
-  // The word form is recognised before the number is read (FluidBox.cpp).
-  static inline const Keyword<scalar> pressure{
-      "pressure", 0, "Pa",
-      "a number: the uniform initial pressure; or the word hydrostatic: rho |g| (surfaceLevel - y) above 0, rho "
-      "and g from constant/physicalProperties"};
-  static inline const Keyword<scalar> surfaceLevel{Keyword<scalar>::computed(
-      "surfaceLevel", "max.y", "m", "height of the free surface, read with pressure hydrostatic only")};
-
-  Vec3 min_, max_, U_;
-  bool hydrostatic_ = false;
-  scalar p0_ = 0;
-  scalar rhoG_ = 0;  // rho |g| of the hydrostatic pressure
-  scalar surface_ = 0;
+  Vec3 min_, max_;
+  InitialState state_;
 };
 
 }  // namespace Spume

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/error.hpp"
 
@@ -22,6 +23,37 @@ std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int di
     for (long j = 0; j < ny; ++j)
       for (long i = 0; i < nx; ++i)
         pts.emplace_back(min.x() + (i + 0.5) * l0, min.y() + (j + 0.5) * l0, dim == 3 ? min.z() + (k + 0.5) * l0 : 0.0);
+  return pts;
+}
+
+std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origin, scalar l0, int dim,
+                               double maxNodes) {
+  if (!(l0 > 0)) throw FatalError("latticeNodes: spacing must be positive");
+  long first[3] = {0, 0, 0}, count[3] = {1, 1, 1};
+  double total = 1;
+  for (int d = 0; d < dim; ++d) {
+    const double a = std::ceil((lo[d] - origin[d]) / l0 - 0.5 - 1e-9),
+                 b = std::floor((hi[d] - origin[d]) / l0 - 0.5 + 1e-9);
+    if (!(b >= a)) return {};
+    if (!(b - a < 1e12)) throw FatalError("latticeNodes: the box is not finite");
+    first[d] = static_cast<long>(a);
+    count[d] = static_cast<long>(b - a) + 1;
+    total *= static_cast<double>(count[d]);
+  }
+  if (total > maxNodes) {
+    std::ostringstream msg;
+    msg << "the box (" << lo.x() << ' ' << lo.y() << ' ' << lo.z() << ") - (" << hi.x() << ' ' << hi.y() << ' '
+        << hi.z() << ") holds " << total << " lattice nodes at l0 = " << l0 << " (" << total * 24 / 1e9
+        << " GB of positions), more than the limit of " << maxNodes;
+    throw FatalError(msg.str());
+  }
+  std::vector<Vec3> pts;
+  pts.reserve(static_cast<std::size_t>(total));
+  for (long k = 0; k < count[2]; ++k)
+    for (long j = 0; j < count[1]; ++j)
+      for (long i = 0; i < count[0]; ++i)
+        pts.emplace_back(origin.x() + (first[0] + i + 0.5) * l0, origin.y() + (first[1] + j + 0.5) * l0,
+                         dim == 3 ? origin.z() + (first[2] + k + 0.5) * l0 : 0.0);
   return pts;
 }
 

@@ -11,6 +11,13 @@ namespace Spume {
 // Points min + (i + 1/2) l0 inside [min, max] (z ignored in 2D).
 std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim);
 
+// The nodes origin + (i + 1/2) l0 of the scene's global lattice (i integer
+// per axis) inside [lo, hi], bounds included to 1e-9 l0; z = 0 in 2D. So
+// regions that fill solids land on one lattice wherever they are drawn.
+// More than maxNodes nodes is a FatalError giving the count.
+std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origin, scalar l0, int dim,
+                               double maxNodes = 2e8);
+
 // Walls of an open-top tank whose inner (fluid) space is [min, max]: the
 // lattice continued outside the floor and the side walls, up to max.y. Each
 // point carries its layer: 1 for the layer touching the inner space, 2 for the

@@ -7,6 +7,8 @@ namespace Spume {
 
 namespace {
 const auto l0Kw = Keyword<scalar>::required("l0", "m", "particle spacing", Range::positive());
+const Keyword<Vec3> latticeOriginKw{"latticeOrigin", Vec3::Zero(), "m",
+                                    "the scene lattice's nodes are latticeOrigin + (i + 1/2) l0 (regions of solids)"};
 }  // namespace
 
 scalar Region::spacing(const Dictionary& particleDict) { return l0Kw.read(particleDict); }
@@ -23,6 +25,7 @@ std::vector<std::unique_ptr<Region>> Region::list(const Case& c, const Dictionar
 
 std::vector<KeywordInfo> Region::particleDictKeywords() {
   return {l0Kw.info(),
+          latticeOriginKw.info(),
           {"regions", "", "-", "name { type fluidBox|tank|...; ... } each (spumeInfo -family region), in order", ""}};
 }
 
@@ -34,5 +37,12 @@ Region::Region(const Case& c, const Dictionary& dict, const std::string& name, s
     : case_(c), dict_(dict), name_(name), l0_(l0) {}
 
 int Region::dimension() const { return case_.dimension(); }
+
+Vec3 Region::latticeOrigin() const {
+  // The region's dictionary sits in particleDict's `regions`.
+  Vec3 o = latticeOriginKw.read(dict_.topDict());
+  if (dimension() == 2) o.z() = 0;
+  return o;
+}
 
 }  // namespace Spume

@@ -40,6 +40,8 @@ class Region {
   const std::string& name() const { return name_; }
   int dimension() const;
   scalar spacing() const { return l0_; }
+  // particleDict's latticeOrigin: the scene lattice is latticeOrigin + (i + 1/2) l0 (z = 0 in 2D).
+  Vec3 latticeOrigin() const;
 
   // Append this region's particles to g, each tagged with regionIndex.
   virtual void generate(int regionIndex, GeneratedParticles& g) const = 0;

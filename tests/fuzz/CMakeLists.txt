@@ -17,3 +17,18 @@ if(SPUME_SANITIZE)
     PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1"
     DISCOVERY_TIMEOUT 60)
 endif()
+
+# STL robustness: the STL reader and surface checks under the sanitizers, the
+# same way (VTK itself is not instrumented).
+if(SPUME_SANITIZE)
+  add_executable(fuzzStl fuzzStl.cpp ${PROJECT_SOURCE_DIR}/modules/geometry/TriangleSurface.cpp
+                         ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+  target_include_directories(fuzzStl PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/modules/geometry
+                                             ${PROJECT_SOURCE_DIR}/tests/common)
+  target_compile_options(fuzzStl PRIVATE ${SPUME_SANITIZER_FLAGS} -O1 -g -Wno-maybe-uninitialized)
+  target_link_options(fuzzStl PRIVATE ${SPUME_SANITIZER_FLAGS})
+  target_link_libraries(fuzzStl PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(fuzzStl
+    PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+    DISCOVERY_TIMEOUT 60)
+endif()

@@ -4,11 +4,14 @@
 // report of each region.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <tuple>
 
 #include "CaseRun.hpp"
+#include "StlFiles.hpp"
 #include "geometry/Region.hpp"
 #include "solver/Case.hpp"
 
@@ -171,7 +174,7 @@ TEST_F(Regions, UnknownTypeSaysWhereAndWhatWasMeant) {
   const std::string msg = e.what();
   EXPECT_NE(msg.find("unknown region 'fluidBx'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("did you mean 'fluidBox'?"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("registered: fluidBox tank"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("registered: box cylinder fluidBox polygon sphere stl tank"), std::string::npos) << msg;
   EXPECT_EQ(e.file(), "system/particleDict");
   EXPECT_EQ(e.line(), 5);
 }
@@ -265,6 +268,160 @@ TEST_F(Regions, SpumeGenReportsEachRegionAndUnknownTypes) {
   EXPECT_NE(r.err.find("did you mean 'fluidBox'?"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("system/particleDict"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(c / "0"));
+}
+
+// Regions of solids (libgeometry.so) on the scene lattice.
+
+std::vector<std::pair<Vec3, std::string>> sortedParticles(const GeneratedParticles& g) {
+  std::vector<std::pair<Vec3, std::string>> v;
+  for (std::size_t i = 0; i < g.size(); ++i) v.emplace_back(g.x[i], g.type[i]);
+  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.first.z(), a.first.y(), a.first.x()) < std::tie(b.first.z(), b.first.y(), b.first.x());
+  });
+  return v;
+}
+
+TEST_F(Regions, BoxRegionIsTheFluidBoxOnTheSceneLattice) {
+  for (int dim : {2, 3}) {
+    const Case c(makeCase(dim));
+    const std::string text =
+        "regions { a { type fluidBox; min (0 0 0); max (0.2 0.4 0.1); pressure hydrostatic; velocity (1 0 0); }"
+        "          b { type box; min (0 0 0); max (0.2 0.4 0.1); pressure hydrostatic; velocity (1 0 0); } }";
+    GeneratedParticles ga, gb;
+    fill(c, text, "a", 0.01, ga);
+    auto r = fill(c, text, "b", 0.01, gb);
+    ASSERT_EQ(ga.size(), gb.size()) << dim << "D";
+    for (std::size_t i = 0; i < ga.size(); ++i) {
+      ASSERT_NEAR((ga.x[i] - gb.x[i]).norm(), 0, 1e-12);
+      ASSERT_NEAR(ga.p[i], gb.p[i], 1e-9);
+      ASSERT_EQ(gb.U[i], Vec3(1, 0, 0));
+      ASSERT_EQ(gb.type[i], "fluid");
+    }
+    ASSERT_TRUE(r->volume());
+    EXPECT_NEAR(*r->volume(), dim == 3 ? 0.2 * 0.4 * 0.1 : 0.2 * 0.4, 1e-12);
+  }
+}
+
+TEST_F(Regions, LatticeOriginShiftsTheNodesOfSolids) {
+  const Case c(makeCase(2));
+  GeneratedParticles g;
+  fill(c, "latticeOrigin (0.003 0 0); regions { b { type box; min (0 0 0); max (0.1 0.1 0); particleType wall; } }",
+       "b", 0.01, g);
+  // x = 0.003 + (i + 1/2) 0.01 in [0, 0.1]: i = 0 .. 9 (0.008 .. 0.098); y = (j + 1/2) 0.01.
+  ASSERT_EQ(g.size(), 100u);
+  EXPECT_NEAR(g.x[0].x(), 0.008, 1e-12);
+  EXPECT_NEAR(g.x[9].x(), 0.098, 1e-12);
+  EXPECT_NEAR(g.x[0].y(), 0.005, 1e-12);
+  EXPECT_EQ(g.type[0], "wall");
+}
+
+TEST_F(Regions, SolidsFillTheirVolume) {
+  struct Shape {
+    int dim;
+    std::string text;
+    scalar volume, tolerance;  // relative error of particles x l0^d allowed
+  };
+  const scalar pi = std::acos(-1.0);
+  for (const Shape& s : {Shape{2, "type sphere; centre (0 0 0); radius 0.1;", pi * 0.01, 0.02},
+                         Shape{3, "type sphere; centre (0 0 0); radius 0.1;", 4.0 / 3 * pi * 1e-3, 0.03},
+                         Shape{3, "type cylinder; point1 (0 0 0); point2 (0.05 0.05 0.1); radius 0.05;",
+                               pi * 0.0025 * std::sqrt(0.015), 0.05},
+                         Shape{2, "type polygon; points ((0 0 0) (0.2 0 0) (0.1 0.1 0));", 0.01, 0.05}}) {
+    const Case c(makeCase(s.dim));
+    GeneratedParticles g;
+    auto r = fill(c, "regions { s { " + s.text + " } }", "s", 0.005, g);
+    ASSERT_TRUE(r->volume()) << s.text;
+    EXPECT_NEAR(*r->volume(), s.volume, 1e-12) << s.text;
+    const scalar filled = static_cast<scalar>(g.size()) * std::pow(0.005, s.dim);
+    EXPECT_NEAR(filled / s.volume, 1, s.tolerance) << s.text;
+  }
+}
+
+// One wall layer outside a box clipped at its top is the open tank of the same inner space.
+TEST_F(Regions, BoxSurfaceClippedAtTheTopIsTheTank) {
+  for (int dim : {2, 3}) {
+    const Case c(makeCase(dim));
+    const std::string text =
+        "regions { t { type tank; min (0 0 0); max (0.1 0.08 0.06); wallLayers 1; dummyLayers 0; }"
+        "          b { type box; min (0 0 0); max (0.1 0.08 0.06); fill surface; side outside; wallLayers 1;"
+        "              dummyLayers 0; clip { min (-1 -1 -1); max (1 0.08 1); } } }";
+    GeneratedParticles gt, gb;
+    fill(c, text, "t", 0.01, gt);
+    auto r = fill(c, text, "b", 0.01, gb);
+    const auto a = sortedParticles(gt), b = sortedParticles(gb);
+    ASSERT_EQ(a.size(), b.size()) << dim << "D";
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_NEAR((a[i].first - b[i].first).norm(), 0, 1e-12) << dim << "D";
+      ASSERT_EQ(a[i].second, b[i].second);
+    }
+    EXPECT_FALSE(r->volume());  // clipped: no solid volume to compare with
+  }
+}
+
+TEST_F(Regions, SurfaceLayersLieAtTheirDepth) {
+  const Case c(makeCase(3));
+  GeneratedParticles g;
+  const scalar R = 0.1, l0 = 0.01;
+  fill(c, "regions { s { type sphere; centre (0 0 0); radius 0.1; fill surface; wallLayers 2; dummyLayers 1; } }", "s",
+       l0, g);
+  long walls = 0, dummies = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const scalar depth = R - g.x[i].norm();
+    if (g.type[i] == "wall") {
+      ++walls;
+      EXPECT_GT(depth, 0);
+      EXPECT_LE(depth, 2 * l0 + 1e-12);
+    } else {
+      ++dummies;
+      EXPECT_EQ(g.type[i], "dummy");
+      EXPECT_GT(depth, 2 * l0 - 1e-12);
+      EXPECT_LE(depth, 3 * l0 + 1e-12);
+    }
+  }
+  // The shells' volumes over l0^3, to the lattice's few per cent.
+  const scalar pi = std::acos(-1.0);
+  const auto ball = [&](scalar r) { return 4.0 / 3 * pi * r * r * r / (l0 * l0 * l0); };
+  EXPECT_NEAR(walls / (ball(R) - ball(R - 2 * l0)), 1, 0.05);
+  EXPECT_NEAR(dummies / (ball(R - 2 * l0) - ball(R - 3 * l0)), 1, 0.08);
+}
+
+TEST_F(Regions, StlRegionFillsLikeTheBoxItDraws) {
+  const fs::path dir = makeCase(3);
+  fs::create_directories(dir / "constant" / "geometry");
+  writeBinaryStl(dir / "constant" / "geometry" / "cube.stl", boxFacets({0, 0, 0}, {0.1, 0.05, 0.05}));
+  const Case c(dir);
+  const std::string text =
+      "regions { s { type stl; file \"constant/geometry/cube.stl\"; fill surface; side outside; wallLayers 1; "
+      "dummyLayers 1; }  b { type box; min (0 0 0); max (0.1 0.05 0.05); fill surface; side outside; wallLayers 1; "
+      "dummyLayers 1; } }";
+  GeneratedParticles gs, gb;
+  fill(c, text, "s", 0.01, gs);
+  fill(c, text, "b", 0.01, gb);
+  const auto a = sortedParticles(gs), b = sortedParticles(gb);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_NEAR((a[i].first - b[i].first).norm(), 0, 1e-12);
+    ASSERT_EQ(a[i].second, b[i].second);
+  }
+}
+
+TEST_F(Regions, SolidRegionsSayWhatIsMissing) {
+  const Case c(makeCase(2));
+  FatalIOError e =
+      failure(c, "regions\n{\n  out\n  {\n    type sphere; centre (0 0 0); radius 0.1;\n    fill outside;\n  }\n}\n",
+              "out", 0.01);
+  EXPECT_NE(std::string(e.what()).find("needs a clip box"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), 6);
+  e = failure(c, "regions\n{\n  tiny\n  {\n    type sphere; centre (0 0 0); radius 0.001;\n  }\n}\n", "tiny", 0.01);
+  EXPECT_NE(std::string(e.what()).find("region 'tiny': no lattice node"), std::string::npos) << e.what();
+  e = failure(c, "regions { s { type sphere; centre (0 0 0); radius 0.1; fill inside; particleType fluids; } }", "s",
+              0.01);
+  EXPECT_NE(std::string(e.what()).find("particleType"), std::string::npos) << e.what();
+  // spumeInfo's keywords of a shape region: its solid's and the region's.
+  std::vector<std::string> names;
+  for (const auto& k : Region::Table::lookup("cylinder").keywords()) names.push_back(k.name);
+  for (const char* k : {"point1", "point2", "radius", "fill", "side", "wallLayers", "clip/max", "pressure"})
+    EXPECT_NE(std::find(names.begin(), names.end(), k), names.end()) << k;
 }
 
 // A hydrostatic fill reads rho and g as every solver does: a g that is not
