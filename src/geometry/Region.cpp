@@ -38,10 +38,12 @@ Region::Region(const Case& c, const Dictionary& dict, const std::string& name, s
 
 int Region::dimension() const { return case_.dimension(); }
 
-Vec3 Region::latticeOrigin() const {
-  // The region's dictionary sits in particleDict's `regions`.
-  Vec3 o = latticeOriginKw.read(dict_.topDict());
-  if (dimension() == 2) o.z() = 0;
+// The region's dictionary sits in particleDict's `regions`.
+Vec3 Region::latticeOrigin() const { return latticeOrigin(dict_.topDict(), dimension()); }
+
+Vec3 Region::latticeOrigin(const Dictionary& particleDict, int dim) {
+  Vec3 o = latticeOriginKw.read(particleDict);
+  if (dim == 2) o.z() = 0;
   return o;
 }
 

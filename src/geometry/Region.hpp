@@ -42,6 +42,7 @@ class Region {
   scalar spacing() const { return l0_; }
   // particleDict's latticeOrigin: the scene lattice is latticeOrigin + (i + 1/2) l0 (z = 0 in 2D).
   Vec3 latticeOrigin() const;
+  static Vec3 latticeOrigin(const Dictionary& particleDict, int dim);
 
   // Append this region's particles to g, each tagged with regionIndex.
   virtual void generate(int regionIndex, GeneratedParticles& g) const = 0;

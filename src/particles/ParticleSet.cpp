@@ -137,4 +137,18 @@ void ParticleSet::reorder(const std::vector<label>& perm) {
   size_ = perm.size();
 }
 
+void ParticleSet::append(const std::vector<label>& from) {
+  for (label i : from)
+    if (i < 0 || static_cast<std::size_t>(i) >= size_)
+      throw FatalError("ParticleSet::append: no particle " + std::to_string(i));
+  for (auto& [name, data] : fields_)
+    std::visit(
+        [&](auto& v) {
+          v.reserve(size_ + from.size());
+          for (label i : from) v.push_back(v[static_cast<std::size_t>(i)]);
+        },
+        data);
+  size_ += from.size();
+}
+
 }  // namespace Spume

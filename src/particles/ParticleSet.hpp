@@ -54,6 +54,9 @@ class ParticleSet {
   // Apply a permutation to every field: new[i] = old[perm[i]]; a shorter
   // perm also drops the particles it does not name.
   void reorder(const std::vector<label>& perm);
+  // Append a copy of each particle `from` names (every field, id included:
+  // the caller gives the copies their own ids).
+  void append(const std::vector<label>& from);
 
   // Becomes a copy of o, in its own storage where it can: a field of the
   // same name and type is copied into the vector it has (no allocation when

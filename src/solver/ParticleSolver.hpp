@@ -42,9 +42,10 @@ class ParticleSolver {
   // Particle pairs evaluated in the last step (for interactions per second).
   virtual std::size_t interactions() const { return 0; }
 
-  // The driver renumbered or removed particles: new[i] = old[perm[i]], and
-  // perm may be shorter than the old size. Solvers keeping per-particle state
-  // across steps reorder it here.
+  // The driver renumbered, removed, added or moved particles (a boundary
+  // condition): new[i] = old[perm[i]], -1 for a particle added at the end;
+  // perm may be shorter than the old size. Neighbour data are stale;
+  // solvers keeping per-particle state across steps reorder it here.
   virtual void renumbered(const std::vector<label>&) {}
 
   // Printed at the end of the run: where the time went, solver statistics.

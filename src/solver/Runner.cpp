@@ -78,6 +78,8 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
+  boundaries_ = BoundaryCondition::list(case_);
+  for (auto& b : boundaries_) b->initialise(case_.particles());
   solver_->initialise();
   if (const Dictionary* fns = case_.controlDict().findDict("functions")) {
     for (const auto& e : fns->entries()) {
@@ -187,6 +189,28 @@ void Runner::applyDomain() {
   solver_->renumbered(keep);
 }
 
+// The boundaries in turn; the solver hears of every change at once, with
+// the composed renumbering (-1 for a particle a boundary added).
+void Runner::applyBoundaries() {
+  if (boundaries_.empty()) return;
+  ParticleSet& p = case_.particles();
+  std::vector<label> perm(p.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<label>(i);
+  bool any = false;
+  for (auto& b : boundaries_) {
+    BoundaryCondition::Change c = b->apply(p);
+    if (!c.any) continue;
+    any = true;
+    if (!c.perm.empty()) {
+      std::vector<label> next(c.perm.size());
+      for (std::size_t i = 0; i < c.perm.size(); ++i) next[i] = perm[static_cast<std::size_t>(c.perm[i])];
+      perm = std::move(next);
+    }
+    perm.resize(p.size(), -1);
+  }
+  if (any) solver_->renumbered(perm);
+}
+
 void Runner::checkState() const {
   const ParticleSet& p = case_.particles();
   for (const auto& [name, data] : p.fields()) {
@@ -283,6 +307,7 @@ RunSummary Runner::run() {
       solver_->pressureStep();
       solver_->correct();
       solver_->postSolve();
+      applyBoundaries();
       if (haveDomain_) applyDomain();
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.

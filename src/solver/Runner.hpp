@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/VtpFile.hpp"
+#include "solver/BoundaryCondition.hpp"
 #include "solver/Case.hpp"
 #include "solver/FunctionObject.hpp"
 #include "solver/ParticleSolver.hpp"
@@ -41,9 +42,11 @@ class Runner {
   void purge();
   void checkState() const;
   void applyDomain();
+  void applyBoundaries();
   Case case_;
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
+  std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries
   std::vector<std::string> written_;  // time names written by this run (purgeWrite)
   // Optional domain box (controlDict `domain`): particles leaving it are an
   // error naming the particle, or removed, as the user chose.

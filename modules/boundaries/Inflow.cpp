@@ -1,0 +1,194 @@
+// A constant inflow through a plane, for every solver: a buffer of wall and
+// dummy particles upstream of the inlet plane that moves into the domain at
+// the inflow velocity, supplying the fluid behind it the pressure support a
+// wall gives, and turning into fluid where it crosses the plane.
+//
+//   inlet
+//   {
+//       type         inflow;
+//       point        (0 0 0);      // on the inlet plane
+//       direction    (1 0 0);      // of the flow: +-x, +-y or +-z
+//       velocity     0.5;          // m/s
+//       crossSection { type cylinder; point1 (-1 0 0); point2 (1 0 0); radius 0.05; }
+//       wallLayers   2;            // buffer layers next to the plane: wall
+//       dummyLayers  2;            //   then dummy
+//   }
+//
+// The buffer is the nodes of the scene lattice (particleDict latticeOrigin
+// + (i + 1/2) l0) at depth (0, N l0] upstream of the plane, N = wallLayers +
+// dummyLayers, whose projection onto the plane the crossSection solid holds.
+// Every step each buffer particle moves by velocity x deltaT; a particle at
+// depth <= 0 becomes fluid (keeping its fields), one at depth (0, wallLayers
+// l0] is wall, deeper ones dummy. When the rearmost layer has moved in by
+// l0, a copy of it (every field) is placed l0 behind it, so the buffer stays
+// N layers deep and the fluid enters on the lattice, one layer per l0 /
+// velocity. The buffer is found again by position at every step, so a
+// restart needs no extra state; the buffer zone must hold no other wall.
+#include <cmath>
+#include <sstream>
+
+#include "dictionary/Keyword.hpp"
+#include "geometry/Lattice.hpp"
+#include "geometry/Region.hpp"
+#include "geometry/Solid.hpp"
+#include "solver/BoundaryCondition.hpp"
+
+namespace Spume {
+namespace {
+
+class Inflow final : public BoundaryCondition {
+ public:
+  Inflow(const std::string& name, const Dictionary& dict, Case& c)
+      : BoundaryCondition(name, dict, c),
+        point_(pointKw.read(dict)),
+        speed_(velocityKw.read(dict)),
+        wallLayers_(wallLayersKw.read(dict)),
+        dummyLayers_(dummyLayersKw.read(dict)),
+        section_(Solid::New(dict.subDict("crossSection"), GeometrySource{c.dimension(), c.path()})) {
+    const Vec3 d = directionKw.read(dict);
+    const Entry& de = dict.lookupEntry(directionKw.name());
+    axis_ = -1;
+    for (int k = 0; k < c.dimension(); ++k)
+      if (std::abs(d[k]) > 0 && d.norm() == std::abs(d[k])) axis_ = k;
+    if (axis_ < 0)
+      throw FatalIOError("inflow '" + name + "': direction must be along x, y" +
+                             std::string(c.dimension() == 3 ? " or z" : "") +
+                             " (the buffer is built on the scene lattice)",
+                         de);
+    sign_ = d[axis_] > 0 ? 1 : -1;
+    dir_ = Vec3::Zero();
+    dir_[axis_] = sign_;
+  }
+  static std::vector<KeywordInfo> keywords() {
+    return {pointKw.info(),
+            directionKw.info(),
+            velocityKw.info(),
+            {"crossSection", "", "-", "a solid { type box|cylinder|...; } holding the inlet's section", ""},
+            wallLayersKw.info(),
+            dummyLayersKw.info()};
+  }
+
+  void initialise(ParticleSet& p) override {
+    l0_ = case_.particleSpacing();
+    fluid_ = p.typeIndex("fluid");
+    wall_ = p.typeIndex("wall");
+    dummy_ = p.typeIndex("dummy");
+    auto& U = p.addField<Vec3>("U", Vec3::Zero());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (inBuffer(p, i)) return;  // a restart: the buffer is there
+    // A fresh start: the lattice nodes of the buffer.
+    const int dim = case_.dimension();
+    const Dictionary& particleDict = case_.optionalDict("system/particleDict");
+    const Vec3 origin = Region::latticeOrigin(particleDict, dim);
+    particleDict.markAllUsed();  // spumeGen's: its regions are not the run's to report
+    BoundBox b = section_->bounds();
+    b.min[axis_] = std::min(point_[axis_], point_[axis_] - sign_ * layers() * l0_);
+    b.max[axis_] = std::max(point_[axis_], point_[axis_] - sign_ * layers() * l0_);
+    std::vector<Vec3> nodes;
+    for (const Vec3& x : latticeNodes(b.min, b.max, origin, l0_, dim))
+      if (depth(x) > 0 && depth(x) <= layers() * l0_ * (1 + 1e-9) && inSection(x)) nodes.push_back(x);
+    if (nodes.empty())
+      throw FatalIOError("inflow '" + name_ + "': no lattice node of the inlet plane lies in the crossSection",
+                         dict_.subDict("crossSection"));
+    const std::size_t n0 = p.size();
+    globalId next = nextId(p);
+    p.resize(n0 + nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const std::size_t i = n0 + k;
+      p.positions()[i] = nodes[k];
+      p.ids()[i] = next++;
+      p.types()[i] = typeAt(depth(nodes[k]));
+      U[i] = speed_ * dir_;
+    }
+    case_.log() << "inflow '" << name_ << "': a buffer of " << nodes.size() << " particles, " << layers()
+                << " layers of " << nodes.size() / layers() << ", entering at " << speed_ << " m/s\n";
+  }
+
+  Change apply(ParticleSet& p) override {
+    const scalar dt = case_.time().deltaT();
+    auto& x = p.positions();
+    auto& U = p.field<Vec3>("U");
+    auto& type = p.types();
+    scalar deepest = -1e300;
+    std::vector<label> rear;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!inBuffer(p, i)) continue;
+      x[i] += speed_ * dt * dir_;
+      U[i] = speed_ * dir_;
+      const scalar d = depth(x[i]);
+      type[i] = typeAt(d);
+      if (d > deepest + 1e-6 * l0_) {
+        deepest = d;
+        rear.clear();
+      }
+      if (d > deepest - 1e-6 * l0_) rear.push_back(static_cast<label>(i));
+    }
+    if (rear.empty()) {
+      std::ostringstream msg;
+      msg << "inflow '" << name_ << "': its buffer is gone at time " << case_.time().value()
+          << " (a wall or body left the buffer zone upstream of the inlet plane?)";
+      throw FatalError(msg.str());
+    }
+    // Keep the buffer `layers` deep: a copy of the rear layer l0 behind it.
+    while (deepest + l0_ <= layers() * l0_ * (1 + 1e-9)) {
+      const std::size_t n0 = p.size();
+      globalId next = nextId(p);
+      p.append(rear);
+      deepest += l0_;
+      rear.clear();
+      for (std::size_t i = n0; i < p.size(); ++i) {
+        p.positions()[i] -= l0_ * dir_;
+        p.ids()[i] = next++;
+        p.types()[i] = typeAt(deepest);
+        rear.push_back(static_cast<label>(i));
+      }
+    }
+    return {true, {}};
+  }
+
+ private:
+  static inline const Keyword<Vec3> pointKw{Keyword<Vec3>::required("point", "m", "a point of the inlet plane")};
+  static inline const Keyword<Vec3> directionKw{
+      Keyword<Vec3>::required("direction", "-", "direction of the inflow, along an axis: (1 0 0), (0 -1 0), ...")};
+  static inline const Keyword<scalar> velocityKw{
+      Keyword<scalar>::required("velocity", "m/s", "speed of the inflow", Range::positive())};
+  static inline const Keyword<label> wallLayersKw{"wallLayers", 2, "-", "buffer layers of wall particles",
+                                                  Range::atLeast(1)};
+  static inline const Keyword<label> dummyLayersKw{"dummyLayers", 2, "-", "buffer layers of dummy particles behind",
+                                                   Range::nonNegative()};
+
+  long layers() const { return wallLayers_ + dummyLayers_; }
+  // Upstream distance from the inlet plane.
+  scalar depth(const Vec3& x) const { return sign_ * (point_[axis_] - x[axis_]); }
+  bool inSection(const Vec3& x) const {
+    Vec3 y = x;
+    y[axis_] = point_[axis_];
+    return section_->signedDistance(y) < 0;
+  }
+  bool inBuffer(const ParticleSet& p, std::size_t i) const {
+    if (p.types()[i] == fluid_) return false;
+    const scalar d = depth(p.positions()[i]);
+    return d > 0 && d <= (layers() + 0.5) * l0_ && inSection(p.positions()[i]);
+  }
+  label typeAt(scalar d) const { return d <= 0 ? fluid_ : d <= wallLayers_ * l0_ * (1 + 1e-9) ? wall_ : dummy_; }
+  static globalId nextId(const ParticleSet& p) {
+    globalId m = 0;
+    for (globalId id : p.ids()) m = std::max(m, id + 1);
+    return m;
+  }
+
+  Vec3 point_, dir_;
+  scalar speed_;
+  long wallLayers_, dummyLayers_;
+  std::unique_ptr<Solid> section_;
+  int axis_ = 0;
+  scalar sign_ = 1, l0_ = 0;
+  label fluid_ = 0, wall_ = 1, dummy_ = 2;
+};
+
+}  // namespace
+
+SPUME_REGISTER(BoundaryCondition, Inflow, "inflow",
+               "constant inflow through a plane: a moving buffer of wall and dummy particles that turns into fluid")
+
+}  // namespace Spume

@@ -1,0 +1,142 @@
+// Open boundaries of constant/boundaries (libboundaries.so), end to end with
+// both methods: water entering a 2D channel through an inflow buffer at
+// 0.5 m/s (tests/cases/inflowChannel*2D). The fluid that has entered is
+// exactly the lattice layers the buffer has carried over the inlet plane;
+// it moves at the inflow speed and stays between the plates; a restart
+// finds the buffer again and ends where the uninterrupted run does; an
+// outflow plane removes what crosses it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "CaseRun.hpp"
+#include "io/TimeDirectory.hpp"
+
+using namespace Spume;
+using namespace Spume::test;
+
+namespace {
+
+const scalar U = 0.5, l0 = 0.01, T = 0.4;
+const long perLayer = 10;  // the channel is 0.1 m wide
+
+struct Counts {
+  long fluid = 0, wall = 0, dummy = 0;
+};
+Counts count(const ParticleSet& p) {
+  Counts c;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::string& t = p.typeNames()[p.types()[i]];
+    (t == "fluid" ? c.fluid : t == "wall" ? c.wall : c.dummy)++;
+  }
+  return c;
+}
+
+void generateAndRun(const fs::path& dir) {
+  auto g = runInCase(bin + "spumeGen", dir);
+  ASSERT_EQ(g.code, 0) << g.out << g.err;
+  auto r = runInCase(bin + "spumeRun", dir, {.timeLimit = 300});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("inflow 'inlet': a buffer of 40 particles, 4 layers of 10"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("WARNING"), std::string::npos) << r.err;
+}
+
+class Inflow : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(Inflow, FluidEntersLayerByLayerAtTheInflowSpeed) {
+  const fs::path dir = copyCase(GetParam(), "inflow", "spumeBoundaries");
+  generateAndRun(dir);
+  const ParticleSet start = readTimeDirectory(dir / "0");
+  const ParticleSet end = readTimeDirectory(dir / "0.4");
+  const Counts c0 = count(start), c = count(end);
+  // Layer k (k = 1, 2, ...) starts at depth (k - 1/2) l0 and enters at (k - 1/2) l0 / U.
+  const long layers = static_cast<long>(std::floor(U * T / l0 + 0.5));
+  EXPECT_EQ(c.fluid, layers * perLayer);
+  EXPECT_EQ(c.wall, c0.wall + 2 * perLayer);  // the buffer: 2 wall and 2 dummy layers
+  EXPECT_EQ(c.dummy, c0.dummy + 2 * perLayer);
+  const auto& x = end.positions();
+  const auto& u = end.field<Vec3>("U");
+  Vec3 mean = Vec3::Zero();
+  std::vector<globalId> ids = end.ids();
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    if (end.typeNames()[end.types()[i]] != "fluid") continue;
+    EXPECT_GT(x[i].y(), 0) << i;
+    EXPECT_LT(x[i].y(), 0.1) << i;
+    EXPECT_GT(x[i].x(), -0.5 * l0) << i;
+    EXPECT_LT(x[i].x(), U * T + 2 * l0) << i;
+    mean += u[i];
+  }
+  mean /= static_cast<scalar>(c.fluid);
+  EXPECT_NEAR(mean.x(), U, 0.05 * U) << GetParam();
+  EXPECT_NEAR(mean.y(), 0, 0.02 * U) << GetParam();
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end()) << "two particles share an id";
+}
+
+TEST_P(Inflow, ARestartFindsTheBufferAgain) {
+  const fs::path whole = copyCase(GetParam(), "whole", "spumeBoundaries");
+  setEntry(whole / "system" / "controlDict", "endTime", "0.2");
+  generateAndRun(whole);
+  const fs::path split = copyCase(GetParam(), "split", "spumeBoundaries");
+  setEntry(split / "system" / "controlDict", "endTime", "0.1");
+  generateAndRun(split);
+  setEntry(split / "system" / "controlDict", "endTime", "0.2");
+  auto r = runInCase(bin + "spumeRun", split, {.timeLimit = 300});
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("a buffer of"), std::string::npos) << "a restart made a second buffer";
+  const ParticleSet a = readTimeDirectory(whole / "0.2"), b = readTimeDirectory(split / "0.2");
+  ASSERT_EQ(a.size(), b.size());
+  std::map<globalId, Vec3> xa;
+  for (std::size_t i = 0; i < a.size(); ++i) xa[a.ids()[i]] = a.positions()[i];
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    ASSERT_TRUE(xa.count(b.ids()[i])) << "id " << b.ids()[i];
+    EXPECT_NEAR((xa[b.ids()[i]] - b.positions()[i]).norm(), 0, 1e-9 * l0) << "id " << b.ids()[i];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, Inflow, ::testing::Values("inflowChannelMps2D", "inflowChannelSph2D"));
+
+TEST(Outflow, RemovesTheFluidThatCrossesItsPlane) {
+  const fs::path dir = copyCase("inflowChannelMps2D", "outflow", "spumeBoundaries");
+  std::ofstream(dir / "constant" / "boundaries", std::ios::app)
+      << "outlet { type outflow; point (0.1 0 0); direction (1 0 0); }\n";
+  generateAndRun(dir);
+  const ParticleSet end = readTimeDirectory(dir / "0.4");
+  long fluid = 0;
+  for (std::size_t i = 0; i < end.size(); ++i)
+    if (end.typeNames()[end.types()[i]] == "fluid") {
+      ++fluid;
+      EXPECT_LE(end.positions()[i].x(), 0.1);
+    }
+  // The 10 layers between the inlet and the outlet, to one layer.
+  EXPECT_NEAR(fluid, 10 * perLayer, perLayer);
+}
+
+TEST(Inflow, BadInputIsLocated) {
+  const fs::path dir = copyCase("inflowChannelMps2D", "badInflow", "spumeBoundaries");
+  auto g = runInCase(bin + "spumeGen", dir);
+  ASSERT_EQ(g.code, 0) << g.err;
+  const auto runWith = [&](const std::string& inlet) {
+    std::ofstream(dir / "constant" / "boundaries") << "inlet\n{\n" << inlet << "\n}\n";
+    return runInCase(bin + "spumeRun", dir);
+  };
+  const std::string box = "crossSection { type box; min (-1 0 0); max (1 0.1 0); }";
+  auto r = runWith("type inflow; point (0 0 0); velocity 0.5;\ndirection (1 1 0);\n" + box);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("direction must be along x, y"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("constant/boundaries, line 4"), std::string::npos) << r.err;
+  r = runWith("type inflow; point (0 0 0); direction (1 0 0); velocity 0.5;\n"
+              "crossSection { type box; min (-1 0.0501 0); max (1 0.0549 0); }");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no lattice node of the inlet plane lies in the crossSection"), std::string::npos) << r.err;
+  r = runWith("type inflow; point (0 0 0); direction (1 0 0); velocity -0.5; " + box);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("keyword 'velocity'"), std::string::npos) << r.err;
+  r = runWith("type inflw;");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("did you mean 'inflow'"), std::string::npos) << r.err;
+}
