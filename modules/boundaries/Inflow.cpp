@@ -111,12 +111,16 @@ class Inflow final : public BoundaryCondition {
     auto& type = p.types();
     scalar deepest = -1e300;
     std::vector<label> rear;
+    Change change;
+    change.moved = true;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!inBuffer(p, i)) continue;
       x[i] += speed_ * dt * dir_;
       U[i] = speed_ * dir_;
       const scalar d = depth(x[i]);
-      type[i] = typeAt(d);
+      const label t = typeAt(d);
+      change.changed = change.changed || t != type[i];
+      type[i] = t;
       if (d > deepest + 1e-6 * l0_) {
         deepest = d;
         rear.clear();
@@ -134,6 +138,7 @@ class Inflow final : public BoundaryCondition {
       const std::size_t n0 = p.size();
       globalId next = nextId(p);
       p.append(rear);
+      change.changed = true;
       deepest += l0_;
       rear.clear();
       for (std::size_t i = n0; i < p.size(); ++i) {
@@ -143,7 +148,7 @@ class Inflow final : public BoundaryCondition {
         rear.push_back(static_cast<label>(i));
       }
     }
-    return {true, {}};
+    return change;
   }
 
  private:

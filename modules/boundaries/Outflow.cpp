@@ -30,7 +30,7 @@ class Outflow final : public BoundaryCondition {
       if (type[i] != fluid_ || (x[i] - point_).dot(n_) <= 0) c.perm.push_back(static_cast<label>(i));
     if (c.perm.size() == p.size()) return {};
     p.reorder(c.perm);
-    c.any = true;
+    c.changed = true;
     return c;
   }
 

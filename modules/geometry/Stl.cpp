@@ -21,6 +21,13 @@ class Stl final : public Solid {
   }
 
   scalar signedDistance(const Vec3& x) const override { return surface_.signedDistance(x); }
+  void signedDistances(const std::vector<Vec3>& x, std::vector<scalar>& d, scalar band) const override {
+    d.resize(x.size());
+    const std::size_t n = x.size();
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i) d[i] = surface_.signedDistance(x[i], band);
+  }
+  using Solid::signedDistances;
   BoundBox bounds() const override { return surface_.bounds(); }
   std::optional<scalar> volume() const override { return surface_.volume(); }
 

@@ -1,20 +1,23 @@
 #include "TriangleSurface.hpp"
 
-#include <omp.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
-#include <vtkGenericCell.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
-#include <vtkStaticCellLocator.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -100,13 +103,20 @@ void checkStlFile(const fs::path& file) {
 
 }  // namespace
 
-struct TriangleSurface::Locators {
-  vtkSmartPointer<vtkPolyData> mesh;
-  struct PerThread {
-    vtkSmartPointer<vtkStaticCellLocator> locator;
-    vtkSmartPointer<vtkGenericCell> cell;
-  };
-  std::vector<PerThread> threads;
+// CGAL's AABB tree of the triangles (the closest one to a point; whether
+// any lies in a box) and its point-in-solid test (ray casting through the
+// surface mesh's own tree, random rays again where one grazes an edge).
+// Both safe to query from many threads once built.
+struct TriangleSurface::Search {
+  using Kernel = CGAL::Simple_cartesian<double>;
+  using Triangle3 = Kernel::Triangle_3;
+  using Iterator = std::vector<Triangle3>::const_iterator;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, Iterator>>>;
+  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  std::vector<Triangle3> triangles;
+  Tree tree;
+  Mesh mesh;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> side;
 };
 
 TriangleSurface TriangleSurface::readStl(const fs::path& file, const std::function<Vec3(const Vec3&)>& map) {
@@ -156,7 +166,7 @@ TriangleSurface::TriangleSurface(std::vector<Vec3> points, std::vector<Triangle>
     : source_(std::move(source)), x_(std::move(points)), tri_(std::move(triangles)) {
   check();
   buildNormals();
-  buildLocators();
+  buildSearch();
 }
 
 TriangleSurface::TriangleSurface(TriangleSurface&&) noexcept = default;
@@ -244,42 +254,46 @@ void TriangleSurface::buildNormals() {
       edgeNormal_[3 * t + e] = faceNormal_[t] + faceNormal_[owner.at(key(tri_[t][(e + 1) % 3], tri_[t][e]))];
 }
 
-void TriangleSurface::buildLocators() {
-  locators_ = std::make_unique<Locators>();
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(x_.size()));
-  for (std::size_t i = 0; i < x_.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), x_[i].data());
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  for (const Triangle& t : tri_) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    cells->InsertNextCell(3, ids);
+void TriangleSurface::buildSearch() {
+  search_ = std::make_unique<Search>();
+  const auto point = [&](long v) { return Search::Kernel::Point_3(x_[v].x(), x_[v].y(), x_[v].z()); };
+  search_->triangles.reserve(tri_.size());
+  for (const Triangle& t : tri_) search_->triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+  search_->tree.rebuild(search_->triangles.begin(), search_->triangles.end());
+  // Built now, not lazily by the first (possibly concurrent) query.
+  search_->tree.accelerate_distance_queries();
+  auto& mesh = search_->mesh;
+  std::vector<Search::Mesh::Vertex_index> v;
+  v.reserve(x_.size());
+  for (std::size_t i = 0; i < x_.size(); ++i) v.push_back(mesh.add_vertex(point(static_cast<long>(i))));
+  for (std::size_t t = 0; t < tri_.size(); ++t)
+    if (mesh.add_face(v[tri_[t][0]], v[tri_[t][1]], v[tri_[t][2]]) == Search::Mesh::null_face())
+      throw FatalError("stl: '" + source_ + "': triangle " + std::to_string(t) +
+                       " makes the surface non-manifold (two sheets touching at a vertex?)");
+  search_->side = std::make_unique<CGAL::Side_of_triangle_mesh<Search::Mesh, Search::Kernel>>(mesh);
+  (*search_->side)(Search::Kernel::Point_3(box_.min.x(), box_.min.y(), box_.min.z()));  // builds its tree
+}
+
+bool TriangleSurface::inside(const Vec3& x) const {
+  return (*search_->side)(Search::Kernel::Point_3(x.x(), x.y(), x.z())) == CGAL::ON_BOUNDED_SIDE;
+}
+
+scalar TriangleSurface::signedDistance(const Vec3& x, scalar band) const {
+  const scalar far = std::max(band, std::numeric_limits<scalar>::min());
+  if (band > 0) {
+    // No triangle in the cube around x: none in the ball of radius band either.
+    const CGAL::Bbox_3 near(x.x() - band, x.y() - band, x.z() - band, x.x() + band, x.y() + band, x.z() + band);
+    if (search_->tree.do_intersect(near)) {
+      const scalar d = signedDistance(x);
+      return std::abs(d) < band ? d : std::copysign(far, d);
+    }
   }
-  auto& mesh = locators_->mesh;
-  mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(cells);
-  mesh->BuildCells();  // so that the locators only read the mesh
-  // One locator per thread: the queries of a vtkStaticCellLocator are not
-  // documented as safe to share between threads.
-  locators_->threads.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
-  for (auto& th : locators_->threads) {
-    th.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-    th.locator->SetDataSet(mesh);
-    th.locator->BuildLocator();
-    th.cell = vtkSmartPointer<vtkGenericCell>::New();
-  }
+  return inside(x) ? -far : far;
 }
 
 scalar TriangleSurface::signedDistance(const Vec3& x) const {
-  auto& th = locators_->threads[static_cast<std::size_t>(omp_get_thread_num()) % locators_->threads.size()];
-  double closest[3], dist2;
-  vtkIdType cellId = -1;
-  int subId;
-  double p[3] = {x.x(), x.y(), x.z()};
-  th.locator->FindClosestPoint(p, closest, th.cell, cellId, subId, dist2);
-  if (cellId < 0) throw FatalError("stl '" + source_ + "': no closest triangle found for " + text(x));
-  const auto t = static_cast<std::size_t>(cellId);
+  const auto hit = search_->tree.closest_point_and_primitive(Search::Kernel::Point_3(x.x(), x.y(), x.z()));
+  const auto t = static_cast<std::size_t>(hit.second - search_->triangles.begin());
   int feature;
   const Vec3 c = closestOnTriangle(x, x_[tri_[t][0]], x_[tri_[t][1]], x_[tri_[t][2]], feature);
   const Vec3& n = feature == 0   ? faceNormal_[t]

@@ -2,7 +2,7 @@
 // A closed, consistently oriented triangulated surface and its signed
 // distance: what the `stl` solid is. Read from STL with VTK's vtkSTLReader
 // (coincident vertices merged); the closest triangle to a point is found
-// with a vtkStaticCellLocator.
+// with CGAL's AABB tree.
 //
 // The sign comes from the angle-weighted pseudo-normal of the surface
 // feature (face, edge or vertex) that holds the closest point: x is outside
@@ -39,8 +39,13 @@ class TriangleSurface {
   TriangleSurface(TriangleSurface&&) noexcept;
   ~TriangleSurface();
 
-  // Safe to call from the threads of one OpenMP team.
+  // Safe to call from many threads.
   scalar signedDistance(const Vec3& x) const;
+  // Exact where the distance is below `band`; elsewhere -max(band, DBL_MIN)
+  // inside, +max(band, DBL_MIN) outside (the sign by ray casting: far points cost O(log n), not the
+  // closest-point search over the many nearly equidistant triangles).
+  scalar signedDistance(const Vec3& x, scalar band) const;
+  bool inside(const Vec3& x) const;
   BoundBox bounds() const { return box_; }
   scalar volume() const { return volume_; }
   std::size_t triangles() const { return tri_.size(); }
@@ -48,7 +53,7 @@ class TriangleSurface {
  private:
   void check();
   void buildNormals();
-  void buildLocators();
+  void buildSearch();
 
   std::string source_;
   std::vector<Vec3> x_;
@@ -58,8 +63,8 @@ class TriangleSurface {
   std::vector<Vec3> vertexNormal_;  // angle-weighted sum of the faces around the vertex
   BoundBox box_;
   scalar volume_ = 0;
-  struct Locators;  // VTK's, one per thread
-  std::unique_ptr<Locators> locators_;
+  struct Search;  // CGAL's AABB tree
+  std::unique_ptr<Search> search_;
 };
 
 }  // namespace Spume

@@ -93,9 +93,10 @@ class SolidRegion : public Region {
     } catch (const FatalError& e) {
       throw FatalIOError("region '" + name() + "': " + e.what(), dict());
     }
-    std::vector<scalar> d;
-    solid_->signedDistances(nodes, d);
     const scalar l0 = spacing(), sign = side_ == "inside" ? -1 : 1;
+    // Exact distances are needed only within the layers (fill surface); elsewhere the sign.
+    std::vector<scalar> d;
+    solid_->signedDistances(nodes, d, fill_ == "surface" ? (wallLayers_ + dummyLayers_ + 1) * l0 : 0);
     const std::size_t before = g.size();
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       if (fill_ == "inside" ? d[i] < 0 : fill_ == "outside" ? d[i] > 0 : false) {

@@ -48,6 +48,13 @@ class Solid {
   // d[i] = signedDistance(x[i]), over both threads; a solid overrides it
   // where batches are cheaper.
   virtual void signedDistances(const std::vector<Vec3>& x, std::vector<scalar>& d) const;
+  // As signedDistances, exact only where |d| < band: elsewhere d is
+  // -max(band, DBL_MIN) inside and +max(band, DBL_MIN) outside (band 0:
+  // the sign alone). What a region needs to fill a solid, at a fraction of
+  // the cost for a tessellated one.
+  virtual void signedDistances(const std::vector<Vec3>& x, std::vector<scalar>& d, scalar /*band*/) const {
+    signedDistances(x, d);
+  }
   // A box holding the solid (z unused in 2D).
   virtual BoundBox bounds() const = 0;
   // Volume (area in 2D); none where it is not known.

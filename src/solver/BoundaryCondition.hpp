@@ -9,7 +9,8 @@
 //
 // The driver calls initialise() once, before the solver initialises (so a
 // boundary's new particles are initialised like all others), and apply()
-// after every step. A solver learns of the change through renumbered().
+// after every step. A solver learns of a change through renumbered(), of
+// moved walls through particlesMoved().
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,7 +36,8 @@ class BoundaryCondition {
 
   // What one call changed, for the driver to tell the solver.
   struct Change {
-    bool any = false;  // positions, types, count: the solver's neighbour data are stale
+    bool moved = false;    // positions of particles the solver does not move (buffer walls) only
+    bool changed = false;  // types or count: the solver's neighbour data are stale
     // Set when particles were removed or reordered: new[i] = old[perm[i]];
     // particles appended at the end have perm -1. Empty: none removed.
     std::vector<label> perm;

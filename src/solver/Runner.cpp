@@ -190,17 +190,19 @@ void Runner::applyDomain() {
 }
 
 // The boundaries in turn; the solver hears of every change at once, with
-// the composed renumbering (-1 for a particle a boundary added).
+// the composed renumbering (-1 for a particle a boundary added), or that
+// walls moved.
 void Runner::applyBoundaries() {
   if (boundaries_.empty()) return;
   ParticleSet& p = case_.particles();
   std::vector<label> perm(p.size());
   for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<label>(i);
-  bool any = false;
+  bool changed = false, moved = false;
   for (auto& b : boundaries_) {
     BoundaryCondition::Change c = b->apply(p);
-    if (!c.any) continue;
-    any = true;
+    moved = moved || c.moved;
+    if (!c.changed) continue;
+    changed = true;
     if (!c.perm.empty()) {
       std::vector<label> next(c.perm.size());
       for (std::size_t i = 0; i < c.perm.size(); ++i) next[i] = perm[static_cast<std::size_t>(c.perm[i])];
@@ -208,7 +210,10 @@ void Runner::applyBoundaries() {
     }
     perm.resize(p.size(), -1);
   }
-  if (any) solver_->renumbered(perm);
+  if (changed)
+    solver_->renumbered(perm);
+  else if (moved)
+    solver_->particlesMoved();
 }
 
 void Runner::checkState() const {

@@ -47,7 +47,7 @@ class Runner {
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries
-  std::vector<std::string> written_;  // time names written by this run (purgeWrite)
+  std::vector<std::string> written_;                            // time names written by this run (purgeWrite)
   // Optional domain box (controlDict `domain`): particles leaving it are an
   // error naming the particle, or removed, as the user chose.
   bool haveDomain_ = false, removeOutside_ = false;

@@ -27,7 +27,9 @@ if(SPUME_SANITIZE)
                                              ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_options(fuzzStl PRIVATE ${SPUME_SANITIZER_FLAGS} -O1 -g -Wno-maybe-uninitialized)
   target_link_options(fuzzStl PRIVATE ${SPUME_SANITIZER_FLAGS})
-  target_link_libraries(fuzzStl PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main)
+  find_package(CGAL REQUIRED)
+  target_link_libraries(fuzzStl PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX CGAL::CGAL ${VTK_LIBRARIES} GTest::gtest
+                                        GTest::gtest_main)
   gtest_discover_tests(fuzzStl
     PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
     DISCOVERY_TIMEOUT 60)

@@ -405,6 +405,23 @@ TEST_F(Regions, StlRegionFillsLikeTheBoxItDraws) {
   }
 }
 
+// A broken STL stops spumeGen naming the file, the dictionary line and the first bad edge; nothing is written.
+TEST_F(Regions, SpumeGenRefusesABrokenStl) {
+  const fs::path dir = makeCase(3);
+  fs::create_directories(dir / "constant" / "geometry");
+  auto facets = boxFacets({0, 0, 0}, {0.1, 0.1, 0.1});
+  facets.erase(facets.begin() + 5);
+  writeAsciiStl(dir / "constant" / "geometry" / "open.stl", facets);
+  std::ofstream(dir / "system" / "particleDict")
+      << "l0 0.01;\nregions\n{\n    water { type fluidBox; min (0 0 0); max (0.1 0.1 0.1); }\n"
+         "    rock\n    {\n        type stl;\n        file \"constant/geometry/open.stl\";\n    }\n}\n";
+  const auto r = runInCase(bin + "spumeGen", dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("open.stl': open surface: the edge"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("system/particleDict, line 8"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "0"));
+}
+
 TEST_F(Regions, SolidRegionsSayWhatIsMissing) {
   const Case c(makeCase(2));
   FatalIOError e =

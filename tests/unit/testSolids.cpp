@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -149,6 +150,18 @@ TEST_F(Solids, StlBoxEqualsTheBoxSolidAsciiAndBinary) {
     for (std::size_t i = 0; i < x.size(); ++i) {
       ASSERT_NEAR(d[i], box->signedDistance(x[i]), 1e-12) << file << " at " << x[i].transpose();
       ASSERT_EQ(d[i], stl->signedDistance(x[i]));
+    }
+    // Within a band exact, beyond it the sign (by ray casting) times the band; band 0: the sign.
+    for (const scalar band : {0.3, 0.0}) {
+      std::vector<scalar> db;
+      stl->signedDistances(x, db, band);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const scalar e = box->signedDistance(x[i]);
+        if (std::abs(e) < band)
+          ASSERT_NEAR(db[i], e, 1e-12) << x[i].transpose();
+        else
+          ASSERT_EQ(db[i], std::copysign(std::max(band, std::numeric_limits<scalar>::min()), e)) << x[i].transpose();
+      }
     }
   }
 }

@@ -266,6 +266,7 @@ void WcsphSolver::ensurePairs() {
 void WcsphSolver::ensurePairs(scalar d2) {
   if (pairsValid_ && pairsCurrent_) return;
   PhaseTimer::Scope scope(timer_, "neighbours");
+  if (boundaryMoves_ && pairsValid_) d2 = std::max(d2, boundaryDisplacement2(xBuilt_));
   if (!pairsValid_ || std::sqrt(d2) > 0.5 * skin_ * kernel_->radius()) buildPairs();
   pairsCurrent_ = true;
 }
@@ -273,11 +274,25 @@ void WcsphSolver::ensurePairs(scalar d2) {
 scalar WcsphSolver::maxDisplacement() const {
   const auto& x = c_.particles().positions();
   const std::size_t np = x.size();
+  const bool all = boundaryMoves_;
   scalar d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
   for (std::size_t i = 0; i < np; ++i)
-    if (moves_[i]) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+    if (all || moves_[i]) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
   return std::sqrt(d2);
+}
+
+// The largest squared displacement of a particle the solver does not move
+// since the positions `since` (of the same particles).
+scalar WcsphSolver::boundaryDisplacement2(const std::vector<Vec3>& since) const {
+  const auto& x = c_.particles().positions();
+  const std::size_t np = x.size();
+  if (since.size() != np || moves_.size() != np) return std::numeric_limits<scalar>::infinity();
+  scalar d2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2)
+  for (std::size_t i = 0; i < np; ++i)
+    if (!moves_[i]) d2 = std::max(d2, (x[i] - since[i]).squaredNorm());
+  return d2;
 }
 
 // Rows from the search's (which has the fluid rows only): a fluid row its
@@ -434,6 +449,7 @@ void WcsphSolver::ensureTightList(scalar d2t) {
   loop_.tight = nullptr;
   if (pairMargin_ <= 0) return;
   const scalar radius = kernel_->radius();
+  if (boundaryMoves_ && tightValid_) d2t = std::max(d2t, boundaryDisplacement2(xTight_));
   if (!tightValid_ || std::sqrt(d2t) > 0.5 * pairMargin_ * radius) {
     PhaseTimer::Scope scope(timer_, "neighbours");
     if (!detail::buildTightList(ctx_, (1 + pairMargin_) * radius, tight_)) return;

@@ -84,6 +84,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   scalar courantNumber() const override;
   std::size_t interactions() const override { return interactions_; }
   void renumbered(const std::vector<label>& perm) override;
+  void particlesMoved() override { boundaryMoves_ = true; }
   void report(std::ostream& os) const override;
   std::vector<std::string> writeFields() const override;
   void writeState(Dictionary& d) const override;
@@ -142,6 +143,10 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<unsigned char> needsRow_;  // of the search: fluid particles
   std::vector<std::size_t> fill_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
+  // Set once a boundary condition moves walls: their displacement then
+  // counts against the skins as the fluid's does.
+  bool boundaryMoves_ = false;
+  scalar boundaryDisplacement2(const std::vector<Vec3>& since) const;
   bool pairsValid_ = false;
   bool fullValid_ = false;     // pairs_ built (some model reads whole rows)
   bool pairsCurrent_ = false;  // checked at the present positions (ensurePairs)
