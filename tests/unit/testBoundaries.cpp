@@ -18,6 +18,15 @@ using namespace Spume;
 using namespace Spume::test;
 
 namespace {
+// A run that a hang must not stall.
+RunOptions longRun() {
+  RunOptions o;
+  o.timeLimit = 300;
+  return o;
+}
+}  // namespace
+
+namespace {
 
 const scalar U = 0.5, l0 = 0.01, T = 0.4;
 const long perLayer = 10;  // the channel is 0.1 m wide
@@ -37,7 +46,7 @@ Counts count(const ParticleSet& p) {
 void generateAndRun(const fs::path& dir) {
   auto g = runInCase(bin + "spumeGen", dir);
   ASSERT_EQ(g.code, 0) << g.out << g.err;
-  auto r = runInCase(bin + "spumeRun", dir, {.timeLimit = 300});
+  auto r = runInCase(bin + "spumeRun", dir, longRun());
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("inflow 'inlet': a buffer of 40 particles, 4 layers of 10"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("WARNING"), std::string::npos) << r.err;
@@ -85,7 +94,7 @@ TEST_P(Inflow, ARestartFindsTheBufferAgain) {
   setEntry(split / "system" / "controlDict", "endTime", "0.1");
   generateAndRun(split);
   setEntry(split / "system" / "controlDict", "endTime", "0.2");
-  auto r = runInCase(bin + "spumeRun", split, {.timeLimit = 300});
+  auto r = runInCase(bin + "spumeRun", split, longRun());
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("a buffer of"), std::string::npos) << "a restart made a second buffer";
   const ParticleSet a = readTimeDirectory(whole / "0.2"), b = readTimeDirectory(split / "0.2");
@@ -129,8 +138,9 @@ TEST(Inflow, BadInputIsLocated) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("direction must be along x, y"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("constant/boundaries, line 4"), std::string::npos) << r.err;
-  r = runWith("type inflow; point (0 0 0); direction (1 0 0); velocity 0.5;\n"
-              "crossSection { type box; min (-1 0.0501 0); max (1 0.0549 0); }");
+  r = runWith(
+      "type inflow; point (0 0 0); direction (1 0 0); velocity 0.5;\n"
+      "crossSection { type box; min (-1 0.0501 0); max (1 0.0549 0); }");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("no lattice node of the inlet plane lies in the crossSection"), std::string::npos) << r.err;
   r = runWith("type inflow; point (0 0 0); direction (1 0 0); velocity -0.5; " + box);

@@ -98,9 +98,14 @@ void MpsBase::initialise() {
   ctx_.l0 = l0_;
   ctx_.rho = rho_;
   ctx_.nu = nu_;
+  ctx_.g = g_;
   ctx_.reN = kN_->radius();
   ctx_.reG = kG_->radius();
   ctx_.reL = kL_->radius();
+  ctx_.kernelN = kN_.get();
+  ctx_.kernelG = kG_.get();
+  ctx_.kernelL = kL_.get();
+  ctx_.caseDir = c.path();
   ctx_.n0N = sN.n0;
   ctx_.n0G = sG.n0;
   ctx_.n0L = sL.n0;
@@ -276,6 +281,7 @@ void MpsBase::correct() {
   const auto& pr = p.field<scalar>("p");
   const auto& type = p.types();
   gradient_->gradient(ctx_, pr, gradP_);
+  wall_->addPressureGradient(ctx_, pr, gradP_);
   const scalar dt = ctx_.dt;
   const label fluid = ctx_.fluid;
   const std::size_t np = p.size();

@@ -2,8 +2,10 @@
 // What the MPS option classes see of the solver at one instant: the
 // neighbour list with the weights of each operator radius, the lattice
 // constants, the particle types and fields. Plain data, filled by MpsBase.
+#include <filesystem>
 #include <vector>
 
+#include "numerics/Kernel.hpp"
 #include "particles/NeighbourList.hpp"
 
 namespace Spume {
@@ -11,6 +13,7 @@ namespace Spume {
 struct MpsContext {
   int dim = 2;
   scalar l0 = 0, rho = 0, nu = 0, dt = 0;
+  Vec3 g = Vec3::Zero();  // gravity
   const NeighbourList* list = nullptr;
   // Weights per pair of the number-density, gradient and Laplacian radii
   // (zero beyond each radius) and their radii.
@@ -18,6 +21,11 @@ struct MpsContext {
   const std::vector<scalar>* wG = nullptr;
   const std::vector<scalar>* wL = nullptr;
   scalar reN = 0, reG = 0, reL = 0;
+  // The kernels of the three radii (w(r) for models that sum their own weights).
+  const Kernel* kernelN = nullptr;
+  const Kernel* kernelG = nullptr;
+  const Kernel* kernelL = nullptr;
+  std::filesystem::path caseDir;  // files a model reads (STL) are relative to it
   // Lattice constants of the initial arrangement (eq. 6 and 7c).
   scalar n0N = 0, n0G = 0, n0L = 0, lambdaL = 0;
   long neighbours0 = 0;  // lattice neighbours within reN

@@ -96,6 +96,13 @@ class MpsWall {
   virtual void addNumberDensity(const MpsContext&, std::vector<scalar>&) const {}
   // a[i] += the wall's acceleration of fluid particle i in the prediction.
   virtual void addAcceleration(const MpsContext&, std::vector<Vec3>&) const {}
+  // The pressure equation A p = b is -lap p = b over the fluid and wall
+  // particles: b[row[i]] += what a wall that is not particles adds to
+  // -lap p_i as a known term.
+  virtual void addToPressureEquation(const MpsContext&, const std::vector<label>&, Eigen::VectorXd&) const {}
+  // grad[i] += the wall's part of the pressure gradient of fluid particle i
+  // (after the gradient model's, from the pressure p just solved).
+  virtual void addPressureGradient(const MpsContext&, const std::vector<scalar>&, std::vector<Vec3>&) const {}
   // After the correction: keep fluid particles out of the wall (x and U of
   // the fluid particles).
   virtual void constrain(const MpsContext&, std::vector<Vec3>&, std::vector<Vec3>&) const {}

@@ -89,6 +89,7 @@ void MpsSolver::assemble() {
   }
   b_.resize(nRows);
   source_->rhs(ctx_, row_, b_);
+  wall_->addToPressureEquation(ctx_, row_, b_);
 }
 
 void MpsSolver::pressureStep() {
