@@ -4,7 +4,8 @@
 // exactly the lattice layers the buffer has carried over the inlet plane;
 // it moves at the inflow speed and stays between the plates; a restart
 // finds the buffer again and ends where the uninterrupted run does; an
-// outflow plane removes what crosses it.
+// outflow plane removes what crosses it; a piston (translatingWall) pushes
+// the water ahead of it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -150,3 +151,52 @@ TEST(Inflow, BadInputIsLocated) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("did you mean 'inflow'"), std::string::npos) << r.err;
 }
+
+// "Push-in" (Tokura, Fig. 5): a piston of wall and dummy particles drives the
+// water along the channel, with both methods.
+class Piston : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Piston, PushesTheWaterAheadOfIt) {
+  const fs::path dir = copyCase(GetParam(), "piston", "spumeBoundaries");
+  ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
+  auto r = runInCase(bin + "spumeRun", dir, longRun());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("translatingWall 'piston': 40 particles moving"), std::string::npos) << r.out;
+  const ParticleSet end = readTimeDirectory(dir / "0.3");
+  // Ramped over 0.1 s (10 acoustic times of the water for wcsph) to 0.5 m/s: by 0.3 s it has moved
+  // 0.5 (0.3 - 0.05) m.
+  const scalar moved = 0.5 * (0.3 - 0.05);
+  scalar face = -1e9, back = 1e9, rear = 1e9;
+  long fluid = 0;
+  Vec3 centroid = Vec3::Zero();
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    const Vec3& x = end.positions()[i];
+    if (end.typeNames()[end.types()[i]] != "fluid") {
+      if (x.y() > 0 && x.y() < 0.1) {  // the piston, between the plates
+        face = std::max(face, x.x());
+        back = std::min(back, x.x());
+      }
+      continue;
+    }
+    ++fluid;
+    centroid += x;
+    rear = std::min(rear, x.x());
+  }
+  EXPECT_NEAR(face, -0.005 + moved, 1e-9);
+  EXPECT_NEAR(back, -0.035 + moved, 1e-9);
+  EXPECT_EQ(fluid, 100);
+  for (std::size_t i = 0; i < end.size(); ++i)
+    if (end.typeNames()[end.types()[i]] == "fluid") {
+      EXPECT_GT(end.positions()[i].x(), face) << "behind the piston";
+    }
+  // Pushed from behind: the water's centre (0.05 at the start) has moved at least as far as the
+  // piston, and its rear is still at the piston's face. Ahead, the free front may run away.
+  centroid /= static_cast<scalar>(fluid);
+  std::cout << GetParam() << ": centre moved " << centroid.x() - 0.05 << " m, piston " << moved << " m, rear particle "
+            << (rear - face) / 0.01 << " l0 ahead of the face\n";
+  EXPECT_GT(centroid.x() - 0.05, 0.95 * moved) << GetParam();
+  EXPECT_LT(centroid.x() - 0.05, 1.1 * moved) << GetParam() << ": the water bounced off the piston";
+  EXPECT_LT(rear - face, 1.5 * 0.01) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, Piston, ::testing::Values("pistonChannelMps2D", "pistonChannelSph2D"));
