@@ -1,16 +1,23 @@
 // A wall that moves at a constant velocity, for every solver: the wall and
-// dummy particles in a box drawn at time 0 move with it, and the box with
-// them, so that a restart finds them again by position.
+// dummy particles in a solid drawn at time 0 (libgeometry.so) move with it,
+// and the solid with them, so that a restart finds them again by position.
 //
-//   piston { type translatingWall; box ((-0.02 -0.05 -0.05) (0 0.05 0.05)); velocity (1 0 0);
-//            rampTime 0.02; }     // from rest to the velocity, linearly (default 0: at once)
+//   piston
+//   {
+//       type     translatingWall;
+//       solid    { type cylinder; point1 (-0.02 0 0); point2 (0 0 0); radius 0.05; }
+//       velocity (1 0 0);
+//       rampTime 0.02;     // from rest to the velocity, linearly (default 0: at once)
+//   }
 //
 // Their velocity field is the wall's (the solvers' no-slip and continuity
 // terms see the moving wall). The box must hold no other wall at any time
-// of the run: a fixed wall it passes over would be carried along.
+// of the run: a fixed wall it passes over would be carried along (draw the
+// solid a little inside the pipe a piston slides in).
 #include <sstream>
 
 #include "dictionary/Keyword.hpp"
+#include "geometry/Solid.hpp"
 #include "solver/BoundaryCondition.hpp"
 
 namespace Spume {
@@ -19,21 +26,17 @@ namespace {
 class TranslatingWall final : public BoundaryCondition {
  public:
   TranslatingWall(const std::string& name, const Dictionary& dict, Case& c)
-      : BoundaryCondition(name, dict, c), U_(velocityKw.read(dict)), ramp_(rampTimeKw.read(dict)) {
-    const Entry& e = dict.lookupEntry(boxKw.name());
-    const auto box = boxKw.readEntry(e);
-    if (box.size() != 2)
-      throw FatalIOError("translatingWall '" + name + "': box takes two corners ((xmin ymin zmin) (xmax ymax zmax))",
-                         e);
-    min_ = box[0].cwiseMin(box[1]);
-    max_ = box[0].cwiseMax(box[1]);
-    if (c.dimension() == 2) {
-      U_.z() = 0;
-      min_.z() = -1;
-      max_.z() = 1;
-    }
+      : BoundaryCondition(name, dict, c),
+        U_(velocityKw.read(dict)),
+        ramp_(rampTimeKw.read(dict)),
+        solid_(Solid::New(dict.subDict("solid"), GeometrySource{c.dimension(), c.path()})) {
+    if (c.dimension() == 2) U_.z() = 0;
   }
-  static std::vector<KeywordInfo> keywords() { return {boxKw.info(), velocityKw.info(), rampTimeKw.info()}; }
+  static std::vector<KeywordInfo> keywords() {
+    return {{"solid", "", "-", "the solid { type box|cylinder|...; } holding the wall at time 0", ""},
+            velocityKw.info(),
+            rampTimeKw.info()};
+  }
 
   void initialise(ParticleSet& p) override {
     fluid_ = p.typeIndex("fluid");
@@ -47,8 +50,8 @@ class TranslatingWall final : public BoundaryCondition {
       }
     if (count == 0)
       throw FatalIOError(
-          "translatingWall '" + name_ + "': no wall or dummy particle in its box at time " + std::to_string(t),
-          dict_.lookupEntry(boxKw.name()));
+          "translatingWall '" + name_ + "': no wall or dummy particle in its solid at time " + std::to_string(t),
+          dict_.subDict("solid"));
     case_.log() << "translatingWall '" << name_ << "': " << count << " particles moving at (" << U_.transpose()
                 << ") m/s\n";
   }
@@ -69,8 +72,6 @@ class TranslatingWall final : public BoundaryCondition {
   }
 
  private:
-  static inline const Keyword<std::vector<Vec3>> boxKw{
-      Keyword<std::vector<Vec3>>::required("box", "m", "two corners of the box holding the wall at time 0")};
   static inline const Keyword<Vec3> velocityKw{Keyword<Vec3>::required("velocity", "m/s", "velocity of the wall")};
   static inline const Keyword<scalar> rampTimeKw{
       "rampTime", 0, "s", "time from rest to the velocity, a linear ramp from time 0", Range::nonNegative()};
@@ -82,17 +83,14 @@ class TranslatingWall final : public BoundaryCondition {
     return ramp_ > 0 && t < ramp_ ? 0.5 * t * t / ramp_ : t - 0.5 * ramp_;
   }
 
-  // A wall or dummy particle in the box as it is at time t.
+  // A wall or dummy particle in the solid as it is at time t.
   bool carried(const ParticleSet& p, std::size_t i, scalar t) const {
-    if (p.types()[i] == fluid_) return false;
-    const Vec3 x0 = p.positions()[i] - travel(t) * U_;
-    // A margin of 1e-9 of the box, for positions that round-off has put on its faces.
-    const Vec3 tol = 1e-9 * (max_ - min_).cwiseAbs() + Vec3::Constant(1e-12);
-    return (x0.array() >= (min_ - tol).array()).all() && (x0.array() <= (max_ + tol).array()).all();
+    return p.types()[i] != fluid_ && solid_->signedDistance(p.positions()[i] - travel(t) * U_) < 0;
   }
 
-  Vec3 U_, min_, max_;
+  Vec3 U_;
   scalar ramp_;
+  std::unique_ptr<Solid> solid_;
   label fluid_ = 0;
 };
 
