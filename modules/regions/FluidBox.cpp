@@ -20,6 +20,7 @@ std::vector<KeywordInfo> FluidBox::keywords() {
 }
 
 void FluidBox::generate(int regionIndex, GeneratedParticles& g) const {
+  warnIfNotWholeSpacings(min_, max_, "fluidBox");
   const std::vector<Vec3> lattice = boxLattice(min_, max_, spacing(), dimension());
   if (lattice.empty())
     throw FatalIOError(

@@ -1,5 +1,8 @@
 #include "geometry/Region.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "dictionary/Keyword.hpp"
 #include "solver/Case.hpp"
 
@@ -40,6 +43,20 @@ int Region::dimension() const { return case_.dimension(); }
 
 // The region's dictionary sits in particleDict's `regions`.
 Vec3 Region::latticeOrigin() const { return latticeOrigin(dict_.topDict(), dimension()); }
+
+void Region::warnIfNotWholeSpacings(const Vec3& min, const Vec3& max, const std::string& what) const {
+  static const char* axis[] = {"x", "y", "z"};
+  for (int d = 0; d < dimension(); ++d) {
+    const scalar cells = (max[d] - min[d]) / l0_;
+    // The lattice's own tolerance (Lattice.cpp): 1e-9 of a cell.
+    const scalar whole = std::floor(cells + 1e-9);
+    if (!(whole >= 1) || cells - whole < 1e-6) continue;  // none: the region says it holds no particle
+    std::ostringstream msg;
+    msg << "region '" << name_ << "': the " << what << " is " << max[d] - min[d] << " m = " << cells << " l0 along "
+        << axis[d] << ", not a whole number of l0: its particles fill " << whole << " l0 = " << whole * l0_ << " m";
+    warning(msg.str(), dict_.file(), dict_.line());
+  }
+}
 
 Vec3 Region::latticeOrigin(const Dictionary& particleDict, int dim) {
   Vec3 o = latticeOriginKw.read(particleDict);

@@ -43,6 +43,10 @@ class Region {
   // particleDict's latticeOrigin: the scene lattice is latticeOrigin + (i + 1/2) l0 (z = 0 in 2D).
   Vec3 latticeOrigin() const;
   static Vec3 latticeOrigin(const Dictionary& particleDict, int dim);
+  // A box region [min, max] anchored on its own corner holds whole cells of
+  // l0 only: a size along an axis that is not a whole number of l0 is a
+  // warning at the region's line, with the size the particles fill.
+  void warnIfNotWholeSpacings(const Vec3& min, const Vec3& max, const std::string& what) const;
 
   // Append this region's particles to g, each tagged with regionIndex.
   virtual void generate(int regionIndex, GeneratedParticles& g) const = 0;

@@ -119,6 +119,29 @@ TEST_F(Regions, FluidBoxFillsTheLatticeAndItsVolume) {
   }
 }
 
+// A box that is not a whole number of l0 is filled to the whole cells, with a warning that says so.
+TEST_F(Regions, BoxesOfPartCellsAreWarnedAbout) {
+  const Case c(makeCase(2));
+  GeneratedParticles g;
+  testing::internal::CaptureStderr();
+  fill(c, "regions\n{\n  water { type fluidBox; min (0 0 0); max (0.103 0.1 0); }\n}\n", "water", 0.01, g);
+  std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(g.size(), 100u);
+  EXPECT_NE(err.find("region 'water': the fluidBox is 0.103 m = 10.3 l0 along x, not a whole number of l0: its "
+                     "particles fill 10 l0 = 0.1 m"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("line 3"), std::string::npos) << err;
+  EXPECT_EQ(err.find("along y"), std::string::npos) << err;
+  testing::internal::CaptureStderr();
+  fill(c, "regions { tank { type tank; min (0 0 0); max (0.1 0.125 0); } }", "tank", 0.01, g);
+  err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("the tank's inner space is 0.125 m = 12.5 l0 along y"), std::string::npos) << err;
+  testing::internal::CaptureStderr();
+  fill(c, "regions { w { type fluidBox; min (0 0 0); max (0.2 0.4 0); } }", "w", 0.01, g);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
 TEST_F(Regions, FluidBoxTakesAUniformPressureOrSaysWhatItExpected) {
   const Case c(makeCase(2));
   GeneratedParticles g;
