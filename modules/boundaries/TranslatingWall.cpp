@@ -97,6 +97,6 @@ class TranslatingWall final : public BoundaryCondition {
 }  // namespace
 
 SPUME_REGISTER(BoundaryCondition, TranslatingWall, "translatingWall",
-               "wall and dummy particles in a box moving at a constant velocity (a piston)")
+               "wall and dummy particles in a solid moving at a constant velocity (a piston)")
 
 }  // namespace Spume
