@@ -48,8 +48,9 @@ class ParticleSolver {
   // solvers keeping per-particle state across steps reorder it here.
   virtual void renumbered(const std::vector<label>&) {}
   // A boundary condition moved particles that the solver does not move
-  // itself (an inflow's buffer walls), and changed nothing else: a solver
-  // keeping neighbour lists across steps must count their displacement too.
+  // itself (an inflow's buffer walls; before renumbered() if it also changed
+  // them): a solver keeping neighbour lists across steps must count their
+  // displacement too.
   virtual void particlesMoved() {}
 
   // Printed at the end of the run: where the time went, solver statistics.

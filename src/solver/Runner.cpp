@@ -210,10 +210,8 @@ void Runner::applyBoundaries() {
     }
     perm.resize(p.size(), -1);
   }
-  if (changed)
-    solver_->renumbered(perm);
-  else if (moved)
-    solver_->particlesMoved();
+  if (moved) solver_->particlesMoved();
+  if (changed) solver_->renumbered(perm);
 }
 
 void Runner::checkState() const {
