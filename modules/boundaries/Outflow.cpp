@@ -1,5 +1,5 @@
 // An outflow plane: fluid particles that cross it, in `direction`, leave
-// the case (they are removed after the step).
+// the case (they are removed after the step; the log counts them).
 //
 //   outlet { type outflow; point (1 0 0); direction (1 0 0); }
 #include "dictionary/Keyword.hpp"
@@ -29,6 +29,9 @@ class Outflow final : public BoundaryCondition {
     for (std::size_t i = 0; i < p.size(); ++i)
       if (type[i] != fluid_ || (x[i] - point_).dot(n_) <= 0) c.perm.push_back(static_cast<label>(i));
     if (c.perm.size() == p.size()) return {};
+    const std::size_t left = p.size() - c.perm.size();
+    total_ += left;
+    case_.log() << "outflow '" << name_ << "': " << left << " particles left (" << total_ << " in all)\n";
     p.reorder(c.perm);
     c.changed = true;
     return c;
@@ -40,6 +43,7 @@ class Outflow final : public BoundaryCondition {
       Keyword<Vec3>::required("direction", "-", "normal of the plane, pointing out of the domain")};
   Vec3 point_, n_;
   label fluid_ = 0;
+  std::size_t total_ = 0;  // since this run started
 };
 
 }  // namespace

@@ -114,7 +114,9 @@ TEST(Outflow, RemovesTheFluidThatCrossesItsPlane) {
   const fs::path dir = copyCase("inflowChannelMps2D", "outflow", "spumeBoundaries");
   std::ofstream(dir / "constant" / "boundaries", std::ios::app)
       << "outlet { type outflow; point (0.1 0 0); direction (1 0 0); }\n";
-  generateAndRun(dir);
+  ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
+  const auto r = runInCase(bin + "spumeRun", dir, longRun());
+  ASSERT_EQ(r.code, 0) << r.err;
   const ParticleSet end = readTimeDirectory(dir / "0.4");
   long fluid = 0;
   for (std::size_t i = 0; i < end.size(); ++i)
@@ -122,8 +124,13 @@ TEST(Outflow, RemovesTheFluidThatCrossesItsPlane) {
       ++fluid;
       EXPECT_LE(end.positions()[i].x(), 0.1);
     }
-  // The 10 layers between the inlet and the outlet, to one layer.
+  // The 10 layers between the inlet and the outlet, to one layer; the log counts the rest.
   EXPECT_NEAR(fluid, 10 * perLayer, perLayer);
+  const std::string tag = " in all)";
+  const std::size_t at = r.out.rfind(tag);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::size_t open = r.out.rfind('(', at);
+  EXPECT_EQ(std::stol(r.out.substr(open + 1, at - open - 1)) + fluid, 20 * perLayer);
 }
 
 TEST(Inflow, BadInputIsLocated) {
