@@ -1,7 +1,7 @@
 // Water at rest (issue 3): runs tutorials/<method>/hydrostatic2D in a
 // temporary copy of the tutorials and compares the probes' pressure with
-// rho g (H - y), H the depth of the water region of
-// tutorials/geometry/hydrostatic2D, rho and g from constant/physicalProperties.
+// rho g (H - y), H the depth of the water region of the tutorial's
+// system/particleDict, rho and g from constant/physicalProperties.
 //
 // Over the last 0.25 s of the run (every row the probes wrote, i.e. every
 // step), per probe: the error of the time-averaged pressure and the RMS of
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
 
     const auto props = Spume::Dictionary::fromFile(c / "constant" / "physicalProperties");
     const double rho = props.get<double>("rho"), g = props.get<Spume::Vec3>("g").norm();
-    const auto geometry = Spume::Dictionary::fromFile(work / "geometry" / "hydrostatic2D");
+    const auto geometry = Spume::Dictionary::fromFile(c / "system" / "particleDict");
     const auto& water = geometry.subDict("regions").subDict("water");
     const double H = water.get<Spume::Vec3>("max")[1] - water.get<Spume::Vec3>("min")[1];
     const double bottom = water.get<Spume::Vec3>("min")[1];

@@ -2,8 +2,7 @@
 # resolution.
 #
 #   damBreakCase METHOD DIM RES
-#     copies tutorials/METHOD/damBreakDIM (with the shared geometry, as the
-#     tutorial includes ../../../geometry/damBreakDIM) to $work/DIMRES/, sets
+#     copies tutorials/METHOD/damBreakDIM to $work/DIMRES/, sets
 #     l0 = a/RES (a = 0.05715 m, the column width) and runs spumeGen. Sets
 #     caseDir, l0, nParticles and nFluid; returns 1 (with a message) when
 #     spumeGen fails. Needs $repo, $build and $work.
@@ -11,7 +10,6 @@ damBreakCase() {
   local method="$1" dim="$2" res="$3"
   caseDir="$work/$dim$res/$method/damBreak$dim"
   mkdir -p "$caseDir"
-  cp -r "$repo/tutorials/geometry" "$work/$dim$res/"
   cp -r "$repo/tutorials/$method/damBreak$dim/constant" "$repo/tutorials/$method/damBreak$dim/system" "$caseDir/"
   l0=$(awk -v r="$res" 'BEGIN { printf "%.10g", 0.05715 / r }')
   "$build/bin/spumeDictionary" -entry l0 -set "$l0" "$caseDir/system/particleDict" > /dev/null

@@ -1,0 +1,28 @@
+// Every tutorial is self-contained: copied alone into an empty folder, as a
+// user copies one to start a case of their own, spumeGen fills it (no
+// #include reaches outside it, every file it names is inside it).
+#include <gtest/gtest.h>
+
+#include "CaseRun.hpp"
+
+using namespace Spume::test;
+
+TEST(Tutorials, TutorialsRunCopiedAlone) {
+  const fs::path root = fs::path(SPUME_SOURCE_DIR) / "tutorials";
+  const fs::path tmp = fs::temp_directory_path() / ("spumeTutorials_" + std::to_string(getpid()));
+  int count = 0;
+  for (const auto& method : fs::directory_iterator(root))
+    for (const auto& tutorial : fs::directory_iterator(method.path())) {
+      if (!fs::exists(tutorial.path() / "system" / "particleDict")) continue;
+      const fs::path copy = tmp / (method.path().filename().string() + "_" + tutorial.path().filename().string());
+      fs::create_directories(copy);
+      for (const char* part : {"system", "constant"})
+        fs::copy(tutorial.path() / part, copy / part, fs::copy_options::recursive);
+      const auto r = runInCase(bin + "spumeGen", copy);
+      EXPECT_EQ(r.code, 0) << tutorial.path() << "\n" << r.err;
+      EXPECT_TRUE(fs::exists(copy / "0" / "state")) << tutorial.path();
+      ++count;
+    }
+  EXPECT_GE(count, 9);
+  fs::remove_all(tmp);
+}
