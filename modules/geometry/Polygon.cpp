@@ -121,13 +121,10 @@ class Polygon final : public Solid {
       for (std::size_t j = i + 1; j < n; ++j) {
         const std::size_t jn = (j + 1) % n;
         const Vec2 &c = v_[j], &d = v_[jn];
-        bool meet;
-        if (j == i + 1)
-          meet = cross(b - a, d - c) == 0 && (d - c).dot(b - a) < 0;  // folds back on itself
-        else if (jn == i)
-          meet = cross(b - a, d - c) == 0 && (d - c).dot(b - a) < 0;
-        else
-          meet = segmentsIntersect(a, b, c, d);
+        // Neighbours meet beyond their shared vertex only where one folds back on the other.
+        const bool neighbours = j == i + 1 || jn == i;
+        const bool meet =
+            neighbours ? cross(b - a, d - c) == 0 && (d - c).dot(b - a) < 0 : segmentsIntersect(a, b, c, d);
         if (meet)
           throw FatalError("polygon " + where + ": the edge from " + vertex(i) + " meets the edge from " + vertex(j) +
                            ": the polyline must not cross itself");

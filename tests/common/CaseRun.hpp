@@ -39,6 +39,11 @@ struct RunOptions {
   bool mergeStderr = false;  // stderr into out, in the order written
   std::string pluginPath = pluginDir;
   int timeLimit = 0;  // seconds; 0: none. A hang then fails the test instead of stalling ctest.
+  static RunOptions limited(int seconds) {
+    RunOptions o;
+    o.timeLimit = seconds;
+    return o;
+  }
 };
 
 // `command -case caseDir`, its output in caseDir/log.out and log.err.

@@ -19,15 +19,6 @@ using namespace Spume;
 using namespace Spume::test;
 
 namespace {
-// A run that a hang must not stall.
-RunOptions longRun() {
-  RunOptions o;
-  o.timeLimit = 300;
-  return o;
-}
-}  // namespace
-
-namespace {
 
 const scalar U = 0.5, l0 = 0.01, T = 0.4;
 const long perLayer = 10;  // the channel is 0.1 m wide
@@ -47,7 +38,7 @@ Counts count(const ParticleSet& p) {
 void generateAndRun(const fs::path& dir) {
   auto g = runInCase(bin + "spumeGen", dir);
   ASSERT_EQ(g.code, 0) << g.out << g.err;
-  auto r = runInCase(bin + "spumeRun", dir, longRun());
+  auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("inflow 'inlet': a buffer of 40 particles, 4 layers of 10"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("WARNING"), std::string::npos) << r.err;
@@ -95,7 +86,7 @@ TEST_P(Inflow, ARestartFindsTheBufferAgain) {
   setEntry(split / "system" / "controlDict", "endTime", "0.1");
   generateAndRun(split);
   setEntry(split / "system" / "controlDict", "endTime", "0.2");
-  auto r = runInCase(bin + "spumeRun", split, longRun());
+  auto r = runInCase(bin + "spumeRun", split, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(r.out.find("a buffer of"), std::string::npos) << "a restart made a second buffer";
   const ParticleSet a = readTimeDirectory(whole / "0.2"), b = readTimeDirectory(split / "0.2");
@@ -115,7 +106,7 @@ TEST(Outflow, RemovesTheFluidThatCrossesItsPlane) {
   std::ofstream(dir / "constant" / "boundaries", std::ios::app)
       << "outlet { type outflow; point (0.1 0 0); direction (1 0 0); }\n";
   ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
-  const auto r = runInCase(bin + "spumeRun", dir, longRun());
+  const auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.err;
   const ParticleSet end = readTimeDirectory(dir / "0.4");
   long fluid = 0;
@@ -166,7 +157,7 @@ class Piston : public ::testing::TestWithParam<const char*> {};
 TEST_P(Piston, PushesTheWaterAheadOfIt) {
   const fs::path dir = copyCase(GetParam(), "piston", "spumeBoundaries");
   ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
-  auto r = runInCase(bin + "spumeRun", dir, longRun());
+  auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("translatingWall 'piston': 40 particles moving"), std::string::npos) << r.out;
   const ParticleSet end = readTimeDirectory(dir / "0.3");

@@ -15,15 +15,6 @@ using namespace Spume;
 using namespace Spume::test;
 
 namespace {
-// A run that a hang must not stall.
-RunOptions longRun() {
-  RunOptions o;
-  o.timeLimit = 300;
-  return o;
-}
-}  // namespace
-
-namespace {
 
 const scalar rho = 1000, g = 9.81, H = 0.1, l0 = 0.005, W = 0.05;
 
@@ -55,7 +46,7 @@ TEST(MpsDistanceWall, WaterAtRestInATankWithoutWallParticles) {
   const fs::path dir = copyCase("mpsDistanceWall2D", "rest", "spumeDistanceWall");
   auto r = runInCase(bin + "spumeGen", dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  r = runInCase(bin + "spumeRun", dir, longRun());
+  r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   // n0 of the MPS kernel at re = 2.1 l0 in 2D, from the log.
   const std::string tag = "n0 = ";
