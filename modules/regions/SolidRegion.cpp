@@ -14,7 +14,8 @@
 // The nodes are those of the scene's lattice, latticeOrigin + (i + 1/2) l0
 // (particleDict), so regions drawn anywhere meet at whole spacings.
 // `clip { min (..); max (..); }` keeps the nodes of a box only (an open-top
-// container: clip its top).
+// container: clip its top); `exclude { type ...; }` drops the nodes of
+// another solid (water around an obstacle, in an annulus).
 #include <cmath>
 #include <limits>
 
@@ -58,6 +59,7 @@ class SolidRegion : public Region {
         clipMax_(clipMaxKw.read(dict, Vec3::Constant(unbounded))),
         origin_(latticeOrigin()) {
     if (dimension() == 2) clipMin_.z() = clipMax_.z() = 0;
+    if (dict.found("exclude")) exclude_ = Solid::New(dict.subDict("exclude"), GeometrySource{c.dimension(), c.path()});
     if (fill_ == "outside" && !(dict.found(clipMinKw.name()) && dict.found(clipMaxKw.name())))
       throw FatalIOError("region '" + name + "': fill outside needs a clip box { min (..); max (..); } to end it",
                          dict.lookupEntry(fillKw.name()));
@@ -81,6 +83,7 @@ class SolidRegion : public Region {
     k.push_back(dummyLayersKw.info());
     k.push_back(clipMinKw.info());
     k.push_back(clipMaxKw.info());
+    k.push_back({"exclude", "none", "-", "a solid { type ...; } whose nodes are left out", ""});
     for (auto& i : InitialState::keywords()) k.push_back(i);
     return k;
   }
@@ -97,8 +100,11 @@ class SolidRegion : public Region {
     // Exact distances are needed only within the layers (fill surface); elsewhere the sign.
     std::vector<scalar> d;
     solid_->signedDistances(nodes, d, fill_ == "surface" ? (wallLayers_ + dummyLayers_ + 1) * l0 : 0);
+    std::vector<scalar> dx;
+    if (exclude_) exclude_->signedDistances(nodes, dx, 0);
     const std::size_t before = g.size();
     for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (exclude_ && dx[i] < 0) continue;
       if (fill_ == "inside" ? d[i] < 0 : fill_ == "outside" ? d[i] > 0 : false) {
         g.add(nodes[i], state_->velocity(), state_->pressure(nodes[i]), particleType_, regionIndex);
       } else if (fill_ == "surface") {
@@ -119,7 +125,7 @@ class SolidRegion : public Region {
 
   // The solid's own volume, for fill inside unclipped: what the particles fill.
   std::optional<scalar> volume() const override {
-    if (fill_ != "inside" || clipped()) return std::nullopt;
+    if (fill_ != "inside" || clipped() || exclude_) return std::nullopt;
     return solid_->volume();
   }
 
@@ -141,7 +147,7 @@ class SolidRegion : public Region {
     return b;
   }
 
-  std::unique_ptr<Solid> solid_;
+  std::unique_ptr<Solid> solid_, exclude_;
   word fill_, side_ = "inside", particleType_ = "fluid";
   long wallLayers_ = 0, dummyLayers_ = 0;
   Vec3 clipMin_, clipMax_, origin_;

@@ -4,7 +4,7 @@
 // exactly the lattice layers the buffer has carried over the inlet plane;
 // it moves at the inflow speed and stays between the plates; a restart
 // finds the buffer again and ends where the uninterrupted run does; an
-// outflow plane removes what crosses it; a piston (translatingWall) pushes
+// outflow plane removes what crosses it; a piston (movingWall, linear) pushes
 // the water ahead of it.
 #include <gtest/gtest.h>
 
@@ -159,7 +159,7 @@ TEST_P(Piston, PushesTheWaterAheadOfIt) {
   ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
   auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("translatingWall 'piston': 40 particles moving"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("movingWall 'piston': 40 particles"), std::string::npos) << r.out;
   const ParticleSet end = readTimeDirectory(dir / "0.3");
   // Ramped over 0.1 s (10 acoustic times of the water for wcsph) to 0.5 m/s: by 0.3 s it has moved
   // 0.5 (0.3 - 0.05) m.

@@ -236,6 +236,38 @@ TEST_F(Mps, ClosedBoxWithoutFreeSurfaceIsSolvable) {
   for (const auto& v : p.field<scalar>("p")) ASSERT_TRUE(std::isfinite(v));
 }
 
+// A closed box full of water under gravity fixes its pressure only up to a
+// constant: the solver takes out the part of the source no incompressible
+// flow can meet and sets the least pressure to 0, so that the pressure is the
+// weight of the water above (rho g H at the bottom after a few steps), not
+// the regularisation's huge constant.
+TEST_F(Mps, ClosedBoxFullOfWaterHasAHydrostaticPressure) {
+  Case c(caseDir("closedGravity", ""));
+  std::ofstream(c.path() / "constant" / "physicalProperties") << "rho 1000; nu 1e-6; g (0 -9.81 0);\n";
+  Case g(c.path());
+  auto s = makeSolver(g, 12, 12, true);
+  ParticleSet& p = g.particles();
+  ::testing::internal::CaptureStdout();
+  for (int k = 0; k < 20; ++k) step(g, *s);
+  ::testing::internal::GetCapturedStdout();
+  const auto& pr = p.field<scalar>("p");
+  const scalar H = 12 * l0, rhoGH = 1000 * 9.81 * H;
+  scalar least = 1e300, bottom = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.types()[i] == 2) continue;
+    least = std::min(least, pr[i]);
+    if (p.types()[i] == 0 && p.positions()[i].y() < l0) {
+      bottom += pr[i];
+      ++n;
+    }
+  }
+  bottom /= n;
+  std::cout << "closed box: least p " << least << " Pa, bottom row " << bottom / rhoGH << " rho g H\n";
+  EXPECT_EQ(least, 0);
+  EXPECT_NEAR(bottom / rhoGH, 1, 0.25);
+}
+
 TEST_F(Mps, PressureCorrectionReducesTheDensityError) {
   const char* radii = std::getenv("SPUME_TEST_RADII");
   Case c(

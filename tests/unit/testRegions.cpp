@@ -360,6 +360,25 @@ TEST_F(Regions, SolidsFillTheirVolume) {
   }
 }
 
+// exclude leaves out another solid's nodes: an annulus is the disc's nodes less the inner disc's,
+// node for node, and has no volume of its own to report.
+TEST_F(Regions, ExcludeLeavesOutAnotherSolid) {
+  const Case c(makeCase(2));
+  GeneratedParticles outer, inner, ring;
+  fill(c, "regions { s { type cylinder; point1 (0 0 0); radius 0.04; } }", "s", 0.002, outer);
+  fill(c, "regions { s { type cylinder; point1 (0 0 0); radius 0.02; } }", "s", 0.002, inner);
+  auto r = fill(c,
+                "regions { s { type cylinder; point1 (0 0 0); radius 0.04; "
+                "exclude { type cylinder; point1 (0 0 0); radius 0.02; } } }",
+                "s", 0.002, ring);
+  EXPECT_EQ(ring.size(), outer.size() - inner.size());
+  for (const Vec3& x : ring.x) {
+    EXPECT_GT(x.norm(), 0.02);
+    EXPECT_LT(x.norm(), 0.04);
+  }
+  EXPECT_FALSE(r->volume());
+}
+
 // One wall layer outside a box clipped at its top is the open tank of the same inner space.
 TEST_F(Regions, BoxSurfaceClippedAtTheTopIsTheTank) {
   for (int dim : {2, 3}) {

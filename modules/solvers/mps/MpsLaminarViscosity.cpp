@@ -1,23 +1,38 @@
 // viscosity laminar: the Newtonian viscous term with the Laplacian model of
 // Koshizuka & Oka (1996), Tokura eq. 7c,
 //   a_i = nu 2d / (lambda n0) sum_j w_L(r_ij) (u_j - u_i),
-// nu from constant/physicalProperties. Wall particles take part with their
-// own velocity (zero for a fixed wall: no slip); dummies do not. Explicit:
-// dt <= 0.2 l0^2 / nu (Koshizuka & Oka 1996).
+// nu from constant/physicalProperties. Wall particles take part, dummies do
+// not. Explicit: dt <= 0.2 l0^2 / nu (Koshizuka & Oka 1996).
+//
+// The velocity a wall particle w lends the sum (noSlip):
+//   wall:   its own, u_w (Koshizuka & Oka 1996);
+//   mirror: 2 u_w - sum_f w_L u_f / sum_f w_L over its fluid neighbours f,
+//           the fluid's velocity reflected at the wall (as Adami, Hu & Adams
+//           2012 do for SPH), so that the sum sees the shear continued into
+//           the wall instead of a wall region at u_w. With `wall`, the no-slip
+//           surface sits inside the wall layers: the fluid slips along a
+//           moving wall and a Taylor-Couette profile falls 10-30 % short
+//           (tests/unit/testMovingWalls.cpp).
 #include "MpsOptions.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 class MpsLaminarViscosity final : public MpsViscosity {
  public:
-  explicit MpsLaminarViscosity(const Dictionary&) {}
+  static inline const Keyword<word> noSlipKw{
+      "noSlip", "wall", "the velocity wall particles lend the viscous term: their own, or the fluid's mirrored",
+      {"wall", "mirror"}};
+  explicit MpsLaminarViscosity(const Dictionary& d) : mirror_(noSlipKw.read(d) == "mirror") {}
+  static std::vector<KeywordInfo> keywords() { return {noSlipKw.info()}; }
+
   void addAcceleration(const MpsContext& c, std::vector<Vec3>& a) const override {
     if (c.nu == 0) return;
     const auto& L = *c.list;
     const auto& w = *c.wL;
-    const auto& U = *c.Uk;
     const auto& type = *c.type;
     const label fluid = c.fluid, dummy = c.dummy;
+    const std::vector<Vec3>& U = mirror_ ? mirrored(c) : *c.Uk;
     const scalar k = c.nu * (2.0 * c.dim / (c.lambdaL * c.n0L));
     const std::size_t np = type.size();
 #pragma omp parallel for schedule(static)
@@ -34,6 +49,36 @@ class MpsLaminarViscosity final : public MpsViscosity {
   scalar deltaTLimit(const MpsContext& c) const override {
     return c.nu > 0 ? 0.2 * c.l0 * c.l0 / c.nu : std::numeric_limits<scalar>::max();
   }
+
+ private:
+  // The velocities with each wall particle's replaced by the mirrored one
+  // (its own where no fluid is near).
+  const std::vector<Vec3>& mirrored(const MpsContext& c) const {
+    const auto& L = *c.list;
+    const auto& w = *c.wL;
+    const auto& type = *c.type;
+    const auto& U = *c.Uk;
+    const label fluid = c.fluid, wall = c.wall;
+    mirroredU_.assign(U.begin(), U.end());
+    const std::size_t np = type.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i) {
+      if (type[i] != wall) continue;
+      Vec3 sum = Vec3::Zero();
+      scalar sumW = 0;
+      for (std::size_t q = L.begin(i); q < L.end(i); ++q) {
+        const label j = L.j[q];
+        if (type[j] != fluid) continue;
+        sum += w[q] * U[j];
+        sumW += w[q];
+      }
+      if (sumW > 0) mirroredU_[i] = 2 * U[i] - sum / sumW;
+    }
+    return mirroredU_;
+  }
+
+  bool mirror_;
+  mutable std::vector<Vec3> mirroredU_;
 };
 
 SPUME_REGISTER(MpsViscosity, MpsLaminarViscosity, "laminar",

@@ -1,6 +1,7 @@
 #include "MpsSolver.hpp"
 
 #include <iostream>
+#include <limits>
 
 #include "dictionary/Keyword.hpp"
 #include "registry/selectModel.hpp"
@@ -65,6 +66,7 @@ void MpsSolver::assemble() {
   // Diagonal regularisation: the user's compressibility, and at least 1e-9 of
   // the diagonal so that no cluster without a free surface is singular.
   const scalar dt2 = ctx_.dt * ctx_.dt;
+  anchored_.assign(nRows, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     const label r = row_[i];
@@ -77,7 +79,10 @@ void MpsSolver::assemble() {
       if (a == 0 || type[list_.j[k]] == dummy) continue;
       diag += a;
       const label c = row_[list_.j[k]];
-      if (c < 0) continue;
+      if (c < 0) {
+        anchored_[r] = 1;  // a free-surface neighbour: p = 0 there
+        continue;
+      }
       if (diagPos < 0 && c > r) diagPos = pos++;
       inner[pos] = c;
       val[pos] = -a;
@@ -90,6 +95,64 @@ void MpsSolver::assemble() {
   b_.resize(nRows);
   source_->rhs(ctx_, row_, b_);
   wall_->addToPressureEquation(ctx_, row_, b_);
+  if (alpha_ == 0) findClosedClusters();
+}
+
+void MpsSolver::findClosedClusters() {
+  // Union-find over the matrix graph: components are the clusters of unknowns.
+  const label n = static_cast<label>(A_.rows());
+  std::vector<label> parent(n);
+  for (label r = 0; r < n; ++r) parent[r] = r;
+  const auto root = [&](label r) {
+    while (parent[r] != r) r = parent[r] = parent[parent[r]];
+    return r;
+  };
+  const auto* outer = A_.outerIndexPtr();
+  const auto* inner = A_.innerIndexPtr();
+  for (label r = 0; r < n; ++r)
+    for (auto k = outer[r]; k < outer[r + 1]; ++k) {
+      const label a = root(r), b = root(inner[k]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  // A cluster is closed when none of its rows is anchored and one holds fluid.
+  const auto& type = case_.particles().types();
+  std::vector<unsigned char> anchored(n, 0), fluid(n, 0);
+  for (std::size_t i = 0; i < row_.size(); ++i) {
+    const label r = row_[i];
+    if (r < 0) continue;
+    const label c = root(r);
+    anchored[c] |= anchored_[r];
+    fluid[c] |= type[i] == ctx_.fluid;
+  }
+  cluster_.assign(n, -1);
+  std::vector<label> index(n, -1);
+  closedClusters_ = 0;
+  for (label r = 0; r < n; ++r) {
+    const label c = root(r);
+    if (anchored[c] || !fluid[c]) continue;
+    if (index[c] < 0) index[c] = closedClusters_++;
+    cluster_[r] = index[c];
+  }
+  if (closedClusters_ == 0) return;
+  std::vector<scalar> sum(closedClusters_, 0);
+  std::vector<long> count(closedClusters_, 0);
+  for (label r = 0; r < n; ++r)
+    if (cluster_[r] >= 0) {
+      sum[cluster_[r]] += b_[r];
+      ++count[cluster_[r]];
+    }
+  for (label r = 0; r < n; ++r)
+    if (cluster_[r] >= 0) b_[r] -= sum[cluster_[r]] / static_cast<scalar>(count[cluster_[r]]);
+}
+
+void MpsSolver::shiftClosedClusters() {
+  if (alpha_ != 0 || closedClusters_ == 0) return;
+  std::vector<scalar> least(closedClusters_, std::numeric_limits<scalar>::max());
+  const label n = static_cast<label>(x_.size());
+  for (label r = 0; r < n; ++r)
+    if (cluster_[r] >= 0) least[cluster_[r]] = std::min(least[cluster_[r]], x_[r]);
+  for (label r = 0; r < n; ++r)
+    if (cluster_[r] >= 0) x_[r] -= least[cluster_[r]];
 }
 
 void MpsSolver::pressureStep() {
@@ -113,6 +176,7 @@ void MpsSolver::pressureStep() {
   }
   case_.log() << perf << "\n";
   linearSolver_->check(perf, case_.time().timeIndex());
+  shiftClosedClusters();
   auto& fs = p.field<label>("freeSurface");
   const std::size_t np = p.size();
   const auto& type = p.types();

@@ -30,8 +30,18 @@
 // velocity-divergence sources (mixed, higherOrder, errorCompensated) diverge
 // in hydrostatic2D, starting at the wall/free-surface corner. A tiny
 // compressibility (1e-9 of the diagonal scale, see below) is always added so
-// that a fluid cluster with no free-surface particle (a closed box, a
-// detached drop) never makes the matrix singular.
+// that no cluster of unknowns makes the matrix singular.
+//
+// A closed domain: a cluster of unknowns holding fluid but coupled to no
+// free-surface particle (water filling a closed container, a Taylor-Couette
+// gap) fixes the pressure only up to a constant, and its equation has a
+// solution only if its right-hand side sums to zero (the matrix is
+// symmetric, its null space the constant). The number-density source of a
+// whole closed domain rarely does: without compressibility its mean is taken
+// out of the cluster's right-hand side, the part no incompressible flow can
+// satisfy, and the cluster's pressure is shifted after the solve so that its
+// least value is 0. With a compressibility the equation is well posed as
+// written and kept so.
 #include "MpsBase.hpp"
 #include "numerics/LinearSolver.hpp"
 
@@ -48,6 +58,10 @@ class MpsSolver : public MpsBase {
 
  private:
   void assemble();
+  // The closed clusters (no free-surface coupling, some fluid): their mean
+  // taken out of b_ (before the solve), their least pressure set to 0 (after).
+  void findClosedClusters();
+  void shiftClosedClusters();
   std::unique_ptr<MpsSourceTerm> source_;
   std::unique_ptr<MpsFreeSurface> surface_;
   std::unique_ptr<LinearSolver> linearSolver_;
@@ -57,6 +71,9 @@ class MpsSolver : public MpsBase {
   std::vector<label> surfaceFlag_;
   LinearSolver::Matrix A_;
   LinearSolver::Vector b_, x_;
+  std::vector<unsigned char> anchored_;  // per unknown: coupled to a free-surface particle
+  std::vector<label> cluster_;           // per unknown: its closed cluster, -1 if in none
+  label closedClusters_ = 0;
 };
 
 }  // namespace Spume
