@@ -19,6 +19,7 @@ Case::Case(const fs::path& dir) : dir_(fs::absolute(dir).lexically_normal()) {
   if (!fs::is_directory(dir_)) throw FatalError("case directory '" + dir.string() + "' does not exist");
   const Dictionary& cd = dict("system/controlDict");
   dimension_ = dimensionsKw.read(cd);
+  domain_ = Domain::read(cd, dimension_);
   time_ = std::make_unique<Time>(cd);
   particles_ = ParticleSet(dimension_);
 }

@@ -8,6 +8,7 @@
 
 #include "dictionary/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
+#include "solver/Domain.hpp"
 #include "time/Time.hpp"
 
 namespace Spume {
@@ -23,6 +24,8 @@ class Case {
   std::string name() const;  // the directory's name
   const Dictionary& controlDict() const { return dict("system/controlDict"); }
   int dimension() const { return dimension_; }
+  // controlDict's domain { } (defined false without one).
+  const Domain& domain() const { return domain_; }
 
   // A dictionary of the case by relative path ("system/schemes"), parsed on
   // first use. Missing: FatalError naming the path. `optional` gives an empty
@@ -48,6 +51,7 @@ class Case {
   std::filesystem::path dir_;
   mutable std::map<std::string, std::unique_ptr<Dictionary>> dicts_;
   int dimension_;
+  Domain domain_;
   std::unique_ptr<Time> time_;
   ParticleSet particles_;
   scalar l0_ = 0;

@@ -37,10 +37,6 @@ const Keyword<word> writeCompressionKw{"writeCompression",
                                        "none",
                                        "none | lz4 | zlib for the VTK files (off: none, on: zlib)",
                                        {"none", "lz4", "zlib", "off", "on"}};
-const auto domainMinKw = Keyword<Vec3>::required("domain/min", "m", "lower corner of the domain (optional domain { })");
-const auto domainMaxKw = Keyword<Vec3>::required("domain/max", "m", "upper corner of the domain");
-const Keyword<word> domainOutsideKw{
-    "domain/outside", "error", "a particle outside the domain: error (stop) | remove", {"error", "remove"}};
 
 std::string exact(double v) {
   std::ostringstream os;
@@ -54,8 +50,8 @@ void Runner::requestStop(int signal) { stopSignal = signal; }
 std::vector<KeywordInfo> Runner::keywords() {
   std::vector<KeywordInfo> k = {solverKw.info(), libsKw.info()};
   for (const auto& from : {Case::keywords(), Time::keywords()}) k.insert(k.end(), from.begin(), from.end());
-  k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info(), domainMinKw.info(),
-                     domainMaxKw.info(), domainOutsideKw.info()});
+  k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info()});
+  for (const auto& i : Domain::keywords()) k.push_back(i);
   k.push_back(
       {"functions", "none", "-", "name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
   return k;
@@ -68,12 +64,6 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
                  : (c == "zlib" || c == "on") ? VtkCompression::zlib
                                               : VtkCompression::none;
   minDeltaT_ = minDeltaTKw.read(cd, 1e-6 * case_.time().deltaT());
-  if (cd.isDict("domain")) {
-    haveDomain_ = true;
-    domainMin_ = domainMinKw.read(cd);
-    domainMax_ = domainMaxKw.read(cd);
-    removeOutside_ = domainOutsideKw.read(cd) == "remove";
-  }
   checkInterval_ = checkIntervalKw.read(cd);
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
@@ -161,23 +151,31 @@ void Runner::purge() {
   if (removed) writePvdIndex(case_.path());
 }
 
+// Wraps the particles along the periodic directions, then checks the others.
 void Runner::applyDomain() {
+  const Domain& D = case_.domain();
   ParticleSet& p = case_.particles();
-  const auto& x = p.positions();
+  auto& x = p.positions();
   const int dim = case_.dimension();
+  if (D.anyPeriodic()) {
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x[i] = D.wrapped(x[i]);
+  }
   std::vector<label> keep;
   keep.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     bool inside = true;
-    for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= domainMin_[d] && x[i][d] <= domainMax_[d];
+    for (int d = 0; d < dim; ++d)
+      inside = inside && (D.periodic[d] || (x[i][d] >= D.min[d] && x[i][d] <= D.max[d]));
     if (inside) {
       keep.push_back(static_cast<label>(i));
       continue;
     }
-    if (!removeOutside_) {
+    if (!D.removeOutside) {
       std::ostringstream msg;
       msg << "particle " << p.ids()[i] << " (" << p.typeNames()[p.types()[i]] << ") at (" << x[i].x() << ' ' << x[i].y()
-          << ' ' << x[i].z() << ") left the domain box (" << domainMin_.transpose() << ") (" << domainMax_.transpose()
+          << ' ' << x[i].z() << ") left the domain box (" << D.min.transpose() << ") (" << D.max.transpose()
           << ") at step " << case_.time().timeIndex()
           << " (set domain { outside remove; } in system/controlDict to remove such particles)";
       throw FatalError(msg.str());
@@ -311,7 +309,7 @@ RunSummary Runner::run() {
       solver_->correct();
       solver_->postSolve();
       applyBoundaries();
-      if (haveDomain_) applyDomain();
+      if (case_.domain().defined) applyDomain();
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.
       if (checked) checkState();

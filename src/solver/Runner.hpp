@@ -41,6 +41,8 @@ class Runner {
   void write();
   void purge();
   void checkState() const;
+  // The optional domain box (Case::domain): wraps the periodic directions; a
+  // particle outside the others is an error naming it, or removed, as chosen.
   void applyDomain();
   void applyBoundaries();
   Case case_;
@@ -48,10 +50,6 @@ class Runner {
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries
   std::vector<std::string> written_;                            // time names written by this run (purgeWrite)
-  // Optional domain box (controlDict `domain`): particles leaving it are an
-  // error naming the particle, or removed, as the user chose.
-  bool haveDomain_ = false, removeOutside_ = false;
-  Vec3 domainMin_ = Vec3::Zero(), domainMax_ = Vec3::Zero();
   scalar minDeltaT_ = 0;
   std::int64_t checkInterval_ = 10;  // steps between checks of the state for NaN
   VtkCompression compression_ = VtkCompression::none;

@@ -92,6 +92,13 @@ void MpsBase::initialise() {
   kG_ = kernelWithRadius(kd, radiusGKw.read(schemes), dim_, l0_);
   kL_ = kernelWithRadius(kd, radiusLKw.read(schemes), dim_, l0_);
   search_ = NeighbourSearch(dim_, maxRadius(c) * l0_);
+  if (const Domain& D = c.domain(); D.anyPeriodic()) {
+    // Pairs across the periodic faces at their minimum image, in every operator (they read r_ij from
+    // the list). A particle outside the box along another direction is the driver's to report.
+    D.checkPeriods(maxRadius(c) * l0_, "mps");
+    search_.setBox({D.min, D.max, D.periodic});
+    search_.setOutsidePolicy(OutsidePolicy::Ignore);
+  }
   const LatticeSums sN = latticeSums(*kN_), sG = latticeSums(*kG_), sL = latticeSums(*kL_);
   ParticleSet& p = c.particles();
   ctx_.dim = dim_;

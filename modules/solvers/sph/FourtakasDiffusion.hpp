@@ -25,6 +25,12 @@ class FourtakasDiffusion final : public DeltaSphDiffusion<FourtakasDiffusion> {
   // The hydrostatic density of each particle below the highest fluid
   // particle: one power per particle, not per pair.
   Term term(const SphContext& c) const {
+    if (c.image)
+      for (int k = 0; k < 3; ++k)
+        if (c.image->L[k] != 0 && c.g[k] != 0)
+          throw FatalError(std::string("densityDiffusion fourtakas: gravity along the periodic direction ") + "xyz"[k] +
+                           ": the hydrostatic density would jump at the periodic face (use molteni, or drive the "
+                           "flow with constant/physicalProperties bodyForces)");
     const auto& x = *c.x;
     const std::size_t np = x.size();
     const Vec3 g = c.g;

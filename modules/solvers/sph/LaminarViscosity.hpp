@@ -1,12 +1,19 @@
 #pragma once
 // viscosity laminar: the laminar viscous term of Morris, Fox & Zhu (1997, J.
 // Comput. Phys. 136) with the kinematic viscosity nu of physicalProperties,
-//   a_i += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) x_ij . grad_i W_ij / (|x_ij|^2 + 0.01 h^2) u_ij,
+//   a_i += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) x_ij . grad_i W_ij / (|x_ij|^2 + eta^2) u_ij,
 // mu = rho nu. Walls take part with the velocity of the wall model (no slip
 // for adami). Explicit: dt <= 0.125 h^2 / nu.
+//
+// eta (in h) only keeps the term finite as r -> 0 (x_ij . grad W / r^2 is
+// finite there for these kernels); Morris et al.'s 0.1 h, the default,
+// weakens the nearest pairs by eta^2 / (r^2 + eta^2): 2 % at r = l0, h = 1.5
+// l0, which a Poiseuille flow shows as a profile 2 % too fast. 0.01 h takes
+// that bias to 0.02 %.
 #include <limits>
 
 #include "SphOptions.hpp"
+#include "dictionary/Keyword.hpp"
 #include "SphViscousTerm.hpp"
 
 namespace Spume {
@@ -15,7 +22,10 @@ class LaminarViscosity final : public SphViscosity {
  public:
   // Its name in the registry (LaminarViscosity.cpp) and in the fused evaluations.
   static constexpr const char* registeredName = "laminar";
-  explicit LaminarViscosity(const Dictionary&) {}
+  static inline const Keyword<scalar> etaKw{"eta", 0.1, "h", "the regularisation eta of 1 / (r^2 + eta^2)",
+                                            Range::above(0, 1)};
+  explicit LaminarViscosity(const Dictionary& d) : eta_(etaKw.read(d)) {}
+  static std::vector<KeywordInfo> keywords() { return {etaKw.info()}; }
 
   // The pair term (forEachPair), for this pass and for fused ones.
   struct Term : SphViscousTerm {
@@ -38,7 +48,7 @@ class LaminarViscosity final : public SphViscosity {
       }
     }
   };
-  Term term(const SphContext& c) const { return Term(c, c.mass * c.nu); }
+  Term term(const SphContext& c) const { return Term(c, c.mass * c.nu, eta_); }
   void add(const SphContext& c, std::vector<Vec3>& a) const override {
     if (c.nu == 0) return;
     std::vector<scalar> none;
@@ -47,6 +57,9 @@ class LaminarViscosity final : public SphViscosity {
   scalar deltaTLimit(const SphContext& c) const override {
     return c.nu > 0 ? 0.125 * c.h * c.h / c.nu : std::numeric_limits<scalar>::max();
   }
+
+ private:
+  scalar eta_;
 };
 
 }  // namespace Spume

@@ -25,6 +25,21 @@ namespace Spume {
 class SphPairTerm;
 struct SphPairLoopState;
 
+// The periodic directions of the domain (Domain.hpp): a separation is
+// folded to its minimum image, d - L round(d / L), with L the period and
+// inv = 1 / L along each (both 0 along a direction that is not periodic, so
+// the fold leaves it alone).
+struct SphImage {
+  scalar L[3] = {0, 0, 0};
+  scalar inv[3] = {0, 0, 0};
+  // Round to nearest by the 1.5 2^52 trick: exact for |d / L| < 2^51, and
+  // no libm call on a baseline x86-64 build (std::nearbyint is one there).
+  static scalar fold(scalar d, scalar L, scalar inv) {
+    constexpr scalar shift = 6755399441055744.0;
+    return d - L * ((d * inv + shift) - shift);
+  }
+};
+
 // Ranges [first, second) of particles.
 using SphParticleRanges = std::array<std::pair<std::size_t, std::size_t>, 3>;
 // The particles of np that thread t of n takes in a per-particle pass
@@ -64,6 +79,9 @@ struct SphContext {
   const std::vector<label>* type = nullptr;
   label fluid = 0;
   const std::vector<Vec3>* x = nullptr;
+  // Null without periodic directions; else every x_ij the loops give is the
+  // minimum image.
+  const SphImage* image = nullptr;
   const std::vector<Vec3>* U = nullptr;  // velocity (boundaries: their own, zero when fixed)
   // Velocity seen by the viscous terms (boundaries: the wall model's; U
   // itself when the wall model says they are the same).

@@ -117,24 +117,29 @@ inline std::pair<std::size_t, std::size_t> rowBlock(const PairIndex& L, int t, i
 }
 
 // The neighbours j in [jb, je) of particle i that lie inside the support,
-// with x_ij and r^2, into r's arrays; returns how many. Every pair is
-// written, the count moves on only inside the support (no branch to
-// mispredict).
+// with x_ij (at its minimum image where there are periodic directions) and
+// r^2, into r's arrays; returns how many. Every pair is written, the count
+// moves on only inside the support (no branch to mispredict).
 template <int D>
 inline std::size_t gatherRow(const Vec3* x, std::size_t i, const label* jb, const label* je, scalar r2max,
-                             const SphRow& r, const label* slots = nullptr) {
+                             const SphRow& r, const label* slots = nullptr, const SphImage* image = nullptr) {
   const scalar xi = x[i].x(), yi = x[i].y(), zi = x[i].z();
   std::size_t n = 0;
   for (const label* k = jb; k < je; ++k) {
     const label j = *k;
-    const scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
+    scalar ddx = xi - x[j].x(), ddy = yi - x[j].y();
+    if (image) {
+      ddx = SphImage::fold(ddx, image->L[0], image->inv[0]);
+      ddy = SphImage::fold(ddy, image->L[1], image->inv[1]);
+    }
     scalar d2 = ddx * ddx + ddy * ddy;
     r.j[n] = j;
     if (slots) r.slot[n] = slots[k - jb];
     r.dx[n] = ddx;
     r.dy[n] = ddy;
     if constexpr (D == 3) {
-      const scalar ddz = zi - x[j].z();
+      scalar ddz = zi - x[j].z();
+      if (image) ddz = SphImage::fold(ddz, image->L[2], image->inv[2]);
       d2 += ddz * ddz;
       r.dz[n] = ddz;
     }
@@ -166,7 +171,7 @@ std::size_t forEachRowD(const SphContext& c, Terms&... terms) {
     const auto [lo, hi] = rowBlock(L, omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t i = lo; i < hi; ++i) {
       if (!(terms.wants(i) || ...)) continue;
-      const std::size_t n = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r);
+      const std::size_t n = gatherRow<D>(x, i, jp + off[i], jp + off[i + 1], r2max, r, nullptr, c.image);
       r.i = i;
       r.n = n;
       c.kernel->values(r.r2, n, needsW ? r.w : nullptr, r.f);
@@ -308,6 +313,7 @@ struct SphHalfRows {
   const label *slot, *rowSlot, *j;
   const std::size_t* off;
   const Vec3* x;
+  const SphImage* image;
   scalar r2max;
   explicit SphHalfRows(const SphContext& c)
       : slot(c.loop->blocks->slot.data()),
@@ -315,11 +321,12 @@ struct SphHalfRows {
         j(c.halfPairs->j.data()),
         off(c.halfPairs->offsets.data()),
         x(c.x->data()),
+        image(c.image),
         r2max(c.kernel->radius() * c.kernel->radius()) {}
   // Row i's pairs inside the support into r (gatherRow), with their slots.
   template <int D>
   std::size_t gather(std::size_t i, const SphRow& r) const {
-    return gatherRow<D>(x, i, j + off[i], j + off[i + 1], r2max, r, slot + off[i]);
+    return gatherRow<D>(x, i, j + off[i], j + off[i + 1], r2max, r, slot + off[i], image);
   }
 };
 

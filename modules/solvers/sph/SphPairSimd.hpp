@@ -140,11 +140,17 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
 // arrays (which have room for eight past the row), with their slots (sb: the
 // slots of jb's entries). Returns how many. Padded: the row [jb, je) is a
 // multiple of eight long, its padding entries i itself (SphTightList), left
-// out.
+// out. image: the periodic directions' fold (SphContext::image), or null.
+SPUME_AVX512_TARGET [[gnu::always_inline]] inline __m512d foldImage(__m512d d, scalar L, scalar inv) {
+  const __m512d k = _mm512_roundscale_pd(_mm512_mul_pd(d, _mm512_set1_pd(inv)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  return _mm512_fnmadd_pd(_mm512_set1_pd(L), k, d);
+}
+
 template <int D, bool Padded = false>
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const Vec3* X, std::size_t i, const label* jb,
                                                                           const label* je, const label* sb,
-                                                                          scalar r2max, const SphRow& r) {
+                                                                          scalar r2max, const SphRow& r,
+                                                                          const SphImage* image = nullptr) {
   const __m512d xi = _mm512_set1_pd(X[i].x()), yi = _mm512_set1_pd(X[i].y()), zi = _mm512_set1_pd(X[i].z());
   const __m512d limit = _mm512_set1_pd(r2max);
   const __m256i self = _mm256_set1_epi32(static_cast<int>(i));
@@ -170,13 +176,15 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline std::size_t compressRow(const 
     for (int l = 0; l < 8; ++l) xr[l] = _mm256_maskz_loadu_pd(0x7, X[jj[l]].data());
     __m512d f[4];
     transpose4(xr, f);
-    const __m512d dx = _mm512_sub_pd(xi, f[0]), dy = _mm512_sub_pd(yi, f[1]);
-    __m512d d2 = _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx));
-    __m512d dz = _mm512_setzero_pd();
-    if constexpr (D == 3) {
-      dz = _mm512_sub_pd(zi, f[2]);
-      d2 = _mm512_fmadd_pd(dz, dz, d2);
+    __m512d dx = _mm512_sub_pd(xi, f[0]), dy = _mm512_sub_pd(yi, f[1]);
+    __m512d dz = D == 3 ? _mm512_sub_pd(zi, f[2]) : _mm512_setzero_pd();
+    if (image) {
+      dx = foldImage(dx, image->L[0], image->inv[0]);
+      dy = foldImage(dy, image->L[1], image->inv[1]);
+      if constexpr (D == 3) dz = foldImage(dz, image->L[2], image->inv[2]);
     }
+    __m512d d2 = _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx));
+    if constexpr (D == 3) d2 = _mm512_fmadd_pd(dz, dz, d2);
     const __m256i jv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(jj));
     if constexpr (Padded) valid = _mm256_cmpneq_epi32_mask(jv, self);
     const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, d2, limit, _CMP_LT_OQ);
@@ -291,8 +299,9 @@ SPUME_AVX512_TARGET std::size_t pairRowsAvx512(const SphContext& c, std::size_t 
       at.dy += o;
       at.dz += o;
       at.r2 += o;
-      const std::size_t m = tj ? compressRow<D, true>(X, i, tj + toff[i], tj + toff[i + 1], tslot + toff[i], r2max, at)
-                               : compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at);
+      const std::size_t m =
+          tj ? compressRow<D, true>(X, i, tj + toff[i], tj + toff[i + 1], tslot + toff[i], r2max, at, c.image)
+             : compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2max, at, c.image);
       inside += m;
       const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
       for (std::size_t q = m; q < mp; ++q) {
@@ -367,7 +376,7 @@ SPUME_AVX512_TARGET void buildTightListAvx512(const SphContext& c, scalar radius
       bj.clear();
       bs.clear();
       for (std::size_t i = K.rows[b]; i < K.rows[b + 1]; ++i) {
-        const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2, r);
+        const std::size_t m = compressRow<D>(X, i, jp + off[i], jp + off[i + 1], slot + off[i], r2, r, c.image);
         const std::size_t mp = (m + simdLanes - 1) / simdLanes * simdLanes;
         to[i + 1] = mp;
         bj.insert(bj.end(), r.j, r.j + m);

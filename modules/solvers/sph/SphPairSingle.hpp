@@ -231,6 +231,7 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
   const SphRecordF* A = R.a.data();
   const SphRecordF* B = R.b.data();
   const Vec3* X = c.x->data();
+  const SphImage* image = c.image;
   SphSingleBuffer& buf = singleBuffer();
   const std::size_t rowRoom = (c.loop->longestRow + singleLanes - 1) / singleLanes * singleLanes + singleLanes;
   const std::size_t entries = simdBatch + rowRoom;
@@ -285,6 +286,11 @@ SPUME_AVX512_TARGET std::size_t pairRowsSingle(const SphContext& c, std::size_t 
           half[h][0] = _mm512_sub_pd(xi, fld[0]);
           half[h][1] = _mm512_sub_pd(yi, fld[1]);
           half[h][2] = D == 3 ? _mm512_sub_pd(zi, fld[2]) : _mm512_setzero_pd();
+          if (image) {
+            half[h][0] = foldImage(half[h][0], image->L[0], image->inv[0]);
+            half[h][1] = foldImage(half[h][1], image->L[1], image->inv[1]);
+            if constexpr (D == 3) half[h][2] = foldImage(half[h][2], image->L[2], image->inv[2]);
+          }
         }
         __mmask16 in = 0;
         __m512d d2[2];

@@ -134,6 +134,22 @@ void WcsphSolver::initialise() {
   orderSearch_ = NeighbourSearch(ctx_.dim, kernel_->radius());
   orderSearch_.setCellEdge(edge);
   orderSearch_.setGeometry(false);
+  if (const Domain& D = c_.domain(); D.anyPeriodic()) {
+    // Pairs across the periodic faces: the searches find them, the pair loops fold x_ij to its
+    // minimum image (SphContext::image). A particle outside the box along another direction is the
+    // driver's to report.
+    D.checkPeriods((1 + skin_) * kernel_->radius(), "wcsph");
+    for (auto* s : {&search_, &orderSearch_}) {
+      s->setBox({D.min, D.max, D.periodic});
+      s->setOutsidePolicy(OutsidePolicy::Ignore);
+    }
+    const Vec3 L = D.period();
+    for (int k = 0; k < 3; ++k) {
+      image_.L[k] = L[k];
+      image_.inv[k] = L[k] > 0 ? 1 / L[k] : 0;
+    }
+    periodic_ = true;
+  }
 
   p.addField<Vec3>("U", Vec3::Zero());
   auto& pr = p.addField<scalar>("p", 0);
@@ -278,7 +294,7 @@ scalar WcsphSolver::maxDisplacement() const {
   scalar d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
   for (std::size_t i = 0; i < np; ++i)
-    if (all || moves_[i]) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+    if (all || moves_[i]) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
   return std::sqrt(d2);
 }
 
@@ -291,7 +307,7 @@ scalar WcsphSolver::boundaryDisplacement2(const std::vector<Vec3>& since) const 
   scalar d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
   for (std::size_t i = 0; i < np; ++i)
-    if (!moves_[i]) d2 = std::max(d2, (x[i] - since[i]).squaredNorm());
+    if (!moves_[i]) d2 = std::max(d2, moved2(x[i], since[i]));
   return d2;
 }
 
@@ -432,7 +448,7 @@ void WcsphSolver::postSolve() {
       const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
       largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
       u2 = std::max(u2, U[i].squaredNorm());
-      if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
+      if (check) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
     }
   });
   ensurePairs(d2);
@@ -486,6 +502,7 @@ void WcsphSolver::bindContext() {
   ctx_.kernel = kernel_.get();
   ctx_.type = &p.types();
   ctx_.x = &p.positions();
+  ctx_.image = periodic_ ? &image_ : nullptr;
   ctx_.U = &p.field<Vec3>("U");
   ctx_.rho = &p.field<scalar>("rho");
   ctx_.p = &p.field<scalar>("p");
@@ -526,8 +543,8 @@ void WcsphSolver::computeRates() {
         const scalar h = -g.dot(x[i]);
         top = std::max(top, h);
         bottom = std::min(bottom, h);
-        if (check) d2 = std::max(d2, (x[i] - xBuilt_[i]).squaredNorm());
-        if (checkTight) d2t = std::max(d2t, (x[i] - xTight_[i]).squaredNorm());
+        if (check) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
+        if (checkTight) d2t = std::max(d2t, moved2(x[i], xTight_[i]));
       }
     });
   }

@@ -143,6 +143,20 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::vector<unsigned char> needsRow_;  // of the search: fluid particles
   std::vector<std::size_t> fill_;
   std::vector<Vec3> xBuilt_;  // positions at the last build
+  // The periodic directions (SphContext::image); periodic_ false: none.
+  SphImage image_;
+  bool periodic_ = false;
+  // |a - b|^2, at the minimum image along the periodic directions: a
+  // particle the driver wrapped across a face has not moved for the lists.
+  scalar moved2(const Vec3& a, const Vec3& b) const {
+    if (!periodic_) return (a - b).squaredNorm();
+    scalar s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const scalar d = SphImage::fold(a[k] - b[k], image_.L[k], image_.inv[k]);
+      s += d * d;
+    }
+    return s;
+  }
   // Set once a boundary condition moves walls: their displacement then
   // counts against the skins as the fluid's does.
   bool boundaryMoves_ = false;
