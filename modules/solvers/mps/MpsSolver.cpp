@@ -109,8 +109,9 @@ void MpsSolver::findClosedClusters() {
   };
   const auto* outer = A_.outerIndexPtr();
   const auto* inner = A_.innerIndexPtr();
+  // The matrix is symmetric: the entries above the diagonal give every edge once.
   for (label r = 0; r < n; ++r)
-    for (auto k = outer[r]; k < outer[r + 1]; ++k) {
+    for (auto k = outer[r + 1] - 1; k >= outer[r] && inner[k] > r; --k) {
       const label a = root(r), b = root(inner[k]);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
