@@ -8,6 +8,8 @@ file(GLOB SPUME_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/te
 # stays quick. Whole files here; single tests of a unit file by the gtest
 # filter SPUME_RUN_TESTS_<file>.
 set(SPUME_RUN_TEST_FILES testBodyForces testBoundaries testChannelFlows testMovingWalls testMpsDistanceWall testStlScenes testTutorials testDriver testMpsPlugins testSphPlugins testSphRuns testStability)
+# End-to-end runs of minutes (not in CI): labelled "long".
+set(SPUME_LONG_TEST_FILES testNoLeaks)
 set(SPUME_RUN_TESTS_testRegions "Regions.SpumeGenReportsEachRegionAndUnknownTypes:Regions.SpumeGenRefusesABrokenStl")
 # Sources of a plugin that a test compiles in to reach a class the plugin
 # does not export: SPUME_TEST_SOURCES_<file>.
@@ -27,7 +29,9 @@ foreach(src ${SPUME_UNIT_TESTS})
     SPUME_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SPUME_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  if(name IN_LIST SPUME_RUN_TEST_FILES)
+  if(name IN_LIST SPUME_LONG_TEST_FILES)
+    spume_discover_tests(${name} long)
+  elseif(name IN_LIST SPUME_RUN_TEST_FILES)
     spume_discover_tests(${name} run)
   elseif(DEFINED SPUME_RUN_TESTS_${name})
     spume_discover_tests(${name} unit TEST_FILTER "-${SPUME_RUN_TESTS_${name}}")

@@ -8,7 +8,8 @@
 //       type         inflow;
 //       point        (0 0 0);      // on the inlet plane
 //       direction    (1 0 0);      // of the flow: +-x, +-y or +-z
-//       velocity     0.5;          // m/s
+//       velocity     0.5;          // m/s; or
+//       velocityTable "constant/inletSpeed.dat";   // rows "t U", linear between
 //       crossSection { type cylinder; point1 (-1 0 0); point2 (1 0 0); radius 0.05; }
 //       wallLayers   2;            // buffer layers next to the plane: wall
 //       dummyLayers  2;            //   then dummy
@@ -17,20 +18,23 @@
 // The buffer is the nodes of the scene lattice (particleDict latticeOrigin
 // + (i + 1/2) l0) at depth (0, N l0] upstream of the plane, N = wallLayers +
 // dummyLayers, whose projection onto the plane the crossSection solid holds.
-// Every step each buffer particle moves by velocity x deltaT; a particle at
+// Every step each buffer particle moves by the inflow's travel over the step
+// (velocity x deltaT, or the integral of the table's speed); a particle at
 // depth <= 0 becomes fluid (keeping its fields), one at depth (0, wallLayers
 // l0] is wall, deeper ones dummy. When the rearmost layer has moved in by
 // l0, a copy of it (every field) is placed l0 behind it, so the buffer stays
-// N layers deep and the fluid enters on the lattice, one layer per l0 /
-// velocity. The buffer is found again by position at every step, so a
+// N layers deep and the fluid enters on the lattice, one layer per l0 of
+// travel. The buffer is found again by position at every step, so a
 // restart needs no extra state; the buffer zone must hold no other wall.
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "dictionary/Keyword.hpp"
 #include "geometry/Lattice.hpp"
 #include "geometry/Region.hpp"
 #include "geometry/Solid.hpp"
+#include "io/TimeTable.hpp"
 #include "solver/BoundaryCondition.hpp"
 
 namespace Spume {
@@ -41,7 +45,7 @@ class Inflow final : public BoundaryCondition {
   Inflow(const std::string& name, const Dictionary& dict, Case& c)
       : BoundaryCondition(name, dict, c),
         point_(pointKw.read(dict)),
-        speed_(velocityKw.read(dict)),
+        speed_(0),
         wallLayers_(wallLayersKw.read(dict)),
         dummyLayers_(dummyLayersKw.read(dict)),
         section_(Solid::New(dict.subDict("crossSection"), GeometrySource{c.dimension(), c.path()})) {
@@ -56,6 +60,22 @@ class Inflow final : public BoundaryCondition {
                              " (the buffer is built on the scene lattice)",
                          de);
     sign_ = d[axis_] > 0 ? 1 : -1;
+    const bool constant = dict.found(velocityKw.name()), table = dict.found(velocityTableKw.name());
+    if (constant == table)
+      throw FatalIOError("inflow '" + name + "': give either velocity (m/s) or velocityTable (a file of 't U' rows)",
+                         dict);
+    if (constant) {
+      speed_ = velocityKw.read(dict, 0);
+    } else {
+      const Entry& e = dict.lookupEntry(velocityTableKw.name());
+      const std::string what = "inflow '" + name + "': velocityTable";
+      table_ = TimeTable::read(c.path() / velocityTableKw.readEntry(e), 1, what, e);
+      for (std::size_t k = 0; k < table_->rows(); ++k)
+        if (table_->row(k).x() < 0)
+          throw FatalIOError(what + ": a speed below 0 at t = " + std::to_string(table_->times()[k]) +
+                                 " (the buffer cannot move back out)",
+                             e);
+    }
     dir_ = Vec3::Zero();
     dir_[axis_] = sign_;
   }
@@ -63,6 +83,7 @@ class Inflow final : public BoundaryCondition {
     return {pointKw.info(),
             directionKw.info(),
             velocityKw.info(),
+            velocityTableKw.info(),
             {"crossSection", "", "-", "a solid { type box|cylinder|...; } holding the inlet's section", ""},
             wallLayersKw.info(),
             dummyLayersKw.info()};
@@ -98,14 +119,21 @@ class Inflow final : public BoundaryCondition {
       p.positions()[i] = nodes[k];
       p.ids()[i] = next++;
       p.types()[i] = typeAt(depth(nodes[k]));
-      U[i] = speed_ * dir_;
+      U[i] = speed(case_.time().value()) * dir_;
     }
-    case_.log() << "inflow '" << name_ << "': a buffer of " << nodes.size() << " particles, " << layers()
-                << " layers of " << nodes.size() / layers() << ", entering at " << speed_ << " m/s\n";
+    auto& log = case_.log();
+    log << "inflow '" << name_ << "': a buffer of " << nodes.size() << " particles, " << layers() << " layers of "
+        << nodes.size() / layers() << ", entering at ";
+    if (table_)
+      log << "the speed of its velocityTable\n";
+    else
+      log << speed_ << " m/s\n";
   }
 
   Change apply(ParticleSet& p) override {
-    const scalar dt = case_.time().deltaT();
+    const scalar t = case_.time().value(), dt = case_.time().deltaT();
+    const Vec3 step = travel(t - dt, t) * dir_;
+    const Vec3 Unow = speed(t) * dir_;
     auto& x = p.positions();
     auto& U = p.field<Vec3>("U");
     auto& type = p.types();
@@ -115,8 +143,8 @@ class Inflow final : public BoundaryCondition {
     change.moved = true;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (!inBuffer(p, i)) continue;
-      x[i] += speed_ * dt * dir_;
-      U[i] = speed_ * dir_;
+      x[i] += step;
+      U[i] = Unow;
       const scalar d = depth(x[i]);
       const label t = typeAt(d);
       change.changed = change.changed || t != type[i];
@@ -155,8 +183,14 @@ class Inflow final : public BoundaryCondition {
   static inline const Keyword<Vec3> pointKw{Keyword<Vec3>::required("point", "m", "a point of the inlet plane")};
   static inline const Keyword<Vec3> directionKw{
       Keyword<Vec3>::required("direction", "-", "direction of the inflow, along an axis: (1 0 0), (0 -1 0), ...")};
-  static inline const Keyword<scalar> velocityKw{
-      Keyword<scalar>::required("velocity", "m/s", "speed of the inflow", Range::positive())};
+  static inline const Keyword<scalar> velocityKw{Keyword<scalar>::computed(
+      "velocity", "(or velocityTable)", "m/s", "speed of the inflow", Range::positive())};
+  static inline const Keyword<word> velocityTableKw{
+      "velocityTable", "", "-", "a file of 't U' rows, relative to the case: the speed, linear between rows"};
+
+  scalar speed(scalar t) const { return table_ ? table_->value(t).x() : speed_; }
+  // How far the buffer moves over [a, b].
+  scalar travel(scalar a, scalar b) const { return table_ ? table_->integral(a, b).x() : speed_ * (b - a); }
   static inline const Keyword<label> wallLayersKw{"wallLayers", 2, "-", "buffer layers of wall particles",
                                                   Range::atLeast(1)};
   static inline const Keyword<label> dummyLayersKw{"dummyLayers", 2, "-", "buffer layers of dummy particles behind",
@@ -183,7 +217,8 @@ class Inflow final : public BoundaryCondition {
   }
 
   Vec3 point_, dir_;
-  scalar speed_;
+  scalar speed_;                    // constant velocity, or
+  std::optional<TimeTable> table_;  // velocityTable
   long wallLayers_, dummyLayers_;
   std::unique_ptr<Solid> section_;
   int axis_ = 0;

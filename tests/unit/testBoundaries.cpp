@@ -78,6 +78,39 @@ TEST_P(Inflow, FluidEntersLayerByLayerAtTheInflowSpeed) {
   EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end()) << "two particles share an id";
 }
 
+// The speed from a table, 0 to U over 0.2 s, then held: by T = 0.4 s the buffer has travelled
+// 0.2 U / 2 + 0.2 U = 0.15 m, 15 layers.
+TEST_P(Inflow, AVelocityTableGivesTheTravel) {
+  const fs::path dir = copyCase(GetParam(), "table", "spumeBoundaries");
+  std::ofstream(dir / "constant" / "inletSpeed.dat") << "# t U\n0 0\n0.2 " << U << "\n";
+  std::ofstream(dir / "constant" / "boundaries")
+      << "inlet { type inflow; point (0 0 0); direction (1 0 0); velocityTable \"constant/inletSpeed.dat\";\n"
+      << "        crossSection { type box; min (-1 0 0); max (1 0.1 0); } }\n";
+  generateAndRun(dir);
+  const ParticleSet end = readTimeDirectory(dir / "0.4");
+  const Counts c = count(end);
+  EXPECT_EQ(c.fluid, 15 * perLayer) << GetParam();
+  const auto& u = end.field<Vec3>("U");
+  scalar mean = 0;
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    const Vec3& x = end.positions()[i];
+    if (end.typeNames()[end.types()[i]] == "fluid") {
+      mean += u[i].x() / static_cast<scalar>(c.fluid);
+    } else if (x.x() < 0 && x.y() > 0 && x.y() < 0.1) {  // the buffer, between the plates
+      EXPECT_NEAR(u[i].x(), U, 1e-12) << "the buffer moves at the table's speed";
+    }
+  }
+  EXPECT_NEAR(mean, U, 0.1 * U) << GetParam();  // mps: 6 % fast, the free front still running ahead of the ramp
+  // Bad tables are located errors.
+  std::ofstream(dir / "constant" / "inletSpeed.dat") << "0 0\n0.2 -1\n";
+  auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(60));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("a speed below 0 at t = 0.2"), std::string::npos) << r.err;
+  std::ofstream(dir / "constant" / "inletSpeed.dat") << "0 0\n0.2\n";
+  r = runInCase(bin + "spumeRun", dir, RunOptions::limited(60));
+  EXPECT_NE(r.err.find("inletSpeed.dat, line 2"), std::string::npos) << r.err;
+}
+
 TEST_P(Inflow, ARestartFindsTheBufferAgain) {
   const fs::path whole = copyCase(GetParam(), "whole", "spumeBoundaries");
   setEntry(whole / "system" / "controlDict", "endTime", "0.2");
