@@ -38,7 +38,8 @@ n = int(sys.argv[1])
 m = max(3, int(round((1 + math.sqrt(1 + n)) / 2)))
 r = 0.5
 def p(i, j):
-    th, ph = math.pi * i / m, 2 * math.pi * j / (2 * m)
+    th, ph = math.pi * i / m, 2 * math.pi * (j % (2 * m)) / (2 * m)
+    if i in (0, m): return (0.0, 0.0, r if i == 0 else -r)  # the poles, one vertex each
     return (r * math.sin(th) * math.cos(ph), r * math.sin(th) * math.sin(ph), r * math.cos(th))
 tris = []
 for i in range(m):

@@ -13,8 +13,9 @@
 #
 # ms/step is the time loop's (the ExecutionTime after step 1 to that after
 # the last, over the steps between: start-up, the distance field's
-# construction and the final write left out); setup is the time to step 1,
-# which holds the distance field's construction.
+# construction and the final write left out); start/s is spumeRun's wall
+# time less its time loop: reading the case and the distance field's
+# construction, and the final write.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 build="$repo/build"
@@ -40,7 +41,7 @@ dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 
 echo "MPS wall models on tutorials/mps/damBreakSTL3D, $threads threads, $(uptime | sed 's/.*load/load/')"
 fmt="%-17s %9s %8s %6s %8s %8s %10s %9s\n"
-printf "$fmt" wall particles fluid steps setup/s ms/step neighbours linSolve
+printf "$fmt" wall particles fluid steps start/s ms/step neighbours linSolve
 for model in particles distanceFunction; do
   c="$work/$model"
   mkdir -p "$c"
@@ -66,16 +67,18 @@ END
   endTime=$(awk -v d="$dt" -v s="$steps" 'BEGIN { printf "%.10g", d * s }')
   dict -entry endTime -set "$endTime" "$c/system/controlDict"
   dict -entry writeInterval -set "$endTime" "$c/system/controlDict"
+  t0=$(date +%s.%N)
   "$build/bin/spumeRun" -case "$c" > "$c/log.spumeRun" 2>&1 || { tail -n 20 "$c/log.spumeRun"; exit 1; }
+  t1=$(date +%s.%N)
   n=$(grep -m 1 -o 'particles' "$c/log.spumeGen" > /dev/null && grep -m 1 -o '[0-9]* particles' "$c/log.spumeGen" | cut -d' ' -f1)
   nf=$(awk '$1 == "fluid" { print $2; exit }' "$c/log.spumeGen")
-  awk -v model="$model" -v n="$n" -v nf="$nf" -v fmt="$fmt" '
+  awk -v model="$model" -v n="$n" -v nf="$nf" -v fmt="$fmt" -v total="$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" '
     /^ExecutionTime = / { et[++k] = $3 }
     /^Steps: / { steps = $2 }
     /^  [a-zA-Z]+ +[0-9.]+ +\(/ { phase[$1] = $2 }
     END {
       ms = (et[k] - et[1]) / (k - 1) * 1e3
-      printf fmt, model, n, nf, steps, sprintf("%.2f", et[1]), sprintf("%.1f", ms), sprintf("%.1f", phase["neighbours"]),
+      printf fmt, model, n, nf, steps, sprintf("%.2f", total - et[k]), sprintf("%.1f", ms), sprintf("%.1f", phase["neighbours"]),
         sprintf("%.1f", phase["linearSolve"])
     }' "$c/log.spumeRun"
 done
