@@ -10,6 +10,8 @@
 
 #include "CaseRun.hpp"
 #include "io/TimeDirectory.hpp"
+#include "solver/Case.hpp"
+#include "solver/ParticleSolver.hpp"
 
 using namespace Spume;
 using namespace Spume::test;
@@ -41,6 +43,71 @@ std::vector<scalar> averages(const fs::path& file, scalar from) {
 }
 
 }  // namespace
+
+// The wall weight Z_N(d) is the number density the missing wall lattice would give: fluid particles
+// on the lattice filling a box, whose outside is the distance-function wall, get n = n0 from their
+// fluid neighbours plus Z_N at their distance from the floor, to the table's interpolation (1e-4),
+// in 2D and 3D. A check of the table against a direct lattice sum.
+TEST(MpsDistanceWall, WallWeightCompletesTheLatticeNumberDensity) {
+  for (int dim : {2, 3}) {
+    const fs::path dir = fs::temp_directory_path() / ("spumeMpsWallWeight_" + std::to_string(getpid())) /
+                         ("case" + std::to_string(dim) + "D");
+    fs::remove_all(dir);
+    fs::create_directories(dir / "system");
+    fs::create_directories(dir / "constant");
+    const int nx = 12, nz = dim == 3 ? 12 : 1;
+    const scalar L = nx * l0;
+    std::ofstream(dir / "system" / "controlDict")
+        << "solver mps; dimensions " << dim << "; endTime 1; deltaT 1e-3; writeInterval 1;\n";
+    std::ofstream(dir / "system" / "schemes")
+        << "kernel { type mps; }\ngradient { type standard; }\nfreeSurface { type numberDensity; }\n"
+        << "wall { type distanceFunction; solids { box { type box; min (0 0 0); max (" << L << ' ' << L << ' '
+        << (dim == 3 ? L : 0) << "); side outside; } } }\n";
+    std::ofstream(dir / "system" / "solution") << "p { solver cg; tolerance 1e-8; maxIter 1000; }\n";
+    std::ofstream(dir / "constant" / "physicalProperties") << "rho 1000; nu 0; g (0 0 0);\n";
+    setenv("SPUME_PLUGIN_PATH", pluginDir.c_str(), 1);
+    Case c(dir);
+    c.setParticleSpacing(l0);
+    ParticleSet& p = c.particles();
+    p = ParticleSet(dim);
+    p.setTypeNames({"fluid"});
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < nx; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t q = p.size();
+          p.resize(q + 1);
+          p.positions()[q] = Vec3((i + 0.5) * l0, (j + 0.5) * l0, dim == 3 ? (k + 0.5) * l0 : 0);
+          p.ids()[q] = static_cast<globalId>(q);
+          p.types()[q] = 0;
+        }
+    auto solver = ParticleSolver::Table::New("mps", "", 0, c);
+    testing::internal::CaptureStdout();
+    solver->initialise();
+    c.time().advance();
+    solver->updateNeighbours();
+    const std::string log = testing::internal::GetCapturedStdout();
+    // n0 of the number-density radius 2.1, from the solver's log.
+    const std::size_t at = log.find("n0 = ");
+    ASSERT_NE(at, std::string::npos) << log;
+    const scalar n0 = std::stod(log.substr(at + 5));
+    const auto& n = p.field<scalar>("n");
+    long checked = 0;
+    scalar worst = 0;
+    for (std::size_t q = 0; q < p.size(); ++q) {
+      const Vec3& x = p.positions()[q];
+      // Three rows next to the floor, 3 l0 or more from every other face: the floor's wall alone.
+      bool inner = x.y() < 3 * l0;
+      for (int d = 0; d < dim; ++d)
+        if (d != 1) inner = inner && x[d] > 3 * l0 && x[d] < L - 3 * l0;
+      if (!inner) continue;
+      worst = std::max(worst, std::abs(n[q] / n0 - 1));
+      ++checked;
+    }
+    EXPECT_GT(checked, dim == 3 ? 100 : 10);
+    std::cout << dim << "D: n / n0 - 1 within " << worst << " over " << checked << " particles next to the floor\n";
+    EXPECT_LT(worst, 1e-4) << dim << "D";
+  }
+}
 
 TEST(MpsDistanceWall, WaterAtRestInATankWithoutWallParticles) {
   const fs::path dir = copyCase("mpsDistanceWall2D", "rest", "spumeDistanceWall");

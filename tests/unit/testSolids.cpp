@@ -199,6 +199,43 @@ TEST_F(Solids, StlSphereWithinItsFaceting) {
   EXPECT_NEAR(*stl->volume() / *exact->volume(), 1, 0.01);
 }
 
+// The distance grid a distance-function wall is built on, from STL files: within the grid
+// spacing's interpolation error of the exact distance to the box and the sphere the files
+// draw (a box: exact faces, so within 1e-6 away from its edges' O(h) cells; a sphere: within its
+// faceting plus O(h^2 / R)).
+TEST_F(Solids, DistanceGridOfAnStlBoxAndSphereIsTheExactDistance) {
+  writeAsciiStl(dir_ / "box.stl", boxFacets({0, 0, 0}, {0.4, 0.3, 0.2}));
+  const auto facets = sphereFacets({0, 0, 0}, 0.5, 4);
+  writeBinaryStl(dir_ / "sphere.stl", facets);
+  const scalar h = 0.02;
+  auto box = solid("type stl; file \"box.stl\";");
+  auto boxExact = solid("type box; min (0 0 0); max (0.4 0.3 0.2);");
+  const SignedDistanceGrid gb(*box, {Vec3(-0.1, -0.1, -0.1), Vec3(0.5, 0.4, 0.3)}, h, 3);
+  scalar worstBox = 0;
+  for (const Vec3& x : randomPoints({-0.08, -0.08, -0.08}, {0.48, 0.38, 0.28}, 4000)) {
+    const scalar e = boxExact->signedDistance(x);
+    // Multilinear within a cell is exact where one face is nearest over the whole cell; near an
+    // edge or a corner (and on the medial planes inside) the kink costs up to about h.
+    EXPECT_NEAR(gb.value(x), e, h) << x.transpose();
+    worstBox = std::max(worstBox, std::abs(gb.value(x) - e));
+  }
+  auto sphere = solid("type stl; file \"sphere.stl\";");
+  auto sphereExact = solid("type sphere; centre (0 0 0); radius 0.5;");
+  scalar sag = 0;
+  for (const auto& f : facets)
+    sag = std::max(sag, 0.5 - std::abs((f[1] - f[0]).cross(f[2] - f[0]).normalized().dot(f[0])));
+  const SignedDistanceGrid gs(*sphere, {Vec3(-0.7, -0.7, -0.7), Vec3(0.7, 0.7, 0.7)}, h, 3);
+  scalar worstSphere = 0;
+  for (const Vec3& x : randomPoints({-0.65, -0.65, -0.65}, {0.65, 0.65, 0.65}, 4000)) {
+    if (x.norm() < 0.25) continue;  // the centre, where every direction is nearest (a kink)
+    const scalar e = sphereExact->signedDistance(x);
+    EXPECT_NEAR(gs.value(x), e, sag + h * h / 0.25 + 1e-6) << x.transpose();
+    if (std::abs(e) < 0.05) worstSphere = std::max(worstSphere, std::abs(gs.value(x) - e));
+  }
+  std::cout << "distance grid h = " << h << ": box within " << worstBox << " m, sphere within " << worstSphere
+            << " m of the exact distance near its surface (faceting " << sag << " m)\n";
+}
+
 TEST_F(Solids, InwardWoundStlIsTurnedRound) {
   auto facets = boxFacets({0, 0, 0}, {1, 1, 1});
   for (auto& f : facets) std::swap(f[1], f[2]);
