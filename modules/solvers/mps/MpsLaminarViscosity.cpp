@@ -5,14 +5,18 @@
 // not. Explicit: dt <= 0.2 l0^2 / nu (Koshizuka & Oka 1996).
 //
 // The velocity a wall particle w lends the sum (noSlip):
-//   wall:   its own, u_w (Koshizuka & Oka 1996);
+//   wall (default): its own, u_w (Koshizuka & Oka 1996): the wall region
+//           all at u_w, which puts the no-slip surface inside the wall
+//           layers. The fluid then slips: a steady Poiseuille profile 13-75 %
+//           too fast, a Taylor-Couette one 27 % off
+//           (tests/unit/testChannelFlows.cpp, testMovingWalls.cpp);
 //   mirror: 2 u_w - sum_f w_L u_f / sum_f w_L over its fluid neighbours f,
 //           the fluid's velocity reflected at the wall (as Adami, Hu & Adams
 //           2012 do for SPH), so that the sum sees the shear continued into
-//           the wall instead of a wall region at u_w. With `wall`, the no-slip
-//           surface sits inside the wall layers: the fluid slips along a
-//           moving wall and a Taylor-Couette profile falls 10-30 % short
-//           (tests/unit/testMovingWalls.cpp).
+//           the wall: 1 % and 8-16 % on the same flows. Not the default yet:
+//           on the hydrostatic tank (tutorials/mps/hydrostatic2D) its
+//           pressure noise is 7.9 % RMS of rho g H against 6.9 %, next to the
+//           verification's 8 %.
 #include "MpsOptions.hpp"
 #include "dictionary/Keyword.hpp"
 
