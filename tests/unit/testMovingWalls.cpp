@@ -54,9 +54,9 @@ TEST_P(TaylorCouette, TangentialVelocityIsTheAnalyticProfile) {
   const scalar l2 = std::sqrt(err2 / ref2);
   std::cout << GetParam() << ": " << n << " fluid particles, tangential velocity L2 error " << 100 * l2
             << " %, largest radial velocity " << radial / (omega * R1) << " omega R1\n";
-  // wcsph (gap / 20) meets the 3 % of the analytic profile. mps (gap / 10, the mirrored no-slip and
-  // the error-compensated source) does not: 8 % here and at gap / 20, with the middle of the gap
-  // 10-15 % slow; the bound guards what it reaches.
+  // wcsph (gap / 20) meets the 3 % of the analytic profile. mps (gap / 10, the mirrored no-slip, the
+  // error-compensated source and the standard gradient) does not: 7.6 % here, with the middle of the
+  // gap 10-15 % slow; the bound guards what it reaches.
   EXPECT_LT(l2, std::string(GetParam()).find("Mps") != std::string::npos ? 0.10 : 0.03) << GetParam();
   // The rotor's particles have turned rigidly: each at its starting radius, at the rotor's speed.
   std::map<globalId, Vec3> x0;

@@ -44,6 +44,42 @@ std::vector<scalar> averages(const fs::path& file, scalar from) {
 
 }  // namespace
 
+// A distance-function wall that moves (a solid with a motion): a piston of the distance field, no
+// particles, pushes water along a channel (tests/cases/pistonChannelMps2D with the walls as
+// solids): the water's centre moves with it and no particle is ever behind its face (it keeps
+// minDistance, l0/4).
+TEST(MpsDistanceWall, AMovingWallPushesTheWater) {
+  const fs::path dir = copyCase("pistonChannelMps2D", "movingWall", "spumeMpsDistanceWall");
+  fs::remove(dir / "constant" / "boundaries");
+  std::ofstream(dir / "system" / "particleDict")
+      << "l0 0.01;\nregions { water { type box; min (0 0 0); max (0.1 0.1 0); } }\n";
+  std::ofstream(dir / "system" / "schemes")
+      << "kernel { type mps; }\nradii { numberDensity 2.1; gradient 2.1; laplacian 3.1; }\n"
+      << "sourceTerm { type numberDensity; relaxation 0.2; }\nfreeSurface { type numberDensity; beta 0.97; }\n"
+      << "gradient { type standard; }\nlaplacian { type standard; }\n"
+      << "wall { type distanceFunction; solids {\n"
+      << "  channel { type box; min (-1 0 0); max (1 0.1 0); side outside; }\n"
+      << "  piston { type box; min (-0.05 -1 0); max (0 1 0); side inside;\n"
+      << "           motion { type linear; velocity (0.5 0 0); rampTime 0.1; } } } }\n";
+  ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
+  auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(300));
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  for (const char* time : {"0.1", "0.2", "0.3"}) {
+    const scalar t = std::stod(time);
+    const scalar face = t < 0.1 ? 0.5 * t * t / (2 * 0.1) : 0.5 * (t - 0.05);  // the ramp, then 0.5 m/s
+    const ParticleSet p = readTimeDirectory(dir / time);
+    scalar centre = 0, rear = 1e9;
+    for (const Vec3& x : p.positions()) {
+      centre += x.x() / static_cast<scalar>(p.size());
+      rear = std::min(rear, x.x());
+    }
+    std::cout << "t = " << time << ": piston face at " << face << " m, the water's centre moved " << centre - 0.05
+              << " m, its rear " << (rear - face) / 0.01 << " l0 ahead of the face\n";
+    EXPECT_GE(rear - face, 0.25 * 0.01 * (1 - 1e-6)) << time;
+    EXPECT_NEAR(centre - 0.05, face, 0.1 * face + 0.002) << time;
+  }
+}
+
 // The wall weight Z_N(d) is the number density the missing wall lattice would give: fluid particles
 // on the lattice filling a box, whose outside is the distance-function wall, get n = n0 from their
 // fluid neighbours plus Z_N at their distance from the floor, to the table's interpolation (1e-4),

@@ -199,6 +199,7 @@ void MpsBase::updateNeighbours() {
   ++steps_;
   interactions_ = 0;
   ctx_.dt = case_.time().deltaT();
+  ctx_.time = case_.time().value();
   searchAndWeigh();
   if (case_.time().timeIndex() % reorderInterval_ == 1) {
     // Sort the particles by cell, keeping the types grouped as the reader

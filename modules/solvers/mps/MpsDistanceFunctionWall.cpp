@@ -15,8 +15,18 @@
 //       {
 //           tank { type box; min (0 0 0); max (0.05 0.2 0); side outside; }   // the fluid's space
 //           rock { type stl; file "constant/geometry/rock.stl"; side inside; } // a solid wall
+//           gate { type box; min (0.1 0 0); max (0.12 0.1 0); side inside;
+//                  motion { type linear; velocity (0.5 0 0); } }           // a moving wall
 //       }
 //   }
+//
+// A solid with a `motion` (spumeInfo -family motion: linear, rotating,
+// table) has a grid of its own, sampled once where the solid is drawn (time
+// 0) and moved rigidly with it: its distance at x is its grid's at the
+// point of the body that is at x at the step's end time, its normal turned
+// with the body. A particle takes the wall nearest to it, and that wall's
+// velocity at the particle's foot point x - d n enters the no-slip term and
+// the no-penetration condition in place of 0.
 //
 // The distance d(x) from the wall is sampled once on a grid (the solids of
 // libgeometry.so; side inside: the solid is wall, outside: the solid is the
@@ -65,6 +75,7 @@
 
 #include "MpsOptions.hpp"
 #include "dictionary/Keyword.hpp"
+#include "geometry/Motion.hpp"
 #include "geometry/SignedDistanceGrid.hpp"
 #include "geometry/Solid.hpp"
 
@@ -110,7 +121,9 @@ class MpsDistanceFunctionWall final : public MpsWall {
     return {fluidTypeKw.info(),
             gridSpacingKw.info(),
             minDistanceKw.info(),
-            {"solids", "", "-", "name { type box|cylinder|sphere|polygon|stl; ...; side inside|outside; } each", ""},
+            {"solids", "", "-",
+             "name { type box|cylinder|sphere|polygon|stl; ...; side inside|outside; motion { ... } (optional) } each",
+             ""},
             sideKw.info()};
   }
 
@@ -143,7 +156,7 @@ class MpsDistanceFunctionWall final : public MpsWall {
     const std::size_t np = a.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i)
-      if ((*c.type)[i] == c.fluid) a[i] -= k * zL_(d_[i]) * U[i];
+      if ((*c.type)[i] == c.fluid) a[i] -= k * zL_(d_[i]) * (U[i] - wallVelocity(i));
   }
 
   void addPressureGradient(const MpsContext& c, const std::vector<scalar>& p, std::vector<Vec3>& grad) const override {
@@ -173,54 +186,81 @@ class MpsDistanceFunctionWall final : public MpsWall {
       if (row[i] >= 0 && (*c.type)[i] == c.fluid) b[row[i]] -= k * c.g.dot(normal_[i]) * hL_(d_[i]);
   }
 
+  // Each group's walls in turn (so that a particle in the corner between a fixed and a moving wall
+  // keeps off both).
   void constrain(const MpsContext& c, std::vector<Vec3>& x, std::vector<Vec3>& U) const override {
     const scalar dmin = dmin_ * c.l0;
+    const std::vector<RigidTransform> at = placements(c.time);
     const std::size_t np = x.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if ((*c.type)[i] != c.fluid) continue;
-      Vec3 g;
-      const scalar d = grid_.value(x[i], g);
-      if (d >= dmin || !(g.norm() > 0)) continue;
-      const Vec3 n = g.normalized();
-      x[i] += (dmin - d) * n;
-      const scalar un = U[i].dot(n);
-      if (un < 0) U[i] -= un * n;
+      for (std::size_t g = 0; g < groups_.size(); ++g) {
+        if (!groups_[g].present) continue;
+        Vec3 grad;
+        const scalar d = groups_[g].grid.value(g == 0 ? x[i] : at[g].inverse(x[i]), grad);
+        if (d >= dmin || !(grad.norm() > 0)) continue;
+        const Vec3 n = (g == 0 ? grad : Vec3(at[g].R * grad)).normalized();
+        x[i] += (dmin - d) * n;
+        // No velocity into the wall, relative to the wall.
+        const Vec3 uw = g > 0 ? groups_[g].motion->velocity(x[i] - dmin * n, c.time) : Vec3::Zero();
+        const scalar un = (U[i] - uw).dot(n);
+        if (un < 0) U[i] -= un * n;
+      }
     }
   }
 
  private:
-  // The distance grid over the solids and the three tables.
+  // The distance grids over the solids (the fixed ones together, each moving one alone) and the
+  // tables.
   void build(const MpsContext& c) const {
     const GeometrySource src{c.dim, c.caseDir};
-    std::vector<std::unique_ptr<Solid>> solids;
-    std::vector<scalar> sign;
-    BoundBox box;
     const scalar margin = std::max({c.reN, c.reG, c.reL}) + 2 * c.l0;
+    struct Part {
+      std::vector<std::unique_ptr<Solid>> solids;
+      std::vector<scalar> sign;
+      BoundBox box;
+    };
+    std::vector<Part> parts(1);  // parts[0]: the fixed solids
+    groups_.clear();
+    groups_.emplace_back();
     for (const Dictionary* d : solidDicts_) {
-      solids.push_back(Solid::New(*d, src));
-      sign.push_back(sideKw.read(*d) == "inside" ? 1 : -1);
-      BoundBox b = solids.back()->bounds();
+      std::size_t g = 0;
+      if (d->found("motion")) {
+        parts.emplace_back();
+        groups_.emplace_back();
+        groups_.back().motion = Motion::New(d->subDict("motion"), src);
+        g = parts.size() - 1;
+      }
+      Part& part = parts[g];
+      part.solids.push_back(Solid::New(*d, src));
+      part.sign.push_back(sideKw.read(*d) == "inside" ? 1 : -1);
+      BoundBox b = part.solids.back()->bounds();
       for (int k = 0; k < c.dim; ++k) {
         b.min[k] -= margin;
         b.max[k] += margin;
       }
-      if (solids.size() == 1) {
-        box = b;
+      if (part.solids.size() == 1) {
+        part.box = b;
       } else {
-        box.min = box.min.cwiseMin(b.min);
-        box.max = box.max.cwiseMax(b.max);
+        part.box.min = part.box.min.cwiseMin(b.min);
+        part.box.max = part.box.max.cwiseMax(b.max);
       }
     }
-    const auto sampler = [&](const std::vector<Vec3>& x, std::vector<scalar>& d) {
-      std::vector<scalar> di;
-      d.assign(x.size(), std::numeric_limits<scalar>::max());
-      for (std::size_t s = 0; s < solids.size(); ++s) {
-        solids[s]->signedDistances(x, di);
-        for (std::size_t i = 0; i < x.size(); ++i) d[i] = std::min(d[i], sign[s] * di[i]);
-      }
-    };
-    grid_ = SignedDistanceGrid(sampler, box, h_ * c.l0, c.dim);
+    for (std::size_t g = 0; g < parts.size(); ++g) {
+      const Part& part = parts[g];
+      if (part.solids.empty()) continue;  // no fixed solid
+      const auto sampler = [&](const std::vector<Vec3>& x, std::vector<scalar>& d) {
+        std::vector<scalar> di;
+        d.assign(x.size(), std::numeric_limits<scalar>::max());
+        for (std::size_t s = 0; s < part.solids.size(); ++s) {
+          part.solids[s]->signedDistances(x, di);
+          for (std::size_t i = 0; i < x.size(); ++i) d[i] = std::min(d[i], part.sign[s] * di[i]);
+        }
+      };
+      groups_[g].grid = SignedDistanceGrid(sampler, part.box, h_ * c.l0, c.dim);
+      groups_[g].present = true;
+    }
     const auto weight = [](scalar w, scalar, scalar, scalar) { return w; };
     zN_ = table(c, *c.kernelN, weight);
     zL_ = table(c, *c.kernelL, weight);
@@ -257,18 +297,48 @@ class MpsDistanceFunctionWall final : public MpsWall {
     return t;
   }
 
-  // d_ and normal_ at the present positions.
+  // Where each group's body is at time t (the identity for the fixed one).
+  std::vector<RigidTransform> placements(scalar t) const {
+    std::vector<RigidTransform> at(groups_.size());
+    for (std::size_t g = 1; g < groups_.size(); ++g) at[g] = groups_[g].motion->at(t);
+    return at;
+  }
+  // The distance to the nearest wall at x, its normal n, and its group w.
+  scalar nearest(const std::vector<RigidTransform>& at, const Vec3& x, Vec3& n, int& w) const {
+    scalar best = std::numeric_limits<scalar>::max();
+    n = Vec3::Zero();
+    w = 0;
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      if (!groups_[g].present) continue;
+      Vec3 grad;
+      const scalar d = groups_[g].grid.value(g == 0 ? x : at[g].inverse(x), grad);
+      if (d >= best) continue;
+      best = d;
+      n = g == 0 ? grad : Vec3(at[g].R * grad);
+      w = static_cast<int>(g);
+    }
+    const scalar gn = n.norm();
+    if (gn > 0) n /= gn;
+    return best;
+  }
+  // The velocity of the wall nearest particle i (after distances()).
+  Vec3 wallVelocity(std::size_t i) const { return uw_.empty() ? Vec3::Zero() : uw_[i]; }
+
+  // d_, normal_ (and the walls' velocities uw_ where some move) at the present positions.
   void distances(const MpsContext& c) const {
     const auto& x = *c.x;
     const std::size_t np = x.size();
+    const std::vector<RigidTransform> at = placements(c.time);
+    const bool moving = groups_.size() > 1;
     d_.resize(np);
     normal_.resize(np);
+    uw_.resize(moving ? np : 0);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
-      Vec3 g;
-      d_[i] = grid_.value(x[i], g);
-      const scalar gn = g.norm();
-      normal_[i] = gn > 0 ? Vec3(g / gn) : Vec3::Zero();
+      int w;
+      d_[i] = nearest(at, x[i], normal_[i], w);
+      if (moving)
+        uw_[i] = w > 0 ? groups_[w].motion->velocity(x[i] - d_[i] * normal_[i], c.time) : Vec3::Zero();
     }
   }
 
@@ -278,10 +348,15 @@ class MpsDistanceFunctionWall final : public MpsWall {
   std::vector<const Dictionary*> solidDicts_;
   // Built at assignTypes (when l0 and the kernels are known); the distances
   // follow the positions of the last number density.
-  mutable SignedDistanceGrid grid_;
+  struct Group {
+    SignedDistanceGrid grid;
+    bool present = false;
+    std::unique_ptr<Motion> motion;  // null for groups_[0], the fixed solids
+  };
+  mutable std::vector<Group> groups_;
   mutable WallTable zN_, zL_, hL_, gG_, tNN_, tTT_;
   mutable std::vector<scalar> d_;
-  mutable std::vector<Vec3> normal_;
+  mutable std::vector<Vec3> normal_, uw_;
 };
 
 }  // namespace

@@ -135,15 +135,17 @@ void MpsSolver::findClosedClusters() {
     cluster_[r] = index[c];
   }
   if (closedClusters_ == 0) return;
-  std::vector<scalar> sum(closedClusters_, 0);
-  std::vector<long> count(closedClusters_, 0);
+  // The part of b along D 1 (D the diagonal) goes: what the regularised
+  // equation (A + eps D) p = b would turn into a huge constant pressure,
+  // leaving the rest of its solution as it is.
+  std::vector<scalar> sum(closedClusters_, 0), diag(closedClusters_, 0);
   for (label r = 0; r < n; ++r)
     if (cluster_[r] >= 0) {
       sum[cluster_[r]] += b_[r];
-      ++count[cluster_[r]];
+      diag[cluster_[r]] += A_.coeff(r, r);
     }
   for (label r = 0; r < n; ++r)
-    if (cluster_[r] >= 0) b_[r] -= sum[cluster_[r]] / static_cast<scalar>(count[cluster_[r]]);
+    if (cluster_[r] >= 0) b_[r] -= A_.coeff(r, r) * sum[cluster_[r]] / diag[cluster_[r]];
 }
 
 void MpsSolver::shiftClosedClusters() {

@@ -37,11 +37,16 @@
 // gap) fixes the pressure only up to a constant, and its equation has a
 // solution only if its right-hand side sums to zero (the matrix is
 // symmetric, its null space the constant). The number-density source of a
-// whole closed domain rarely does: without compressibility its mean is taken
-// out of the cluster's right-hand side, the part no incompressible flow can
-// satisfy, and the cluster's pressure is shifted after the solve so that its
-// least value is 0. With a compressibility the equation is well posed as
-// written and kept so.
+// whole closed domain rarely does: without compressibility its component
+// along D 1 (D the diagonal) is taken out of the cluster's right-hand side,
+// the part no incompressible flow can satisfy and the one the tiny
+// regularisation would turn into a huge constant pressure (1e10 Pa, where
+// round-off then swamps the gradients); the cluster's pressure is shifted
+// after the solve so that its least value is 0. (Taking out the plain mean
+// instead puts the excess on the rows next to walls, whose diagonal is
+// small: a closed tank of distance-function walls then diverges within 13
+// steps.) With a compressibility the equation is well posed as written and
+// kept so.
 #include "MpsBase.hpp"
 #include "numerics/LinearSolver.hpp"
 
