@@ -26,7 +26,10 @@
 // point of the body that is at x at the step's end time, its normal turned
 // with the body. A particle takes the wall nearest to it, and that wall's
 // velocity at the particle's foot point x - d n enters the no-slip term and
-// the no-penetration condition in place of 0.
+// the no-penetration condition in place of 0. Verified on a piston pushing
+// water (tests/unit/testMpsDistanceWall.cpp); a rotor of this wall in a
+// closed annulus (Taylor-Couette) diverges within 13 steps, which a rotor
+// at omega = 0 does not: open.
 //
 // The distance d(x) from the wall is sampled once on a grid (the solids of
 // libgeometry.so; side inside: the solid is wall, outside: the solid is the
@@ -48,7 +51,7 @@
 //   (grad p)_i += (dim / n0G) [ -(p_i - pmin_i) G(d_i) n
 //                               + rho (T_nn(d_i) (g.n) n + T_tt(d_i) (g - (g.n) n)) ]     eq. 12
 //   b_i        += (2 dim / (lambda n0L)) rho (-g.n) H_L(d_i)      the PPE -lap p = b
-//   a_i        += nu (2 dim / (lambda n0L)) Z_L(d_i) (0 - u_i)      no slip
+//   a_i        += nu (2 dim / (lambda n0L)) Z_L(d_i) (u_w - u_i)    no slip (u_w: the wall's velocity)
 //
 // with T_nn = sum_k w_G y^2 / r^2, T_tt = sum_k w_G t^2 / r^2 (t along a
 // tangent), H_L = sum_k w_L y, and pmin_i the local minimum of eq. 11 over
