@@ -131,9 +131,9 @@ class Inflow final : public BoundaryCondition {
   }
 
   Change apply(ParticleSet& p) override {
-    const scalar t = case_.time().value(), dt = case_.time().deltaT();
-    const Vec3 step = travel(t - dt, t) * dir_;
-    const Vec3 Unow = speed(t) * dir_;
+    const scalar now = case_.time().value(), dt = case_.time().deltaT();
+    const Vec3 step = travel(now, dt) * dir_;
+    const Vec3 Unow = speed(now) * dir_;
     auto& x = p.positions();
     auto& U = p.field<Vec3>("U");
     auto& type = p.types();
@@ -189,8 +189,8 @@ class Inflow final : public BoundaryCondition {
       "velocityTable", "", "-", "a file of 't U' rows, relative to the case: the speed, linear between rows"};
 
   scalar speed(scalar t) const { return table_ ? table_->value(t).x() : speed_; }
-  // How far the buffer moves over [a, b].
-  scalar travel(scalar a, scalar b) const { return table_ ? table_->integral(a, b).x() : speed_ * (b - a); }
+  // How far the buffer moves over the step of length dt that ends at `now`.
+  scalar travel(scalar now, scalar dt) const { return table_ ? table_->integral(now - dt, now).x() : speed_ * dt; }
   static inline const Keyword<label> wallLayersKw{"wallLayers", 2, "-", "buffer layers of wall particles",
                                                   Range::atLeast(1)};
   static inline const Keyword<label> dummyLayersKw{"dummyLayers", 2, "-", "buffer layers of dummy particles behind",
