@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "geometry/Motion.hpp"
+#include "io/TimeTable.hpp"
 
 using namespace Spume;
 namespace fs = std::filesystem;
@@ -113,6 +114,28 @@ TEST_F(Motions, TableOfAnglesTurnsAboutItsAxis) {
   EXPECT_NEAR((m->angularVelocity(0.5) - Vec3(0, 0, std::numbers::pi / 2)).norm(), 0, 1e-14);
   const Vec3 x = m->at(0.5)(Vec3(2, 0, 0));
   EXPECT_NEAR((m->velocity(x, 0.5) - differenced(*m, Vec3(2, 0, 0), 0.5)).norm(), 0, 1e-7);
+}
+
+// The table under the motion and the inflow: linear between rows, held beyond them, and its
+// integral exact (trapezoids and the held ends).
+TEST_F(Motions, TimeTableInterpolatesAndIntegratesExactly) {
+  write("speed.dat", "0 0\n0.2 0.5\n0.4 0.5\n");
+  const Dictionary d = Dictionary::fromString("file \"speed.dat\";", "inflow");
+  const TimeTable t = TimeTable::read(dir_ / "speed.dat", 1, "speed", d.lookupEntry("file"));
+  EXPECT_EQ(t.rows(), 3u);
+  EXPECT_NEAR(t.value(0.1).x(), 0.25, 1e-15);
+  EXPECT_NEAR(t.value(-1).x(), 0, 1e-15);
+  EXPECT_NEAR(t.value(1).x(), 0.5, 1e-15);
+  EXPECT_NEAR(t.slope(0.1).x(), 2.5, 1e-12);
+  EXPECT_NEAR(t.slope(0.3).x(), 0, 1e-15);
+  EXPECT_NEAR(t.integral(0, 0.2).x(), 0.05, 1e-15);
+  EXPECT_NEAR(t.integral(0.05, 0.15).x(), 0.025, 1e-15);  // the ramp's middle: 0.1 x 0.25
+  EXPECT_NEAR(t.integral(0, 1).x(), 0.05 + 0.8 * 0.5, 1e-14);  // held at 0.5 after the last row
+  EXPECT_NEAR(t.integral(-1, 0).x(), 0, 1e-15);
+  // Sums over steps make the whole integral, whatever the steps.
+  scalar sum = 0;
+  for (int k = 0; k < 37; ++k) sum += t.integral(k / 37.0 * 0.5, (k + 1) / 37.0 * 0.5).x();
+  EXPECT_NEAR(sum, t.integral(0, 0.5).x(), 1e-15);
 }
 
 TEST_F(Motions, BrokenTablesAreLocated) {
