@@ -69,6 +69,8 @@ class MovingWall final : public BoundaryCondition {
   Change apply(ParticleSet& p) override {
     const scalar t = case_.time().value(), before = t - case_.time().deltaT();
     const RigidTransform from = motion_->at(before), to = motion_->at(t);
+    // Motion::velocity, with the placement taken once for all particles.
+    const Vec3 V = motion_->translationVelocity(t), W = motion_->angularVelocity(t);
     auto& x = p.positions();
     auto& U = p.field<Vec3>("U");
     const auto& id = p.ids();
@@ -77,7 +79,7 @@ class MovingWall final : public BoundaryCondition {
     for (std::size_t i = 0; i < n; ++i)
       if (static_cast<std::size_t>(id[i]) < carried_.size() && carried_[id[i]]) {
         x[i] = to(from.inverse(x[i]));
-        U[i] = motion_->velocity(x[i], t);
+        U[i] = V + W.cross(x[i] - to.c);
         c.moved = true;
       }
     return c;
