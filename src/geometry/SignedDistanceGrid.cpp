@@ -75,7 +75,9 @@ scalar SignedDistanceGrid::value(const Vec3& x, Vec3& grad) const {
     grad.y() += f * w[0] * dw[1] * w[2];
     if (dim_ == 3) grad.z() += f * w[0] * w[1] * dw[2];
   }
-  return v + std::sqrt(outside2);
+  // Beyond the grid, away from the zero level: deeper into whatever side the border is on.
+  const scalar beyond = std::sqrt(outside2);
+  return v < 0 ? v - beyond : v + beyond;
 }
 
 scalar SignedDistanceGrid::value(const Vec3& x) const {

@@ -8,9 +8,11 @@
 //
 // value(x) is multilinear in the cell holding x, so it is exact for a plane
 // and continuous everywhere; gradient(x) is the gradient of that
-// interpolant. Beyond the grid, value() is the value at the nearest grid
-// point plus the distance to it (a bound that keeps the sign of the grid's
-// border), and gradient() that of the nearest grid point.
+// interpolant. Beyond the grid, value() is the value v at the nearest grid
+// point moved away from the zero level by the distance to it (v + dist, or
+// v - dist where v < 0), so that it keeps the sign of the grid's border: a
+// point beyond the grid in a wall is still in the wall. gradient() is that
+// of the nearest grid point.
 #include <functional>
 #include <vector>
 

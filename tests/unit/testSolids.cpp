@@ -289,8 +289,10 @@ TEST_F(Solids, GridIsExactForAPlaneAndItsGradientIsTheNormal) {
     EXPECT_NEAR(g.value(x, grad), x.y() - 1, 1e-6) << x.transpose();
     EXPECT_NEAR((grad - Vec3::UnitY()).norm(), 0, 1e-5);
   }
-  // Beyond the grid: the border value plus the distance to the grid.
+  // Beyond the grid: the border value moved away from the surface by the distance to the grid, on
+  // either side (a point below the grid, inside the solid, stays inside).
   EXPECT_NEAR(g.value({0, 3, 0}), 1 + 1, 1e-6);
+  EXPECT_NEAR(g.value({0, -3, 0}), -2 - 2, 1e-6);
   // In 2D a circle's distance is interpolated to O(h^2 / R).
   auto c = solid("type sphere; centre (0 0 0); radius 1;", 2);
   const SignedDistanceGrid g2(*c, {Vec3(-2, -2, 0), Vec3(2, 2, 0)}, 0.05, 2);

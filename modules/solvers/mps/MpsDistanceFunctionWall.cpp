@@ -69,6 +69,11 @@
 // free surface at a wall, where Z_N counts virtual particles above the
 // water.
 //
+// With explicitMps the water at rest in a tank does not stay at rest (its
+// surface at 1.5-2 m/s after 1 s, README): the wall's gradient term pushes
+// only by p_i - pmin_i, which vanishes for a particle of the least pressure
+// among its neighbours, however near the wall it comes. Use it with mps.
+//
 // Limits: the gradient term is added outside a `corrected` gradient's
 // correction matrix (use `standard`); the neighbourDistribution surface test
 // sees the wall side as empty (use `numberDensity`); the standard
