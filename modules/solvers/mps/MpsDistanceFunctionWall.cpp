@@ -70,9 +70,10 @@
 // water.
 //
 // With explicitMps the water at rest in a tank does not stay at rest (its
-// surface at 1.5-2 m/s after 1 s, README): the wall's gradient term pushes
-// only by p_i - pmin_i, which vanishes for a particle of the least pressure
-// among its neighbours, however near the wall it comes. Use it with mps.
+// surface at 1.5-2 m/s after 1 s, README). Suspect, not settled: the wall's
+// gradient term pushes only by p_i - pmin_i, which vanishes for a particle
+// of the least pressure among its neighbours however near the wall it comes
+// (mps has its pressure equation besides). Use it with mps.
 //
 // Limits: the gradient term is added outside a `corrected` gradient's
 // correction matrix (use `standard`); the neighbourDistribution surface test
