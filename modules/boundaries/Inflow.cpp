@@ -183,8 +183,8 @@ class Inflow final : public BoundaryCondition {
   static inline const Keyword<Vec3> pointKw{Keyword<Vec3>::required("point", "m", "a point of the inlet plane")};
   static inline const Keyword<Vec3> directionKw{
       Keyword<Vec3>::required("direction", "-", "direction of the inflow, along an axis: (1 0 0), (0 -1 0), ...")};
-  static inline const Keyword<scalar> velocityKw{Keyword<scalar>::computed(
-      "velocity", "(or velocityTable)", "m/s", "speed of the inflow", Range::positive())};
+  static inline const Keyword<scalar> velocityKw{
+      Keyword<scalar>::computed("velocity", "(or velocityTable)", "m/s", "speed of the inflow", Range::positive())};
   static inline const Keyword<word> velocityTableKw{
       "velocityTable", "", "-", "a file of 't U' rows, relative to the case: the speed, linear between rows"};
 

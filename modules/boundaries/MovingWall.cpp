@@ -49,6 +49,7 @@ class MovingWall final : public BoundaryCondition {
     auto& U = p.addField<Vec3>("U", Vec3::Zero());
     const scalar t = case_.time().value();
     const RigidTransform T = motion_->at(t);
+    const Motion::VelocityField wall = motion_->velocityField(t);
     const auto& x = p.positions();
     const auto& id = p.ids();
     std::size_t count = 0;
@@ -56,7 +57,7 @@ class MovingWall final : public BoundaryCondition {
       if (p.types()[i] != fluid && solid_->signedDistance(T.inverse(x[i])) < 0) {
         if (carried_.size() <= static_cast<std::size_t>(id[i])) carried_.resize(id[i] + 1, 0);
         carried_[id[i]] = 1;
-        U[i] = motion_->velocity(x[i], t);
+        U[i] = wall(x[i]);
         ++count;
       }
     if (count == 0)
@@ -69,8 +70,7 @@ class MovingWall final : public BoundaryCondition {
   Change apply(ParticleSet& p) override {
     const scalar t = case_.time().value(), before = t - case_.time().deltaT();
     const RigidTransform from = motion_->at(before), to = motion_->at(t);
-    // Motion::velocity, with the placement taken once for all particles.
-    const Vec3 V = motion_->translationVelocity(t), W = motion_->angularVelocity(t);
+    const Motion::VelocityField wall = motion_->velocityField(t);
     auto& x = p.positions();
     auto& U = p.field<Vec3>("U");
     const auto& id = p.ids();
@@ -79,7 +79,7 @@ class MovingWall final : public BoundaryCondition {
     for (std::size_t i = 0; i < n; ++i)
       if (static_cast<std::size_t>(id[i]) < carried_.size() && carried_[id[i]]) {
         x[i] = to(from.inverse(x[i]));
-        U[i] = V + W.cross(x[i] - to.c);
+        U[i] = wall(x[i]);
         c.moved = true;
       }
     return c;

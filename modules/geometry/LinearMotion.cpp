@@ -1,6 +1,7 @@
 // motion linear: a translation at a constant velocity, reached from rest by
 // a linear ramp over rampTime (0: at once). With s(t) the fraction of the
 // velocity (t / rampTime during the ramp, then 1), c(t) = U int_0^t s.
+#include "LinearRamp.hpp"
 #include "dictionary/Keyword.hpp"
 #include "geometry/Motion.hpp"
 
@@ -9,17 +10,18 @@ namespace {
 
 class LinearMotion final : public Motion {
  public:
-  LinearMotion(const Dictionary& dict, const GeometrySource& src) : U_(velocity.read(dict)), ramp_(rampTime.read(dict)) {
+  LinearMotion(const Dictionary& dict, const GeometrySource& src)
+      : U_(velocity.read(dict)), ramp_{rampTime.read(dict)} {
     if (src.dimension == 2) U_.z() = 0;
   }
   static std::vector<KeywordInfo> keywords() { return {velocity.info(), rampTime.info()}; }
 
   RigidTransform at(scalar t) const override {
     RigidTransform x;
-    x.c = travel(t) * U_;
+    x.c = ramp_.distance(t) * U_;
     return x;
   }
-  Vec3 translationVelocity(scalar t) const override { return speed(t) * U_; }
+  Vec3 translationVelocity(scalar t) const override { return ramp_.rate(t) * U_; }
   Vec3 angularVelocity(scalar) const override { return Vec3::Zero(); }
 
  private:
@@ -27,17 +29,8 @@ class LinearMotion final : public Motion {
   static inline const Keyword<scalar> rampTime{
       "rampTime", 0, "s", "time from rest to the velocity, a linear ramp from time 0", Range::nonNegative()};
 
-  scalar speed(scalar t) const {
-    if (t <= 0) return 0;
-    return ramp_ > 0 && t < ramp_ ? t / ramp_ : 1;
-  }
-  scalar travel(scalar t) const {
-    if (t <= 0) return 0;
-    return ramp_ > 0 && t < ramp_ ? 0.5 * t * t / ramp_ : t - 0.5 * ramp_;
-  }
-
   Vec3 U_;
-  scalar ramp_;
+  LinearRamp ramp_;
 };
 
 }  // namespace

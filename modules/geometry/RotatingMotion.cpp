@@ -3,6 +3,7 @@
 // from rest by a linear ramp over rampTime (0: at once). The angle at time
 // t is omega int_0^t s, with s the fraction of omega (t / rampTime during
 // the ramp, then 1). In 2D the axis is z.
+#include "LinearRamp.hpp"
 #include "dictionary/Keyword.hpp"
 #include "geometry/Motion.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 class RotatingMotion final : public Motion {
  public:
   RotatingMotion(const Dictionary& dict, const GeometrySource& src)
-      : origin_(origin.read(dict)), axis_(axis.read(dict)), omega_(omega.read(dict)), ramp_(rampTime.read(dict)) {
+      : origin_(origin.read(dict)), axis_(axis.read(dict)), omega_(omega.read(dict)), ramp_{rampTime.read(dict)} {
     if (src.dimension == 2) {
       if (dict.found(axis.name()) && (axis_.x() != 0 || axis_.y() != 0))
         throw FatalIOError("rotating: a 2D case rotates about z; axis must be (0 0 1)", dict.lookupEntry(axis.name()));
@@ -25,30 +26,22 @@ class RotatingMotion final : public Motion {
   }
   static std::vector<KeywordInfo> keywords() { return {origin.info(), axis.info(), omega.info(), rampTime.info()}; }
 
-  RigidTransform at(scalar t) const override { return rotationAbout(origin_, axis_, omega_ * turned(t)); }
+  RigidTransform at(scalar t) const override { return rotationAbout(origin_, axis_, omega_ * ramp_.distance(t)); }
   // c = origin - R origin, so dc/dt = -W x (R origin).
   Vec3 translationVelocity(scalar t) const override { return -angularVelocity(t).cross(at(t).R * origin_); }
-  Vec3 angularVelocity(scalar t) const override { return omega_ * rate(t) * axis_; }
+  Vec3 angularVelocity(scalar t) const override { return omega_ * ramp_.rate(t) * axis_; }
 
  private:
   static inline const Keyword<Vec3> origin{Keyword<Vec3>::required("origin", "m", "a point on the axis")};
   static inline const Keyword<Vec3> axis{"axis", Vec3::UnitZ(), "-", "direction of the axis (2D: z)"};
   static inline const Keyword<scalar> omega{
       Keyword<scalar>::required("omega", "rad/s", "angular velocity, right-handed about the axis")};
-  static inline const Keyword<scalar> rampTime{
-      "rampTime", 0, "s", "time from rest to omega, a linear ramp from time 0", Range::nonNegative()};
-
-  scalar rate(scalar t) const {
-    if (t <= 0) return 0;
-    return ramp_ > 0 && t < ramp_ ? t / ramp_ : 1;
-  }
-  scalar turned(scalar t) const {
-    if (t <= 0) return 0;
-    return ramp_ > 0 && t < ramp_ ? 0.5 * t * t / ramp_ : t - 0.5 * ramp_;
-  }
+  static inline const Keyword<scalar> rampTime{"rampTime", 0, "s", "time from rest to omega, a linear ramp from time 0",
+                                               Range::nonNegative()};
 
   Vec3 origin_, axis_;
-  scalar omega_, ramp_;
+  scalar omega_;
+  LinearRamp ramp_;
 };
 
 }  // namespace

@@ -37,9 +37,7 @@ class TableMotion final : public Motion {
     }
     table_.subtract(table_.value(0));
   }
-  static std::vector<KeywordInfo> keywords() {
-    return {file.info(), quantity.info(), origin.info(), axis.info()};
-  }
+  static std::vector<KeywordInfo> keywords() { return {file.info(), quantity.info(), origin.info(), axis.info()}; }
 
   RigidTransform at(scalar t) const override {
     if (angle_) return rotationAbout(origin_, axis_, table_.value(t).x() * std::numbers::pi / 180);
@@ -59,9 +57,10 @@ class TableMotion final : public Motion {
  private:
   static inline const Keyword<word> file{Keyword<word>::required(
       "file", "-", "rows 't dx dy dz' (displacement) or 't angle' (degrees), relative to the case")};
-  static inline const Keyword<word> quantity{
-      "quantity", "displacement", "what the rows give: a displacement or an angle about the axis",
-      {"displacement", "angle"}};
+  static inline const Keyword<word> quantity{"quantity",
+                                             "displacement",
+                                             "what the rows give: a displacement or an angle about the axis",
+                                             {"displacement", "angle"}};
   static inline const Keyword<Vec3> origin{"origin", Vec3::Zero(), "m", "angle: a point on the axis"};
   static inline const Keyword<Vec3> axis{"axis", Vec3::UnitZ(), "-", "angle: direction of the axis (2D: z)"};
 

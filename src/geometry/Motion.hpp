@@ -43,10 +43,14 @@ class Motion {
   // Velocity of translation dc/dt and angular velocity W at time t.
   virtual Vec3 translationVelocity(scalar t) const = 0;
   virtual Vec3 angularVelocity(scalar t) const = 0;
+  // The body's velocity field at time t, for many points at once.
+  struct VelocityField {
+    Vec3 V, W, c;
+    Vec3 operator()(const Vec3& x) const { return V + W.cross(x - c); }
+  };
+  VelocityField velocityField(scalar t) const { return {translationVelocity(t), angularVelocity(t), at(t).c}; }
   // Velocity at time t of the body's point that is at x then.
-  Vec3 velocity(const Vec3& x, scalar t) const {
-    return translationVelocity(t) + angularVelocity(t).cross(x - at(t).c);
-  }
+  Vec3 velocity(const Vec3& x, scalar t) const { return velocityField(t)(x); }
 };
 
 // A rotation about a unit axis through origin by angle: x -> origin + Q (x - origin).

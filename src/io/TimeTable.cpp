@@ -25,15 +25,15 @@ TimeTable TimeTable::read(const std::filesystem::path& path, int values, const s
     while (k < columns && s >> v[k]) ++k;
     std::string rest;
     if (k < columns || (s >> rest))
-      throw FatalIOError(what + ": expected " + std::to_string(columns) + " numbers (t and " +
-                             std::to_string(values) + " value" + (values > 1 ? "s" : "") + "), found '" + line + "'",
+      throw FatalIOError(what + ": expected " + std::to_string(columns) + " numbers (t and " + std::to_string(values) +
+                             " value" + (values > 1 ? "s" : "") + "), found '" + line + "'",
                          path.string(), no);
     for (int q = 0; q < columns; ++q)
       if (!std::isfinite(v[q])) throw FatalIOError(what + ": '" + line + "' is not finite", path.string(), no);
     if (!table.t_.empty() && !(v[0] > table.t_.back()))
-      throw FatalIOError(what + ": times must increase; " + std::to_string(v[0]) + " follows " +
-                             std::to_string(table.t_.back()),
-                         path.string(), no);
+      throw FatalIOError(
+          what + ": times must increase; " + std::to_string(v[0]) + " follows " + std::to_string(table.t_.back()),
+          path.string(), no);
     table.t_.push_back(v[0]);
     table.v_.emplace_back(v[1], v[2], v[3]);
   }

@@ -9,11 +9,12 @@ namespace Spume {
 namespace {
 const auto minKw = Keyword<Vec3>::required("domain/min", "m", "lower corner of the domain (optional domain { })");
 const auto maxKw = Keyword<Vec3>::required("domain/max", "m", "upper corner of the domain");
-const Keyword<word> outsideKw{"domain/outside", "error",
+const Keyword<word> outsideKw{"domain/outside",
+                              "error",
                               "a particle outside the domain along a non-periodic direction: error (stop) | remove",
                               {"error", "remove"}};
-const Keyword<std::vector<word>> periodicKw{"domain/periodic", {}, "-",
-                                            "directions along which the domain is periodic, (x y z) or a part"};
+const Keyword<std::vector<word>> periodicKw{
+    "domain/periodic", {}, "-", "directions along which the domain is periodic, (x y z) or a part"};
 }  // namespace
 
 std::vector<KeywordInfo> Domain::keywords() {
@@ -35,8 +36,7 @@ Domain Domain::read(const Dictionary& cd, int dimension) {
       if (k < 0) throw FatalIOError("domain: periodic directions are x, y or z, not '" + w + "'", *e);
       if (k >= dimension)
         throw FatalIOError("domain: periodic '" + w + "' in a case of dimensions " + std::to_string(dimension), *e);
-      if (!(d.max[k] > d.min[k]))
-        throw FatalIOError("domain: periodic '" + w + "' needs max > min along it", *e);
+      if (!(d.max[k] > d.min[k])) throw FatalIOError("domain: periodic '" + w + "' needs max > min along it", *e);
       d.periodic[k] = true;
     }
   }

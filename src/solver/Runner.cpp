@@ -166,8 +166,7 @@ void Runner::applyDomain() {
   keep.reserve(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     bool inside = true;
-    for (int d = 0; d < dim; ++d)
-      inside = inside && (D.periodic[d] || (x[i][d] >= D.min[d] && x[i][d] <= D.max[d]));
+    for (int d = 0; d < dim; ++d) inside = inside && (D.periodic[d] || (x[i][d] >= D.min[d] && x[i][d] <= D.max[d]));
     if (inside) {
       keep.push_back(static_cast<label>(i));
       continue;

@@ -124,16 +124,18 @@ TEST(PeriodicDomain, BadPeriodsAreRefused) {
   for (const char* method : {"poiseuilleMps2D", "poiseuilleSph2D"}) {
     const fs::path dir = copyCase(method, "bad", "spumeChannels");
     ASSERT_EQ(runInCase(bin + "spumeGen", dir).code, 0);
-    for (const Bad& b : {Bad{"{ min (0 -0.01 0); max (0.02 0.03 0); periodic (q); }", "x, y or z, not 'q'"},
-                         Bad{"{ min (0 -0.01 0); max (0.02 0.03 0); periodic (z); }", "in a case of dimensions 2"},
-                         Bad{"{ min (0 -0.01 0); max (0 0.03 0); periodic (x); }", "needs max > min"},
-                         Bad{"{ min (0 -0.01 0); max (0.005 0.03 0); periodic (x); }", "less than two interaction radii"}}) {
+    for (const Bad& b :
+         {Bad{"{ min (0 -0.01 0); max (0.02 0.03 0); periodic (q); }", "x, y or z, not 'q'"},
+          Bad{"{ min (0 -0.01 0); max (0.02 0.03 0); periodic (z); }", "in a case of dimensions 2"},
+          Bad{"{ min (0 -0.01 0); max (0 0.03 0); periodic (x); }", "needs max > min"},
+          Bad{"{ min (0 -0.01 0); max (0.005 0.03 0); periodic (x); }", "less than two interaction radii"}}) {
       setEntry(dir / "system" / "controlDict", "domain", b.domain);
       auto r = runInCase(bin + "spumeRun", dir, RunOptions::limited(60));
       EXPECT_NE(r.code, 0) << method << ": " << b.domain;
       EXPECT_NE(r.err.find(b.message), std::string::npos) << method << ": " << r.err;
-      if (b.message.find("radii") == std::string::npos)
+      if (b.message.find("radii") == std::string::npos) {
         EXPECT_NE(r.err.find("controlDict"), std::string::npos) << r.err;
+      }
     }
   }
 }

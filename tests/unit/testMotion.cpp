@@ -129,7 +129,7 @@ TEST_F(Motions, TimeTableInterpolatesAndIntegratesExactly) {
   EXPECT_NEAR(t.slope(0.1).x(), 2.5, 1e-12);
   EXPECT_NEAR(t.slope(0.3).x(), 0, 1e-15);
   EXPECT_NEAR(t.integral(0, 0.2).x(), 0.05, 1e-15);
-  EXPECT_NEAR(t.integral(0.05, 0.15).x(), 0.025, 1e-15);  // the ramp's middle: 0.1 x 0.25
+  EXPECT_NEAR(t.integral(0.05, 0.15).x(), 0.025, 1e-15);       // the ramp's middle: 0.1 x 0.25
   EXPECT_NEAR(t.integral(0, 1).x(), 0.05 + 0.8 * 0.5, 1e-14);  // held at 0.5 after the last row
   EXPECT_NEAR(t.integral(-1, 0).x(), 0, 1e-15);
   // Sums over steps make the whole integral, whatever the steps.

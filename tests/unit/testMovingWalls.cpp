@@ -72,7 +72,6 @@ TEST_P(TaylorCouette, TangentialVelocityIsTheAnalyticProfile) {
   EXPECT_LT(speedError, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothMethods, TaylorCouette,
-                         ::testing::Values("taylorCouetteMps2D", "taylorCouetteSph2D"));
+INSTANTIATE_TEST_SUITE_P(BothMethods, TaylorCouette, ::testing::Values("taylorCouetteMps2D", "taylorCouetteSph2D"));
 
 }  // namespace

@@ -30,8 +30,7 @@ fs::path copyTutorial(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   // The case alone (a tutorial run in the source tree leaves time directories).
-  for (const char* f : {"system", "constant"})
-    fs::copy(fs::path(tutorial) / f, dir / f, fs::copy_options::recursive);
+  for (const char* f : {"system", "constant"}) fs::copy(fs::path(tutorial) / f, dir / f, fs::copy_options::recursive);
   setEntry(dir / "system" / "particleDict", "l0", "0.02");
   setEntry(dir / "system" / "controlDict", "endTime", "2");
   setEntry(dir / "system" / "controlDict", "writeInterval", "0.05");

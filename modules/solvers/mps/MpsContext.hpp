@@ -13,7 +13,7 @@ namespace Spume {
 struct MpsContext {
   int dim = 2;
   scalar l0 = 0, rho = 0, nu = 0, dt = 0;
-  scalar time = 0;  // at the end of the step being taken (where moving walls are)
+  scalar time = 0;        // at the end of the step being taken (where moving walls are)
   Vec3 g = Vec3::Zero();  // gravity
   const NeighbourList* list = nullptr;
   // Weights per pair of the number-density, gradient and Laplacian radii

@@ -127,13 +127,13 @@ class MpsDistanceFunctionWall final : public MpsWall {
     if (solidDicts_.empty()) throw FatalIOError("wall distanceFunction: 'solids' names no solid", s);
   }
   static std::vector<KeywordInfo> keywords() {
-    return {fluidTypeKw.info(),
-            gridSpacingKw.info(),
-            minDistanceKw.info(),
-            {"solids", "", "-",
-             "name { type box|cylinder|sphere|polygon|stl; ...; side inside|outside; motion { ... } (optional) } each",
-             ""},
-            sideKw.info()};
+    return {
+        fluidTypeKw.info(),
+        gridSpacingKw.info(),
+        minDistanceKw.info(),
+        {"solids", "", "-",
+         "name { type box|cylinder|sphere|polygon|stl; ...; side inside|outside; motion { ... } (optional) } each", ""},
+        sideKw.info()};
   }
 
   void assignTypes(ParticleSet& p, MpsContext& c) const override {
@@ -200,6 +200,8 @@ class MpsDistanceFunctionWall final : public MpsWall {
   void constrain(const MpsContext& c, std::vector<Vec3>& x, std::vector<Vec3>& U) const override {
     const scalar dmin = dmin_ * c.l0;
     const std::vector<RigidTransform> at = placements(c.time);
+    std::vector<Motion::VelocityField> wall(groups_.size());
+    for (std::size_t g = 1; g < groups_.size(); ++g) wall[g] = groups_[g].motion->velocityField(c.time);
     const std::size_t np = x.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
@@ -212,7 +214,7 @@ class MpsDistanceFunctionWall final : public MpsWall {
         const Vec3 n = (g == 0 ? grad : Vec3(at[g].R * grad)).normalized();
         x[i] += (dmin - d) * n;
         // No velocity into the wall, relative to the wall.
-        const Vec3 uw = g > 0 ? groups_[g].motion->velocity(x[i] - dmin * n, c.time) : Vec3::Zero();
+        const Vec3 uw = g > 0 ? wall[g](x[i] - dmin * n) : Vec3::Zero();
         const scalar un = (U[i] - uw).dot(n);
         if (un < 0) U[i] -= un * n;
       }
@@ -339,6 +341,8 @@ class MpsDistanceFunctionWall final : public MpsWall {
     const std::size_t np = x.size();
     const std::vector<RigidTransform> at = placements(c.time);
     const bool moving = groups_.size() > 1;
+    std::vector<Motion::VelocityField> wall(groups_.size());
+    for (std::size_t g = 1; g < groups_.size(); ++g) wall[g] = groups_[g].motion->velocityField(c.time);
     d_.resize(np);
     normal_.resize(np);
     uw_.resize(moving ? np : 0);
@@ -346,8 +350,7 @@ class MpsDistanceFunctionWall final : public MpsWall {
     for (std::size_t i = 0; i < np; ++i) {
       int w;
       d_[i] = nearest(at, x[i], normal_[i], w);
-      if (moving)
-        uw_[i] = w > 0 ? groups_[w].motion->velocity(x[i] - d_[i] * normal_[i], c.time) : Vec3::Zero();
+      if (moving) uw_[i] = w > 0 ? wall[w](x[i] - d_[i] * normal_[i]) : Vec3::Zero();
     }
   }
 

@@ -25,7 +25,9 @@ namespace Spume {
 class MpsLaminarViscosity final : public MpsViscosity {
  public:
   static inline const Keyword<word> noSlipKw{
-      "noSlip", "wall", "the velocity wall particles lend the viscous term: their own, or the fluid's mirrored",
+      "noSlip",
+      "wall",
+      "the velocity wall particles lend the viscous term: their own, or the fluid's mirrored",
       {"wall", "mirror"}};
   explicit MpsLaminarViscosity(const Dictionary& d) : mirror_(noSlipKw.read(d) == "mirror") {}
   static std::vector<KeywordInfo> keywords() { return {noSlipKw.info()}; }

@@ -13,8 +13,8 @@
 #include <limits>
 
 #include "SphOptions.hpp"
-#include "dictionary/Keyword.hpp"
 #include "SphViscousTerm.hpp"
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 

@@ -142,7 +142,8 @@ SPUME_AVX512_TARGET [[gnu::always_inline]] inline void addLaneSums(SphSums& t, _
 // multiple of eight long, its padding entries i itself (SphTightList), left
 // out. image: the periodic directions' fold (SphContext::image), or null.
 SPUME_AVX512_TARGET [[gnu::always_inline]] inline __m512d foldImage(__m512d d, scalar L, scalar inv) {
-  const __m512d k = _mm512_roundscale_pd(_mm512_mul_pd(d, _mm512_set1_pd(inv)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const __m512d k =
+      _mm512_roundscale_pd(_mm512_mul_pd(d, _mm512_set1_pd(inv)), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   return _mm512_fnmadd_pd(_mm512_set1_pd(L), k, d);
 }
 
