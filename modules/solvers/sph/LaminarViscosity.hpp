@@ -10,6 +10,7 @@
 // weakens the nearest pairs by eta^2 / (r^2 + eta^2): 2 % at r = l0, h = 1.5
 // l0, which a Poiseuille flow shows as a profile 2 % too fast. 0.01 h takes
 // that bias to 0.02 %.
+#include <cmath>
 #include <limits>
 
 #include "SphOptions.hpp"
@@ -24,7 +25,9 @@ class LaminarViscosity final : public SphViscosity {
   static constexpr const char* registeredName = "laminar";
   static inline const Keyword<scalar> etaKw{"eta", 0.1, "h", "the regularisation eta of 1 / (r^2 + eta^2)",
                                             Range::above(0, 1)};
-  explicit LaminarViscosity(const Dictionary& d) : eta_(etaKw.read(d)) {}
+  // eta^2 in h^2; the default as 0.01 exactly (0.1 * 0.1 is not, in double).
+  explicit LaminarViscosity(const Dictionary& d)
+      : eta2_(d.found(etaKw.name()) ? std::pow(etaKw.read(d), 2) : 0.01) {}
   static std::vector<KeywordInfo> keywords() { return {etaKw.info()}; }
 
   // The pair term (forEachPair), for this pass and for fused ones.
@@ -48,7 +51,7 @@ class LaminarViscosity final : public SphViscosity {
       }
     }
   };
-  Term term(const SphContext& c) const { return Term(c, c.mass * c.nu, eta_); }
+  Term term(const SphContext& c) const { return Term(c, c.mass * c.nu, eta2_); }
   void add(const SphContext& c, std::vector<Vec3>& a) const override {
     if (c.nu == 0) return;
     std::vector<scalar> none;
@@ -59,7 +62,7 @@ class LaminarViscosity final : public SphViscosity {
   }
 
  private:
-  scalar eta_;
+  scalar eta2_;
 };
 
 }  // namespace Spume

@@ -8,8 +8,9 @@ namespace Spume {
 
 struct SphViscousTerm {
   scalar k, eta2;
-  SphViscousTerm(const SphContext& c, scalar coefficient, scalar etaInH = 0.1)
-      : k(coefficient), eta2(etaInH * etaInH * c.h * c.h) {}
+  // eta^2 in h^2: 0.01 written as such (0.1 * 0.1 is not 0.01 in double).
+  SphViscousTerm(const SphContext& c, scalar coefficient, scalar eta2InH2 = 0.01)
+      : k(coefficient), eta2(eta2InH2 * c.h * c.h) {}
 };
 
 }  // namespace Spume
