@@ -20,13 +20,16 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "geometry/Lattice.hpp"
 #include "geometry/Region.hpp"
 #include "io/TimeDirectory.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/Case.hpp"
+#include "solver/CaseLock.hpp"
 
 using namespace Spume;
 namespace fs = std::filesystem;
@@ -101,10 +104,43 @@ void reportRegions(const GeneratedParticles& g, const std::vector<std::unique_pt
   }
 }
 
+// The time directories of an earlier run, after the start time, belong to
+// another initial state (perhaps another l0): spumeRun's latestTime would
+// start from them. They are removed with -clean, and refused otherwise.
+void removeOrRefuseEarlierRun(const Case& c, bool clean) {
+  const scalar start = c.time().startTime();
+  std::vector<TimeDirectoryInfo> later;
+  for (const auto& d : listTimeDirectories(c.path()))
+    if (d.time > start && d.name != Time::timeName(start)) later.push_back(d);
+  if (later.empty()) return;
+  if (!clean) {
+    std::string names;
+    for (std::size_t i = 0; i < later.size() && i < 5; ++i) names += " " + later[i].name;
+    if (later.size() > 5) names += " ... " + later.back().name;
+    throw FatalError("the case holds " + std::to_string(later.size()) + " time directories of an earlier run (" +
+                     names.substr(1) + "): they would outlive the new particles and a latestTime restart would " +
+                     "start from them. spumeGen -clean removes them first, or move them away");
+  }
+  // A directory holding files Spume did not write is left alone (and named).
+  std::set<std::string> foreign;
+  for (const auto& f : foreignTimeDirectories(c.path())) foreign.insert(f.name);
+  std::size_t removed = 0;
+  for (const auto& d : later) {
+    if (foreign.count(d.name)) {
+      warning("spumeGen -clean: '" + (c.path() / d.name).string() + "' holds files Spume did not write: left in place");
+      continue;
+    }
+    fs::remove_all(c.path() / d.name);
+    ++removed;
+  }
+  std::cout << "spumeGen -clean: removed " << removed << " time directories of an earlier run\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string caseDir = ".";
+  bool clean = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "-case")) {
       if (i + 1 >= argc) {
@@ -112,9 +148,13 @@ int main(int argc, char** argv) {
         return 1;
       }
       caseDir = argv[++i];
+    } else if (!std::strcmp(argv[i], "-clean")) {
+      clean = true;
     } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
-      std::cout << "Usage: spumeGen [-case DIR]\n  Fills the regions of system/particleDict with particles and "
-                   "writes them to the start time directory.\n";
+      std::cout
+          << "Usage: spumeGen [-case DIR] [-clean]\n  Fills the regions of system/particleDict with particles and "
+             "writes them to the start time directory.\n  -clean  first removes the time directories of an "
+             "earlier run (only those Spume wrote)\n";
       return 0;
     } else {
       std::cerr << "spumeGen: unknown argument '" << argv[i] << "'\n";
@@ -123,11 +163,28 @@ int main(int argc, char** argv) {
   }
   try {
     Case c(caseDir);
+    const CaseLock lock(c.path(), "spumeGen");
     const Dictionary& pd = c.dict("system/particleDict");
     const scalar l0 = Region::spacing(pd);
+    removeOrRefuseEarlierRun(c, clean);
     GeneratedParticles g;
     const std::vector<std::unique_ptr<Region>> regionModels = Region::list(c, pd, l0);
-    for (std::size_t k = 0; k < regionModels.size(); ++k) regionModels[k]->generate(static_cast<int>(k), g);
+    for (std::size_t k = 0; k < regionModels.size(); ++k) {
+      // An error without a location of its own (a lattice too large for the
+      // memory) is the region's.
+      try {
+        regionModels[k]->generate(static_cast<int>(k), g);
+      } catch (const FatalIOError&) {
+        throw;
+      } catch (const FatalError& e) {
+        throw FatalIOError("region '" + regionModels[k]->name() + "': " + e.what(), regionModels[k]->dict());
+      }
+    }
+    try {
+      checkLatticeSize(static_cast<double>(g.size()), l0, Region::maxParticles(pd));
+    } catch (const FatalError& e) {
+      throw FatalIOError(std::string("the regions together: ") + e.what(), pd);
+    }
     if (g.x.empty()) throw FatalIOError("particleDict: the regions hold no particle", pd);
     checkRegions(g, regionModels, l0, c.dimension());
 

@@ -21,7 +21,7 @@ std::vector<KeywordInfo> FluidBox::keywords() {
 
 void FluidBox::generate(int regionIndex, GeneratedParticles& g) const {
   warnIfNotWholeSpacings(min_, max_, "fluidBox");
-  const std::vector<Vec3> lattice = boxLattice(min_, max_, spacing(), dimension());
+  const std::vector<Vec3> lattice = boxLattice(min_, max_, spacing(), dimension(), maxParticles());
   if (lattice.empty())
     throw FatalIOError(
         "region '" + name() + "': the fluidBox holds no particle (max - min must be at least l0 along every axis)",

@@ -21,7 +21,7 @@ std::vector<KeywordInfo> Tank::keywords() {
 
 void Tank::generate(int regionIndex, GeneratedParticles& g) const {
   warnIfNotWholeSpacings(min_, max_, "tank's inner space");
-  for (const auto& pt : tankLattice(min_, max_, spacing(), dimension(), wallLayers_ + dummyLayers_))
+  for (const auto& pt : tankLattice(min_, max_, spacing(), dimension(), wallLayers_ + dummyLayers_, maxParticles()))
     g.add(pt.x, Vec3::Zero(), 0, pt.layer <= wallLayers_ ? "wall" : "dummy", regionIndex);
 }
 

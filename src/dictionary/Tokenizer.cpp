@@ -15,7 +15,22 @@ bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 
 }  // namespace
 
-Tokenizer::Tokenizer(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+// A control character other than white space (a NUL from a binary file or a
+// broken editor) is refused where it stands: it would otherwise end up
+// inside a keyword or a value, invisible in every message.
+Tokenizer::Tokenizer(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
+  int line = 1;
+  for (const char c : text_) {
+    if (c == '\n') ++line;
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && !isSpace(c)) || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      fail(std::string("a control character (byte 0x") + hex[u >> 4] + hex[u & 15] +
+               ") in a dictionary: is it a text file?",
+           line);
+    }
+  }
+}
 
 bool Tokenizer::isNumber(std::string_view text) {
   if (text.empty() || isSpace(text[0])) return false;

@@ -1,22 +1,42 @@
 #include "geometry/Lattice.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "core/error.hpp"
 
 namespace Spume {
 
+double defaultParticleLimit() {
+  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES)), page = static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  const double bytes = pages > 0 && page > 0 ? pages * page : 8e9;
+  return std::floor(bytes / runBytesPerParticle);
+}
+
+void checkLatticeSize(double nodes, scalar l0, double maxNodes) {
+  if (nodes <= maxNodes) return;
+  std::ostringstream msg;
+  msg << std::setprecision(3) << "at l0 = " << l0 << " this makes " << nodes
+      << " particles (lattice nodes), more than maxParticles = " << maxNodes << ": spumeGen would need about "
+      << nodes * generateBytesPerParticle / 1e9 << " GB for them and a run about " << nodes * runBytesPerParticle / 1e9
+      << " GB. Raise l0, or maxParticles in system/particleDict if the machine has the memory";
+  throw FatalError(msg.str());
+}
+
 namespace {
 // Number of lattice cells across [a, b], tolerant to round-off in (b - a)/l0.
 long cells(scalar a, scalar b, scalar l0) { return std::max(0L, std::lround(std::floor((b - a) / l0 + 1e-9))); }
 }  // namespace
 
-std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim) {
+std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, double maxNodes) {
   if (!(l0 > 0)) throw FatalError("boxLattice: spacing must be positive");
   const long nx = cells(min.x(), max.x(), l0), ny = cells(min.y(), max.y(), l0);
   const long nz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
+  checkLatticeSize(double(nx) * double(ny) * double(nz), l0, maxNodes);
   std::vector<Vec3> pts;
   pts.reserve(static_cast<std::size_t>(nx * ny * nz));
   for (long k = 0; k < nz; ++k)
@@ -40,13 +60,7 @@ std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origi
     count[d] = static_cast<long>(b - a) + 1;
     total *= static_cast<double>(count[d]);
   }
-  if (total > maxNodes) {
-    std::ostringstream msg;
-    msg << "the box (" << lo.x() << ' ' << lo.y() << ' ' << lo.z() << ") - (" << hi.x() << ' ' << hi.y() << ' '
-        << hi.z() << ") holds " << total << " lattice nodes at l0 = " << l0 << " (" << total * 24 / 1e9
-        << " GB of positions), more than the limit of " << maxNodes;
-    throw FatalError(msg.str());
-  }
+  checkLatticeSize(total, l0, maxNodes);
   std::vector<Vec3> pts;
   pts.reserve(static_cast<std::size_t>(total));
   for (long k = 0; k < count[2]; ++k)
@@ -57,9 +71,16 @@ std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origi
   return pts;
 }
 
-std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers) {
+std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers,
+                                      double maxNodes) {
   const long nx = cells(min.x(), max.x(), l0), ny = cells(min.y(), max.y(), l0);
   const long nz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
+  {
+    // The wall shell's nodes: the outer box less the inner space.
+    const double L = layers, inner = double(nx) * double(ny) * double(nz);
+    const double outer = (double(nx) + 2 * L) * (double(ny) + L) * (dim == 3 ? double(nz) + 2 * L : 1.0);
+    checkLatticeSize(outer - inner, l0, maxNodes);
+  }
   std::vector<LayeredPoint> pts;
   const long L = layers;
   const long kz0 = dim == 3 ? -L : 0, kz1 = dim == 3 ? nz + L : 1;

@@ -8,15 +8,24 @@
 
 namespace Spume {
 
+// The most particles a scene may have by default: what this machine's memory
+// holds at runBytesPerParticle (a 2D MPS run needs about 3 kB a particle).
+// Each generator below counts its nodes before it allocates them, and more
+// than maxNodes is a FatalError giving the count and the memory it would
+// take, not a bad_alloc after minutes (particleDict's maxParticles).
+double defaultParticleLimit();
+inline constexpr double generateBytesPerParticle = 1000, runBytesPerParticle = 4000;
+void checkLatticeSize(double nodes, scalar l0, double maxNodes);
+
 // Points min + (i + 1/2) l0 inside [min, max] (z ignored in 2D).
-std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim);
+std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim,
+                             double maxNodes = defaultParticleLimit());
 
 // The nodes origin + (i + 1/2) l0 of the scene's global lattice (i integer
 // per axis) inside [lo, hi], bounds included to 1e-9 l0; z = 0 in 2D. So
 // regions that fill solids land on one lattice wherever they are drawn.
-// More than maxNodes nodes is a FatalError giving the count.
 std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origin, scalar l0, int dim,
-                               double maxNodes = 2e8);
+                               double maxNodes = defaultParticleLimit());
 
 // Walls of an open-top tank whose inner (fluid) space is [min, max]: the
 // lattice continued outside the floor and the side walls, up to max.y. Each
@@ -26,6 +35,7 @@ struct LayeredPoint {
   Vec3 x;
   int layer;
 };
-std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers);
+std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers,
+                                      double maxNodes = defaultParticleLimit());
 
 }  // namespace Spume

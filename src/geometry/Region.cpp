@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "dictionary/Keyword.hpp"
+#include "geometry/Lattice.hpp"
 #include "solver/Case.hpp"
 
 namespace Spume {
@@ -12,7 +13,15 @@ namespace {
 const auto l0Kw = Keyword<scalar>::required("l0", "m", "particle spacing", Range::positive());
 const Keyword<Vec3> latticeOriginKw{"latticeOrigin", Vec3::Zero(), "m",
                                     "the scene lattice's nodes are latticeOrigin + (i + 1/2) l0 (regions of solids)"};
+const auto maxParticlesKw = Keyword<scalar>::computed(
+    "maxParticles", "this machine's memory / 4 kB", "-",
+    "the most particles spumeGen makes: more is an error before allocating, giving the count and memory",
+    Range::positive());
 }  // namespace
+
+double Region::maxParticles(const Dictionary& particleDict) {
+  return maxParticlesKw.read(particleDict, defaultParticleLimit());
+}
 
 scalar Region::spacing(const Dictionary& particleDict) { return l0Kw.read(particleDict); }
 
@@ -29,6 +38,7 @@ std::vector<std::unique_ptr<Region>> Region::list(const Case& c, const Dictionar
 std::vector<KeywordInfo> Region::particleDictKeywords() {
   return {l0Kw.info(),
           latticeOriginKw.info(),
+          maxParticlesKw.info(),
           {"regions", "", "-", "name { type fluidBox|tank|...; ... } each (spumeInfo -family region), in order", ""}};
 }
 
@@ -37,7 +47,7 @@ std::unique_ptr<Region> Region::New(const Case& c, const Dictionary& dict, const
 }
 
 Region::Region(const Case& c, const Dictionary& dict, const std::string& name, scalar l0)
-    : case_(c), dict_(dict), name_(name), l0_(l0) {}
+    : case_(c), dict_(dict), name_(name), l0_(l0), maxParticles_(maxParticles(dict.topDict())) {}
 
 int Region::dimension() const { return case_.dimension(); }
 

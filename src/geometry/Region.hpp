@@ -40,6 +40,9 @@ class Region {
   const std::string& name() const { return name_; }
   int dimension() const;
   scalar spacing() const { return l0_; }
+  // particleDict's maxParticles: the lattice generators refuse more nodes.
+  double maxParticles() const { return maxParticles_; }
+  static double maxParticles(const Dictionary& particleDict);
   // particleDict's latticeOrigin: the scene lattice is latticeOrigin + (i + 1/2) l0 (z = 0 in 2D).
   Vec3 latticeOrigin() const;
   static Vec3 latticeOrigin(const Dictionary& particleDict, int dim);
@@ -59,6 +62,7 @@ class Region {
   const Dictionary& dict_;
   std::string name_;
   scalar l0_;
+  double maxParticles_;
 };
 
 }  // namespace Spume

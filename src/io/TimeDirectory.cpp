@@ -62,6 +62,30 @@ void replaceDirectory(const fs::path& fresh, const fs::path& target, const fs::p
   fs::remove_all(aside);
 }
 
+// A time's value from a directory name, false when the name is not a number.
+bool timeFromName(const std::string& name, scalar& value) {
+  if (name.empty() || name.front() == '.') return false;
+  const char* end = name.data() + name.size();
+  const auto result = std::from_chars(name.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
+}
+
+// Why Spume may not replace `dir` ("" if it may): a time directory it wrote
+// holds its state file and .vtp files, nothing else.
+std::string foreignReason(const fs::path& dir) {
+  std::error_code ec;
+  const auto status = fs::symlink_status(dir, ec);
+  if (ec || !fs::exists(status)) return "";
+  if (!fs::is_directory(status)) return "is not a directory";
+  if (!fs::is_regular_file(dir / "state")) return "has no state file";
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name != "state" && !(entry.is_regular_file() && entry.path().extension() == ".vtp"))
+      return "holds '" + name + "'";
+  }
+  return "";
+}
+
 // The fields written besides position: "id" and "type" first (a restart
 // needs them), then the selection, or every field if there is none.
 std::vector<std::string> writtenFields(const ParticleSet& particles, const std::vector<std::string>& selection) {
@@ -147,6 +171,9 @@ std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::
   for (std::size_t i = 0; i < particles.size(); ++i) rows[types[i]].push_back(i);
 
   const auto names = writtenFields(particles, fields);
+  if (const std::string why = foreignReason(caseDir / timeName); !why.empty())
+    throw FatalError("'" + (caseDir / timeName).string() + "' " + why +
+                     ", so Spume did not write it: it is not replaced (its files would be lost). Move it away.");
   const fs::path tmp = caseDir / ("." + timeName + ".tmp");
   try {
     fs::create_directories(caseDir);
@@ -180,6 +207,34 @@ std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::
     throw;
   }
 }
+
+namespace {
+// A NaN or inf read from disk would only show steps later, far from its file
+// (or send the pressure solver through its iteration limit on a NaN
+// residual): every position and floating value is checked where it is read.
+void checkFinite(const VtpData& data, const std::string& where) {
+  const auto& ids = std::get<std::vector<globalId>>(data.arrays.at("id"));
+  auto fail = [&](const std::string& what, std::size_t i) {
+    throw FatalError("cannot read " + where + ": " + what + " of particle " + std::to_string(ids[i]) + " (row " +
+                     std::to_string(i) + ") is not finite");
+  };
+  for (std::size_t i = 0; i < data.points.size(); ++i)
+    if (!data.points[i].allFinite()) fail("the position", i);
+  for (const auto& [name, values] : data.arrays)
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            if constexpr (std::is_same_v<T, scalar>) {
+              if (!std::isfinite(v[i])) fail("field '" + name + "'", i);
+            } else if constexpr (std::is_same_v<T, Vec3>) {
+              if (!v[i].allFinite()) fail("field '" + name + "'", i);
+            }
+          }
+        },
+        values);
+}
+}  // namespace
 
 ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
   const fs::path stateFile = dir / "state";
@@ -246,6 +301,7 @@ ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
       if (!layout.count(name))
         throw FatalError("cannot read " + where + ": array '" + name + "' is not in " + quoted(firstFile));
 
+    checkFinite(data, where);
     total += data.points.size();
     // The first set's arrays become the fields and the others are appended:
     // at 1 M particles one more copy costs as much as the rest of the read.
@@ -271,9 +327,7 @@ std::vector<TimeDirectoryInfo> listTimeDirectories(const fs::path& caseDir) {
       // Hidden names are writes in progress or interrupted (".0.1.tmp").
       if (name.empty() || name.front() == '.') continue;
       scalar value = 0;
-      const char* end = name.data() + name.size();
-      const auto result = std::from_chars(name.data(), end, value);
-      if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) continue;
+      if (!timeFromName(name, value)) continue;
       if (!entry.is_directory() || !fs::is_regular_file(entry.path() / "state")) continue;
       times.push_back({value, name});
     }
@@ -283,6 +337,24 @@ std::vector<TimeDirectoryInfo> listTimeDirectories(const fs::path& caseDir) {
   std::sort(times.begin(), times.end(),
             [](const auto& a, const auto& b) { return a.time != b.time ? a.time < b.time : a.name < b.name; });
   return times;
+}
+
+std::vector<ForeignDirectory> foreignTimeDirectories(const fs::path& caseDir) {
+  std::vector<ForeignDirectory> found;
+  std::error_code ec;
+  if (!fs::is_directory(caseDir, ec)) return found;
+  try {
+    for (const auto& entry : fs::directory_iterator(caseDir)) {
+      const std::string name = entry.path().filename().string();
+      scalar value = 0;
+      if (!timeFromName(name, value)) continue;
+      if (std::string why = foreignReason(entry.path()); !why.empty()) found.push_back({value, name, why});
+    }
+  } catch (const fs::filesystem_error& e) {
+    throw FatalError(std::string("foreignTimeDirectories: ") + e.what());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+  return found;
 }
 
 void writePvdIndex(const fs::path& caseDir) {
@@ -308,7 +380,13 @@ void writePvdIndex(const fs::path& caseDir) {
   xml += "  </Collection>\n</VTKFile>\n";
 
   const fs::path tmp = caseDir / ("." + caseName + ".pvd.tmp");
-  writeTextFile(tmp, xml);
+  try {
+    writeTextFile(tmp, xml);
+  } catch (const FatalError&) {
+    std::error_code ec;
+    fs::remove(tmp, ec);  // a full disk leaves no partial index behind
+    throw;
+  }
   std::error_code ec;
   fs::rename(tmp, caseDir / (caseName + ".pvd"), ec);
   if (ec) throw FatalError("writePvdIndex: cannot rename '" + tmp.string() + "': " + ec.message());

@@ -18,7 +18,8 @@ namespace Spume {
 // Write `particles` into caseDir/timeName. `fields` selects the point arrays
 // written besides position (empty: every field; a name that is not a field
 // is a FatalError). "id" and "type" are always written, so the directory can
-// be read back. An existing directory of that name is replaced atomically.
+// be read back. An existing directory of that name is replaced atomically;
+// one that Spume did not write (foreignTimeDirectories) is a FatalError.
 // Returns the names of the sets written (type names with at least one
 // particle), in type order. The state file is
 // `state` with `dimensions`, `typeNames` and `sets` added. Compression is
@@ -42,6 +43,16 @@ struct TimeDirectoryInfo {
   std::string name;
 };
 std::vector<TimeDirectoryInfo> listTimeDirectories(const std::filesystem::path& caseDir);
+
+// Directories with a time for a name that Spume did not write (no state
+// file, or files besides the state and .vtp files), sorted by time, with the
+// reason: Spume never replaces one, since its other files would be lost.
+struct ForeignDirectory {
+  scalar time;
+  std::string name;
+  std::string why;  // "has no state file", "holds 'notes.txt'"
+};
+std::vector<ForeignDirectory> foreignTimeDirectories(const std::filesystem::path& caseDir);
 
 // <case>/<caseName>.pvd: every written set at every time with its time value,
 // so ParaView opens the run as one time series. Rebuilt from the complete time

@@ -3,6 +3,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
@@ -14,6 +15,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
 #include <cstring>
 #include <numeric>
 #include <sstream>
@@ -40,6 +42,12 @@ class VtkErrorCollector {
   }
   vtkCommand* command() const { return command_; }
   bool failed() const { return !messages_.empty(); }
+  // Nothing said but the executive's failed request.
+  bool onlyPipelineFailure() const {
+    for (const auto& m : messages_)
+      if (m.rfind("Algorithm ", 0) != 0) return false;
+    return true;
+  }
   // The causes; the executive's "Algorithm ... returned failure for request"
   // (a dump of the pipeline request) only when there is nothing else.
   std::string messages() const {
@@ -249,8 +257,16 @@ void writeVtpFile(const fs::path& file, const ParticleSet& particles, const std:
       writer->SetCompressorTypeToLZ4();
       break;
   }
-  if (writer->Write() == 0 || errors.failed())
-    throw FatalError("cannot write " + quoted(file) + ": " + errors.messages());
+  if (writer->Write() == 0 || errors.failed()) {
+    // A full disk is the writer's error code, not a message of the pipeline.
+    const unsigned long code = writer->GetErrorCode();
+    std::string cause = errors.messages();
+    if (code == vtkErrorCode::OutOfDiskSpaceError)
+      cause = std::strerror(ENOSPC);
+    else if (code != vtkErrorCode::NoError && code != vtkErrorCode::UnknownError && errors.onlyPipelineFailure())
+      cause = vtkErrorCode::GetStringFromErrorCode(code);
+    throw FatalError("cannot write " + quoted(file) + ": " + cause);
+  }
 }
 
 VtpData readVtpFile(const fs::path& file) {

@@ -37,6 +37,14 @@ class ParticleSolver {
   // Largest stable step for the present state (method's limits with the
   // controlDict's maxCourant); used when adjustTimeStep is on.
   virtual scalar stableDeltaT() const { return std::numeric_limits<scalar>::max(); }
+  // Throws a FatalError, naming the particle, when deltaT is beyond the
+  // method's stability limit (Courant or acoustic) for the present state.
+  // The driver calls it before every step, and after a fixed step
+  // (adjustTimeStep no) on the state that step reached, before the state is
+  // accepted or written: a fixed step that breaks the limit with its own
+  // result (the first step from rest at a huge deltaT, or the last one) is
+  // refused, not written.
+  virtual void checkDeltaT() const {}
   // For the log: the Courant number of the last step (u_max dt / l0).
   virtual scalar courantNumber() const { return 0; }
   // Particle pairs evaluated in the last step (for interactions per second).

@@ -25,6 +25,13 @@ std::atomic<int> stopSignal{0};
 
 // The state file's particle spacing (written by spumeGen and every write).
 const auto particleSpacingKw = Keyword<scalar>::required("particleSpacing", "m", "l0", Range::positive());
+const auto stateTimeKw =
+    Keyword<scalar>::computed("time", "the directory's name", "s", "the state's time", Range::any());
+const Keyword<globalId> stateTimeIndexKw{"timeIndex", 0, "-", "the state's step number", Range::nonNegative()};
+const auto stateDeltaTKw =
+    Keyword<scalar>::computed("deltaT", "controlDict's deltaT", "s", "the state's time step", Range::positive());
+const Keyword<scalar> stateAdjustedDeltaTKw{
+    "adjustedDeltaT", 0, "s", "the step before it was shortened to meet a write time", Range::nonNegative()};
 const auto solverKw =
     Keyword<word>::required("solver", "-", "the solver: loads lib<solver>Solver.so (mps, explicitMps, wcsph)");
 const Keyword<std::vector<word>> libsKw{"libs", {}, "-", "further plugin libraries to load, (\"libX.so\" ...)"};
@@ -57,7 +64,7 @@ std::vector<KeywordInfo> Runner::keywords() {
   return k;
 }
 
-Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
+Runner::Runner(const fs::path& caseDir) : case_(caseDir), lock_(case_.path(), "spumeRun") {
   const Dictionary& cd = case_.controlDict();
   const word c = writeCompressionKw.read(cd);
   compression_ = c == "lz4"                   ? VtkCompression::lz4
@@ -68,6 +75,7 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir) {
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
   readInitialState();
+  checkForeignDirectories();
   boundaries_ = BoundaryCondition::list(case_);
   for (auto& b : boundaries_) b->initialise(case_.particles());
   solver_->initialise();
@@ -110,14 +118,50 @@ void Runner::readInitialState() {
   if (case_.particles().dimension() != case_.dimension())
     throw FatalError(dir.string() + " holds " + std::to_string(case_.particles().dimension()) +
                      "D particles but controlDict says dimensions " + std::to_string(case_.dimension()));
-  time.restart(state.getOrDefault<scalar>("time", time.startTime()), state.getOrDefault<globalId>("timeIndex", 0),
-               state.getOrDefault<scalar>("deltaT", time.deltaT()), state.getOrDefault<scalar>("adjustedDeltaT", 0));
+  // The state is checked against the directory's name and particleDict:
+  // a copied or renamed directory, or one of another resolution, would
+  // otherwise be run as it says.
+  const std::string name = dir.filename().string();
+  const scalar named = std::strtod(name.c_str(), nullptr);
+  const scalar stateTime = stateTimeKw.read(state, named);
+  if (!(std::abs(named - stateTime) <= 1e-9 * std::max(std::abs(stateTime), time.deltaT())))
+    throw FatalIOError("the state of time directory '" + name + "' says time " + detail::keywordText(stateTime) +
+                           ": a directory named after another time (copied or renamed?)",
+                       state.lookupEntry("time"));
+  time.restart(stateTime, stateTimeIndexKw.read(state), stateDeltaTKw.read(state, time.deltaT()),
+               stateAdjustedDeltaTKw.read(state));
   const scalar l0 = particleSpacingKw.read(state);
+  if (const fs::path pdFile = case_.path() / "system" / "particleDict"; fs::is_regular_file(pdFile)) {
+    // spumeGen's dictionary, read here for l0 alone (its other entries are
+    // not this run's to report as unused).
+    const Dictionary pd = Dictionary::fromFile(pdFile);
+    if (const Entry* e = pd.findEntry("l0")) {
+      const scalar l0Dict = Dictionary::convert<scalar>(*e);
+      if (!(std::abs(l0Dict - l0) <= 1e-9 * l0))
+        throw FatalIOError("the particles of " + name + "/ were made at l0 = " + detail::keywordText(l0) +
+                               " (its state file), but system/particleDict gives l0 = " + detail::keywordText(l0Dict) +
+                               ": run spumeGen -clean for the new resolution, or set l0 back",
+                           *e);
+    }
+  }
   case_.setParticleSpacing(l0);
   if (const Dictionary* s = state.findDict("solver")) solver_->readState(*s);
   state.markAllUsed();
   case_.log() << "Starting from time " << Time::timeName(time.value()) << " (" << dir.filename().string() << "), "
               << case_.particles().size() << " particles\n";
+}
+
+// A directory with a time for a name that this run would write into, and
+// that Spume did not write, stops the run before its first step rather than
+// at the write that would have to replace it.
+void Runner::checkForeignDirectories() const {
+  std::string list;
+  for (const auto& d : foreignTimeDirectories(case_.path()))
+    if (d.time > case_.time().value()) list += "\n    " + d.name + "/ " + d.why;
+  if (list.empty()) return;
+  throw FatalError("the case holds directories named as times of this run that Spume did not write:" + list +
+                   "\n    Spume does not replace them (their files would be lost): move them out of " +
+                   case_.path().string());
 }
 
 void Runner::write() {
@@ -253,9 +297,17 @@ RunSummary Runner::run() {
   lastGood_.copyFrom(case_.particles());
   lastGoodTime_ = time.value();
   lastGoodIndex_ = time.timeIndex();
+  // The last checked state, written unless it is on disk already (the start,
+  // or a write time): an error on the first step leaves 0/ as spumeGen wrote it.
+  lastGoodWritten_ = true;
   auto restoreLastGood = [&] {
     case_.particles() = lastGood_;
     time.restart(lastGoodTime_, lastGoodIndex_, time.deltaT(), time.adjustedDeltaT());
+    const fs::path dir = case_.path() / Time::timeName(lastGoodTime_);
+    if (lastGoodWritten_ && fs::is_regular_file(dir / "state")) {
+      log << "The last good state is " << dir.filename().string() << "/, written already\n";
+      return;
+    }
     log << "Writing the last good state\n";
     write();
   };
@@ -301,6 +353,7 @@ RunSummary Runner::run() {
     log << "Time = " << time.timeName() << "\n";
     const bool checked = time.writeTime() || time.timeIndex() % checkInterval_ == 0;
     try {
+      solver_->checkDeltaT();
       solver_->preSolve();
       solver_->updateNeighbours();
       solver_->explicitStep();
@@ -309,6 +362,9 @@ RunSummary Runner::run() {
       solver_->postSolve();
       applyBoundaries();
       if (case_.domain().defined) applyDomain();
+      // A fixed step is checked on the state it reached too (the adaptive
+      // step was chosen from the limit); the last step is no exception.
+      if (!time.adjustTimeStep()) solver_->checkDeltaT();
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.
       if (checked) checkState();
@@ -323,6 +379,7 @@ RunSummary Runner::run() {
     if (time.writeTime()) write();
     log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
     if (checked) {
+      lastGoodWritten_ = time.writeTime();
       lastGood_.copyFrom(case_.particles());
       lastGoodTime_ = time.value();
       lastGoodIndex_ = time.timeIndex();

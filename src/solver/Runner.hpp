@@ -11,6 +11,7 @@
 #include "io/VtpFile.hpp"
 #include "solver/BoundaryCondition.hpp"
 #include "solver/Case.hpp"
+#include "solver/CaseLock.hpp"
 #include "solver/FunctionObject.hpp"
 #include "solver/ParticleSolver.hpp"
 
@@ -38,6 +39,7 @@ class Runner {
  private:
   void loadLibraries();
   void readInitialState();
+  void checkForeignDirectories() const;
   void write();
   void purge();
   void checkState() const;
@@ -46,6 +48,7 @@ class Runner {
   void applyDomain();
   void applyBoundaries();
   Case case_;
+  CaseLock lock_;  // after case_: the case's directory is checked first
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries
@@ -56,6 +59,7 @@ class Runner {
   ParticleSet lastGood_;
   scalar lastGoodTime_ = 0;
   std::int64_t lastGoodIndex_ = 0;
+  bool lastGoodWritten_ = false;  // lastGood_ is the state of a time directory on disk
 };
 
 }  // namespace Spume

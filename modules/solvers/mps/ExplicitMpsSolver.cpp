@@ -30,7 +30,7 @@ std::vector<KeywordInfo> ExplicitMpsSolver::keywords() {
 
 // Beyond dt = l0 / c the explicit equation of state amplifies every pressure
 // wave: a fixed deltaT ten times over ran to the end with speeds of 1e4 m/s.
-void ExplicitMpsSolver::preSolve() {
+void ExplicitMpsSolver::checkDeltaT() const {
   const Time& time = case_.time();
   const scalar limit = l0_ / c_;
   if (time.deltaT() > limit) {
@@ -41,7 +41,7 @@ void ExplicitMpsSolver::preSolve() {
         << time.maxCourant() * limit;
     throw FatalError(msg.str());
   }
-  MpsBase::preSolve();
+  MpsBase::checkDeltaT();
 }
 
 void ExplicitMpsSolver::pressureStep() {

@@ -17,7 +17,7 @@ class ExplicitMpsSolver : public MpsBase {
  public:
   explicit ExplicitMpsSolver(Case& c);
   static std::vector<KeywordInfo> keywords();
-  void preSolve() override;
+  void checkDeltaT() const override;
   void pressureStep() override;
 
  protected:

@@ -139,7 +139,7 @@ void MpsBase::initialise() {
 // collision, and the run would go on with speeds of 1e3 m/s and more (a
 // fixed deltaT ten times the limit in tests/unit/testStability.cpp). The
 // adaptive step with maxCourant <= 1 never gets here.
-void MpsBase::preSolve() {
+void MpsBase::checkDeltaT() const {
   const Time& time = case_.time();
   const ParticleSet& p = case_.particles();
   const auto& U = p.field<Vec3>("U");

@@ -36,7 +36,7 @@ class MpsBase : public ParticleSolver {
   static std::vector<KeywordInfo> keywords();
 
   void initialise() override;
-  void preSolve() override;
+  void checkDeltaT() const override;
   void updateNeighbours() override;
   void explicitStep() override;
   void correct() override;

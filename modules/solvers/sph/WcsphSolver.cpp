@@ -186,13 +186,14 @@ void WcsphSolver::initialise() {
   umax_ = maxFluidSpeed();
 }
 
-void WcsphSolver::preSolve() {
+void WcsphSolver::checkDeltaT() const {
   const scalar dt = c_.time().deltaT();
   const scalar limit = ctx_.h / (ctx_.c0 + umax_);
   if (dt > limit) {
     std::ostringstream msg;
-    msg << "wcsph: deltaT " << dt << " exceeds the acoustic limit h/(c0 + |u|max) = " << limit
-        << " (Tokura eq. 1; c0 = " << ctx_.c0 << " m/s): the explicit step cannot be stable. "
+    msg << "wcsph: deltaT " << dt << " exceeds the acoustic limit h/(c0 + |u|max) = " << limit << " at step "
+        << c_.time().timeIndex() << ", time " << c_.time().value() << " (|u|max = " << umax_
+        << " m/s; Tokura eq. 1; c0 = " << ctx_.c0 << " m/s): the explicit step cannot be stable. "
         << "Use adjustTimeStep yes, or deltaT <= " << c_.time().maxCourant() * limit;
     throw FatalError(msg.str());
   }

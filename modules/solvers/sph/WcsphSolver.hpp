@@ -75,7 +75,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   static std::vector<KeywordInfo> keywords();
 
   void initialise() override;
-  void preSolve() override;
+  void checkDeltaT() const override;
   void updateNeighbours() override;
   void explicitStep() override;
   void postSolve() override;
