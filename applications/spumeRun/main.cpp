@@ -1,6 +1,7 @@
 // spumeRun: runs the case in the current directory (or -case DIR) with the
 // solver its system/controlDict names.
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -9,14 +10,16 @@
 #include "solver/Runner.hpp"
 
 static void usage() {
-  std::cout << "Usage: spumeRun [-case DIR] [-help]\n"
+  std::cout << "Usage: spumeRun [-case DIR] [-steps N] [-help]\n"
                "  Runs the case (default: the current directory): loads the solver named by\n"
                "  system/controlDict, starts from its startTime or latestTime directory and\n"
-               "  writes VTK time directories and <case>.pvd. Threads: OMP_NUM_THREADS.\n";
+               "  writes VTK time directories and <case>.pvd. Threads: OMP_NUM_THREADS.\n"
+               "  -steps N  stops after N steps, writing the state reached (a trial run).\n";
 }
 
 int main(int argc, char** argv) {
   std::string caseDir = ".";
+  long long maxSteps = 0;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "-case")) {
       if (i + 1 >= argc) {
@@ -24,6 +27,14 @@ int main(int argc, char** argv) {
         return 1;
       }
       caseDir = argv[++i];
+    } else if (!std::strcmp(argv[i], "-steps")) {
+      char* end = nullptr;
+      if (i + 1 < argc) maxSteps = std::strtoll(argv[i + 1], &end, 10);
+      if (i + 1 >= argc || *end != '\0' || maxSteps < 1) {
+        std::cerr << "spumeRun: -steps needs a whole number of steps, at least 1\n";
+        return 1;
+      }
+      ++i;
     } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
       usage();
       return 0;
@@ -38,7 +49,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, Spume::Runner::requestStop);
   try {
     Spume::Runner runner(caseDir);
-    auto summary = runner.run();
+    auto summary = runner.run(maxSteps);
     // 128 + the signal, as a shell reports a process the signal stopped.
     return summary.interrupted ? 128 + summary.signal : 0;
   } catch (const std::exception& e) {

@@ -1,7 +1,10 @@
 #include "dictionary/Keyword.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iomanip>
+#include <mutex>
 #include <sstream>
 
 namespace Spume {
@@ -29,6 +32,15 @@ std::string Range::text() const {
 }
 
 namespace detail {
+
+void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity) {
+  static const char* const file = std::getenv("SPUME_KEYWORD_TRACE");
+  if (!file || !*file) return;
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::ofstream(file, std::ios::app) << e.file() << '\t' << e.line() << '\t' << e.keyword() << '\t' << kind << '\t'
+                                     << acceptsInfinity << '\n';
+}
 
 std::string keywordText(scalar v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

@@ -63,6 +63,21 @@ std::string keywordText(const word& v);
 std::string keywordText(const Vec3& v);
 std::string keywordText(const std::vector<word>& v);
 std::string keywordText(const std::vector<Vec3>& v);
+// With SPUME_KEYWORD_TRACE=<file> in the environment, every keyword read
+// through a Keyword appends "file<TAB>line<TAB>keyword<TAB>kind<TAB>inf" to
+// that file (inf: 1 when the range accepts inf)
+// (the generated keyword test, tests/unit/testKeywordSweep.cpp, finds the
+// entries a case's models read this way); nothing otherwise.
+void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity);
+template <class T>
+constexpr const char* keywordKind() {
+  if constexpr (std::is_same_v<T, scalar>) return "scalar";
+  if constexpr (std::is_same_v<T, label> || std::is_same_v<T, long>) return "integer";
+  if constexpr (std::is_same_v<T, bool>) return "switch";
+  if constexpr (std::is_same_v<T, Vec3>) return "vector";
+  if constexpr (std::is_same_v<T, std::vector<Vec3>>) return "vectors";
+  return "word";
+}
 // Throws the range error for a number read from e.
 [[noreturn]] void keywordRangeError(const Entry& e, const Range& r, double value);
 void checkKeywordValue(const Entry& e, const Range& r, scalar v);
@@ -114,6 +129,7 @@ class Keyword {
   T read(const Dictionary& d, const T& deflt) const { return d.found(name_) ? readEntry(d.lookupEntry(name_)) : deflt; }
   // The entry, converted and checked.
   T readEntry(const Entry& e) const {
+    detail::traceKeyword(e, detail::keywordKind<T>(), range_.contains(std::numeric_limits<double>::infinity()));
     T v = Dictionary::convert<T>(e);
     if constexpr (std::is_same_v<T, word>) {
       if (!choices_.empty()) detail::checkKeywordChoice(e, choices_, v);

@@ -282,7 +282,7 @@ void Runner::checkState() const {
   }
 }
 
-RunSummary Runner::run() {
+RunSummary Runner::run(std::int64_t maxSteps) {
   Time& time = case_.time();
   RunSummary summary;
   Progress progress(time.value(), time.endTime());
@@ -385,6 +385,19 @@ RunSummary Runner::run() {
       lastGoodIndex_ = time.timeIndex();
     }
     progress.update(time.value(), seconds());
+    if (maxSteps > 0 && summary.steps >= maxSteps && time.running()) {
+      log << "\nStopping after " << summary.steps << " steps (-steps)\n";
+      if (!time.writeTime()) {
+        try {
+          checkState();
+        } catch (const FatalError&) {
+          restoreLastGood();
+          throw;
+        }
+        write();
+      }
+      break;
+    }
   }
   progress.clear();
   for (auto& f : functions_) f->end();

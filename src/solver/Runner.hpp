@@ -29,7 +29,9 @@ class Runner {
  public:
   explicit Runner(const std::filesystem::path& caseDir);
   ~Runner();
-  RunSummary run();
+  // The time loop; with maxSteps > 0, at most that many steps, the last
+  // state written (spumeRun -steps N).
+  RunSummary run(std::int64_t maxSteps = 0);
   // Set by the signal handler; checked once per step.
   static void requestStop(int signal);
   // Every keyword of system/controlDict (the case's, the time's and the

@@ -18,12 +18,15 @@ class VerletIntegration final : public SphTimeIntegration {
  public:
   static inline const Keyword<label> eulerInterval{"eulerInterval", 40, "steps", "an Euler step every so many steps",
                                                    Range::atLeast(1)};
+  // The state file's count of Verlet steps since the last Euler step.
+  static inline const Keyword<long> verletSteps{"verletSteps", 0, "steps", "Verlet steps since the last Euler step",
+                                                Range::nonNegative()};
   explicit VerletIntegration(const Dictionary& d) : interval_(eulerInterval.read(d)) {}
   static std::vector<KeywordInfo> keywords() { return {eulerInterval.info()}; }
   int ratesPerStep() const override { return 1; }
   std::vector<std::string> stateFields() const override { return {"Uprevious", "rhoPrevious"}; }
   void writeState(Dictionary& d) const override { d.add("verletSteps", std::to_string(count_)); }
-  void readState(const Dictionary& d) override { count_ = d.getOrDefault<long>("verletSteps", 0); }
+  void readState(const Dictionary& d) override { count_ = verletSteps.read(d); }
   void step(SphStepper& s, scalar dt) override {
     ParticleSet& p = s.particles();
     const bool havePrevious = p.hasField("Uprevious") && p.hasField("rhoPrevious");

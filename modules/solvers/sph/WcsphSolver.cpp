@@ -262,8 +262,11 @@ void WcsphSolver::writeState(Dictionary& d) const {
 }
 
 void WcsphSolver::readState(const Dictionary& d) {
-  steps_ = d.getOrDefault<long>("steps", 0);
-  maxAcceleration_ = d.getOrDefault<scalar>("maxAcceleration", 0);
+  static const Keyword<long> stepsKw{"steps", 0, "-", "steps run (the reordering cadence)", Range::nonNegative()};
+  static const Keyword<scalar> maxAccelerationKw{"maxAcceleration", 0, "m/s^2", "the last step's largest acceleration",
+                                                 Range::nonNegative()};
+  steps_ = stepsKw.read(d);
+  maxAcceleration_ = maxAccelerationKw.read(d);
   restarted_ = d.found("maxAcceleration");
   integration_->readState(d);
 }
