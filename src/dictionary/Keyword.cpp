@@ -33,11 +33,26 @@ std::string Range::text() const {
 
 namespace detail {
 
-void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity) {
+namespace {
+const char* traceFile() {
   static const char* const file = std::getenv("SPUME_KEYWORD_TRACE");
-  if (!file || !*file) return;
-  static std::mutex mutex;
-  const std::lock_guard<std::mutex> lock(mutex);
+  return file && *file ? file : nullptr;
+}
+std::mutex traceMutex;
+}  // namespace
+
+void traceAbsentKeyword(const Dictionary& d, const char* keyword, const char* kind, bool acceptsInfinity) {
+  const char* file = traceFile();
+  if (!file || d.file().empty() || std::string_view(keyword).find('/') != std::string_view::npos) return;
+  const std::lock_guard<std::mutex> lock(traceMutex);
+  std::ofstream(file, std::ios::app) << "absent\t" << d.file() << '\t' << d.line() << '\t' << keyword << '\t' << kind
+                                     << '\t' << acceptsInfinity << '\t' << (d.line() <= 1) << '\n';
+}
+
+void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity) {
+  const char* file = traceFile();
+  if (!file) return;
+  const std::lock_guard<std::mutex> lock(traceMutex);
   std::ofstream(file, std::ios::app) << e.file() << '\t' << e.line() << '\t' << e.keyword() << '\t' << kind << '\t'
                                      << acceptsInfinity << '\n';
 }

@@ -69,6 +69,11 @@ std::string keywordText(const std::vector<Vec3>& v);
 // (the generated keyword test, tests/unit/testKeywordSweep.cpp, finds the
 // entries a case's models read this way); nothing otherwise.
 void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity);
+// A keyword left at its default: "absent<TAB>file<TAB>line<TAB>keyword<TAB>
+// kind<TAB>inf<TAB>top", the dictionary's file and line (top: 1 for a file's
+// top level, line 1: copies of a sub-dictionary lose their parent), so that
+// the test can add the entry.
+void traceAbsentKeyword(const Dictionary& d, const char* keyword, const char* kind, bool acceptsInfinity);
 template <class T>
 constexpr const char* keywordKind() {
   if constexpr (std::is_same_v<T, scalar>) return "scalar";
@@ -123,10 +128,16 @@ class Keyword {
     if (kind_ == Kind::computed)
       throw FatalError(std::string("keyword '") + name_ + "': its default is computed: read(dict, default)");
     // A required keyword's lookup gives the located "keyword not found".
-    return kind_ == Kind::required || d.found(name_) ? readEntry(d.lookupEntry(name_)) : default_;
+    if (kind_ == Kind::required || d.found(name_)) return readEntry(d.lookupEntry(name_));
+    traceAbsent(d);
+    return default_;
   }
   // A computed default: `deflt` when absent.
-  T read(const Dictionary& d, const T& deflt) const { return d.found(name_) ? readEntry(d.lookupEntry(name_)) : deflt; }
+  T read(const Dictionary& d, const T& deflt) const {
+    if (d.found(name_)) return readEntry(d.lookupEntry(name_));
+    traceAbsent(d);
+    return deflt;
+  }
   // The entry, converted and checked.
   T readEntry(const Entry& e) const {
     detail::traceKeyword(e, detail::keywordKind<T>(), range_.contains(std::numeric_limits<double>::infinity()));
@@ -143,6 +154,10 @@ class Keyword {
 
  private:
   enum class Kind { fixed, required, computed };
+  void traceAbsent(const Dictionary& d) const {
+    detail::traceAbsentKeyword(d, name_, detail::keywordKind<T>(),
+                               range_.contains(std::numeric_limits<double>::infinity()));
+  }
   Keyword(const char* name, const char* unit, const char* meaning, Range range, const char* rule, Kind kind)
       : name_(name), unit_(unit), meaning_(meaning), defaultText_(rule), range_(range), kind_(kind) {}
   std::string rangeText() const {

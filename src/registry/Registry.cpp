@@ -1,8 +1,19 @@
 #include "registry/Registry.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
 
 namespace Spume {
+
+void traceSelection(const std::string& family, const std::string& model, const std::string& file, int line) {
+  static const char* const trace = std::getenv("SPUME_KEYWORD_TRACE");
+  if (!trace || !*trace) return;
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::ofstream(trace, std::ios::app) << "select\t" << family << '\t' << model << '\t' << file << '\t' << line << '\n';
+}
 
 std::string FamilyInfo::pluginFor(const std::string& model) const {
   std::string lib = pluginPattern;

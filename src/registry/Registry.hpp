@@ -39,6 +39,11 @@ struct FamilyInfo {
   std::vector<std::string> modelNames() const;  // sorted
 };
 
+// With SPUME_KEYWORD_TRACE=<file> in the environment (Keyword.hpp), every
+// model selected from an entry appends "select<TAB>family<TAB>model<TAB>file
+// <TAB>line" to that file, for the generated keyword test; nothing otherwise.
+void traceSelection(const std::string& family, const std::string& model, const std::string& file, int line);
+
 class Registry {
  public:
   static Registry& global();

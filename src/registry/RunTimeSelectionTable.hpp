@@ -80,6 +80,7 @@ class RunTimeSelectionTable {
 
   static std::unique_ptr<Base> New(const std::string& name, const std::string& file, int line, Args... args) {
     const auto& info = lookup(name, file, line);
+    traceSelection(Base::familyName, name, file, line);
     return (*std::static_pointer_cast<Factory>(info.factory))(std::forward<Args>(args)...);
   }
 
