@@ -20,7 +20,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -104,36 +103,34 @@ void reportRegions(const GeneratedParticles& g, const std::vector<std::unique_pt
   }
 }
 
-// The time directories of an earlier run, after the start time, belong to
-// another initial state (perhaps another l0): spumeRun's latestTime would
-// start from them. They are removed with -clean, and refused otherwise.
-void removeOrRefuseEarlierRun(const Case& c, bool clean) {
+// The time directories of an earlier run (from the start time on, but for
+// the start directory spumeGen writes) belong to another initial state,
+// perhaps another l0, and spumeRun's latestTime would start from them. They
+// are refused, or with -clean listed here and removed by removeEarlierRun
+// once the new particles are made (a bad particleDict removes nothing). One
+// holding files Spume did not write is refused either way.
+std::vector<std::string> earlierRun(const Case& c, bool clean) {
   const scalar start = c.time().startTime();
-  std::vector<TimeDirectoryInfo> later;
+  std::vector<std::string> later;
   for (const auto& d : listTimeDirectories(c.path()))
-    if (d.time > start && d.name != Time::timeName(start)) later.push_back(d);
-  if (later.empty()) return;
-  if (!clean) {
-    std::string names;
-    for (std::size_t i = 0; i < later.size() && i < 5; ++i) names += " " + later[i].name;
-    if (later.size() > 5) names += " ... " + later.back().name;
-    throw FatalError("the case holds " + std::to_string(later.size()) + " time directories of an earlier run (" +
-                     names.substr(1) + "): they would outlive the new particles and a latestTime restart would " +
-                     "start from them. spumeGen -clean removes them first, or move them away");
-  }
-  // A directory holding files Spume did not write is left alone (and named).
-  std::set<std::string> foreign;
-  for (const auto& f : foreignTimeDirectories(c.path())) foreign.insert(f.name);
-  std::size_t removed = 0;
-  for (const auto& d : later) {
-    if (foreign.count(d.name)) {
-      warning("spumeGen -clean: '" + (c.path() / d.name).string() + "' holds files Spume did not write: left in place");
-      continue;
-    }
-    fs::remove_all(c.path() / d.name);
-    ++removed;
-  }
-  std::cout << "spumeGen -clean: removed " << removed << " time directories of an earlier run\n";
+    if (d.time >= start && d.name != Time::timeName(start)) later.push_back(d.name);
+  for (const auto& f : foreignTimeDirectories(c.path()))
+    if (f.time >= start && f.name != Time::timeName(start))
+      throw FatalError("'" + (c.path() / f.name).string() + "' " + f.why +
+                       ", so Spume did not write it: move it out of the case first (its files would be lost)");
+  if (later.empty() || clean) return later;
+  std::string names;
+  for (std::size_t i = 0; i < later.size() && i < 5; ++i) names += " " + later[i];
+  if (later.size() > 5) names += " ... " + later.back();
+  throw FatalError("the case holds " + std::to_string(later.size()) + " time directories of an earlier run (" +
+                   names.substr(1) + "): they would outlive the new particles and a latestTime restart would " +
+                   "start from them. spumeGen -clean removes them first, or move them away");
+}
+
+void removeEarlierRun(const Case& c, const std::vector<std::string>& names) {
+  for (const auto& name : names) removeTimeDirectory(c.path(), name);
+  if (!names.empty())
+    std::cout << "spumeGen -clean: removed " << names.size() << " time directories of an earlier run\n";
 }
 
 }  // namespace
@@ -166,7 +163,7 @@ int main(int argc, char** argv) {
     const CaseLock lock(c.path(), "spumeGen");
     const Dictionary& pd = c.dict("system/particleDict");
     const scalar l0 = Region::spacing(pd);
-    removeOrRefuseEarlierRun(c, clean);
+    const std::vector<std::string> earlier = earlierRun(c, clean);
     GeneratedParticles g;
     const std::vector<std::unique_ptr<Region>> regionModels = Region::list(c, pd, l0);
     for (std::size_t k = 0; k < regionModels.size(); ++k) {
@@ -187,6 +184,7 @@ int main(int argc, char** argv) {
     }
     if (g.x.empty()) throw FatalIOError("particleDict: the regions hold no particle", pd);
     checkRegions(g, regionModels, l0, c.dimension());
+    removeEarlierRun(c, earlier);
 
     ParticleSet& p = c.particles();
     for (const char* t : {"fluid", "wall", "dummy"}) p.typeIndex(t);

@@ -92,7 +92,7 @@ class SolidRegion : public Region {
     const BoundBox b = nodeBox();
     std::vector<Vec3> nodes;
     try {
-      nodes = latticeNodes(b.min, b.max, origin_, spacing(), dimension(), maxParticles());
+      nodes = latticeNodes(b.min, b.max, origin_, spacing(), dimension());
     } catch (const FatalError& e) {
       throw FatalIOError("region '" + name() + "': " + e.what(), dict());
     }

@@ -33,28 +33,32 @@ std::string Range::text() const {
 
 namespace detail {
 
-namespace {
-const char* traceFile() {
+bool appendTrace(const std::string& line) {
   static const char* const file = std::getenv("SPUME_KEYWORD_TRACE");
-  return file && *file ? file : nullptr;
+  if (!file || !*file) return false;
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::ofstream(file, std::ios::app) << line << '\n';
+  return true;
 }
-std::mutex traceMutex;
+
+namespace {
+bool tracing() { return std::getenv("SPUME_KEYWORD_TRACE") != nullptr; }
 }  // namespace
 
 void traceAbsentKeyword(const Dictionary& d, const char* keyword, const char* kind, bool acceptsInfinity) {
-  const char* file = traceFile();
-  if (!file || d.file().empty() || std::string_view(keyword).find('/') != std::string_view::npos) return;
-  const std::lock_guard<std::mutex> lock(traceMutex);
-  std::ofstream(file, std::ios::app) << "absent\t" << d.file() << '\t' << d.line() << '\t' << keyword << '\t' << kind
-                                     << '\t' << acceptsInfinity << '\t' << (d.line() <= 1) << '\n';
+  if (!tracing() || d.file().empty() || std::string_view(keyword).find('/') != std::string_view::npos) return;
+  std::ostringstream os;
+  os << "absent\t" << d.file() << '\t' << d.line() << '\t' << keyword << '\t' << kind << '\t' << acceptsInfinity << '\t'
+     << (d.line() <= 1);
+  appendTrace(os.str());
 }
 
 void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity) {
-  const char* file = traceFile();
-  if (!file) return;
-  const std::lock_guard<std::mutex> lock(traceMutex);
-  std::ofstream(file, std::ios::app) << e.file() << '\t' << e.line() << '\t' << e.keyword() << '\t' << kind << '\t'
-                                     << acceptsInfinity << '\n';
+  if (!tracing()) return;
+  std::ostringstream os;
+  os << e.file() << '\t' << e.line() << '\t' << e.keyword() << '\t' << kind << '\t' << acceptsInfinity;
+  appendTrace(os.str());
 }
 
 std::string keywordText(scalar v) {

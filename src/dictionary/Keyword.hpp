@@ -69,6 +69,8 @@ std::string keywordText(const std::vector<Vec3>& v);
 // (the generated keyword test, tests/unit/testKeywordSweep.cpp, finds the
 // entries a case's models read this way); nothing otherwise.
 void traceKeyword(const Entry& e, const char* kind, bool acceptsInfinity);
+// Appends a line to the trace file; false (and nothing) without one.
+bool appendTrace(const std::string& line);
 // A keyword left at its default: "absent<TAB>file<TAB>line<TAB>keyword<TAB>
 // kind<TAB>inf<TAB>top", the dictionary's file and line (top: 1 for a file's
 // top level, line 1: copies of a sub-dictionary lose their parent), so that

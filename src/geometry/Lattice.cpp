@@ -27,16 +27,20 @@ void checkLatticeSize(double nodes, scalar l0, double maxNodes) {
   throw FatalError(msg.str());
 }
 
+double boxNodeLimit() { return std::floor(defaultParticleLimit() * runBytesPerParticle / 48); }
+
 namespace {
-// Number of lattice cells across [a, b], tolerant to round-off in (b - a)/l0.
-long cells(scalar a, scalar b, scalar l0) { return std::max(0L, std::lround(std::floor((b - a) / l0 + 1e-9))); }
+// Number of lattice cells across [a, b], tolerant to round-off in (b - a)/l0;
+// a double, so that a count beyond any integer is still counted (and refused).
+double cells(scalar a, scalar b, scalar l0) { return std::max(0.0, std::floor((b - a) / l0 + 1e-9)); }
 }  // namespace
 
 std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, double maxNodes) {
   if (!(l0 > 0)) throw FatalError("boxLattice: spacing must be positive");
-  const long nx = cells(min.x(), max.x(), l0), ny = cells(min.y(), max.y(), l0);
-  const long nz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
-  checkLatticeSize(double(nx) * double(ny) * double(nz), l0, maxNodes);
+  const double cx = cells(min.x(), max.x(), l0), cy = cells(min.y(), max.y(), l0);
+  const double cz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
+  checkLatticeSize(cx * cy * cz, l0, maxNodes);
+  const long nx = static_cast<long>(cx), ny = static_cast<long>(cy), nz = static_cast<long>(cz);
   std::vector<Vec3> pts;
   pts.reserve(static_cast<std::size_t>(nx * ny * nz));
   for (long k = 0; k < nz; ++k)
@@ -60,7 +64,13 @@ std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origi
     count[d] = static_cast<long>(b - a) + 1;
     total *= static_cast<double>(count[d]);
   }
-  checkLatticeSize(total, l0, maxNodes);
+  if (total > maxNodes) {
+    std::ostringstream msg;
+    msg << std::setprecision(3) << "the box (" << lo.x() << ' ' << lo.y() << ' ' << lo.z() << ") - (" << hi.x() << ' '
+        << hi.y() << ' ' << hi.z() << ") holds " << total << " lattice nodes at l0 = " << l0 << " (" << total * 24 / 1e9
+        << " GB of positions), more than the " << maxNodes << " this machine's memory allows; raise l0";
+    throw FatalError(msg.str());
+  }
   std::vector<Vec3> pts;
   pts.reserve(static_cast<std::size_t>(total));
   for (long k = 0; k < count[2]; ++k)
@@ -73,14 +83,12 @@ std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origi
 
 std::vector<LayeredPoint> tankLattice(const Vec3& min, const Vec3& max, scalar l0, int dim, int layers,
                                       double maxNodes) {
-  const long nx = cells(min.x(), max.x(), l0), ny = cells(min.y(), max.y(), l0);
-  const long nz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
-  {
-    // The wall shell's nodes: the outer box less the inner space.
-    const double L = layers, inner = double(nx) * double(ny) * double(nz);
-    const double outer = (double(nx) + 2 * L) * (double(ny) + L) * (dim == 3 ? double(nz) + 2 * L : 1.0);
-    checkLatticeSize(outer - inner, l0, maxNodes);
-  }
+  const double cx = cells(min.x(), max.x(), l0), cy = cells(min.y(), max.y(), l0);
+  const double cz = dim == 3 ? cells(min.z(), max.z(), l0) : 1;
+  // The wall shell's nodes: the outer box less the inner space.
+  const double shell = (cx + 2.0 * layers) * (cy + layers) * (dim == 3 ? cz + 2.0 * layers : 1.0) - cx * cy * cz;
+  checkLatticeSize(shell, l0, maxNodes);
+  const long nx = static_cast<long>(cx), ny = static_cast<long>(cy), nz = static_cast<long>(cz);
   std::vector<LayeredPoint> pts;
   const long L = layers;
   const long kz0 = dim == 3 ? -L : 0, kz1 = dim == 3 ? nz + L : 1;

@@ -9,13 +9,17 @@
 namespace Spume {
 
 // The most particles a scene may have by default: what this machine's memory
-// holds at runBytesPerParticle (a 2D MPS run needs about 3 kB a particle).
-// Each generator below counts its nodes before it allocates them, and more
-// than maxNodes is a FatalError giving the count and the memory it would
-// take, not a bad_alloc after minutes (particleDict's maxParticles).
+// holds at runBytesPerParticle (a 2D MPS run was measured at about 2.7 kB a
+// particle; 4 kB leaves a margin). boxLattice and tankLattice count their
+// particles before they allocate them, and more than maxNodes is a FatalError
+// giving the count and the memory it would take (particleDict's
+// maxParticles), not a bad_alloc after minutes.
 double defaultParticleLimit();
 inline constexpr double generateBytesPerParticle = 1000, runBytesPerParticle = 4000;
 void checkLatticeSize(double nodes, scalar l0, double maxNodes);
+// The most nodes latticeNodes enumerates for a bounding box by default (a
+// solid then keeps its own): half this machine's memory in positions.
+double boxNodeLimit();
 
 // Points min + (i + 1/2) l0 inside [min, max] (z ignored in 2D).
 std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int dim,
@@ -24,8 +28,9 @@ std::vector<Vec3> boxLattice(const Vec3& min, const Vec3& max, scalar l0, int di
 // The nodes origin + (i + 1/2) l0 of the scene's global lattice (i integer
 // per axis) inside [lo, hi], bounds included to 1e-9 l0; z = 0 in 2D. So
 // regions that fill solids land on one lattice wherever they are drawn.
+// More than maxNodes nodes is a FatalError giving the count.
 std::vector<Vec3> latticeNodes(const Vec3& lo, const Vec3& hi, const Vec3& origin, scalar l0, int dim,
-                               double maxNodes = defaultParticleLimit());
+                               double maxNodes = boxNodeLimit());
 
 // Walls of an open-top tank whose inner (fluid) space is [min, max]: the
 // lattice continued outside the floor and the side walls, up to max.y. Each

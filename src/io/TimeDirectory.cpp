@@ -62,14 +62,6 @@ void replaceDirectory(const fs::path& fresh, const fs::path& target, const fs::p
   fs::remove_all(aside);
 }
 
-// A time's value from a directory name, false when the name is not a number.
-bool timeFromName(const std::string& name, scalar& value) {
-  if (name.empty() || name.front() == '.') return false;
-  const char* end = name.data() + name.size();
-  const auto result = std::from_chars(name.data(), end, value);
-  return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
-}
-
 // Why Spume may not replace `dir` ("" if it may): a time directory it wrote
 // holds its state file and .vtp files, nothing else.
 std::string foreignReason(const fs::path& dir) {
@@ -208,34 +200,6 @@ std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::
   }
 }
 
-namespace {
-// A NaN or inf read from disk would only show steps later, far from its file
-// (or send the pressure solver through its iteration limit on a NaN
-// residual): every position and floating value is checked where it is read.
-void checkFinite(const VtpData& data, const std::string& where) {
-  const auto& ids = std::get<std::vector<globalId>>(data.arrays.at("id"));
-  auto fail = [&](const std::string& what, std::size_t i) {
-    throw FatalError("cannot read " + where + ": " + what + " of particle " + std::to_string(ids[i]) + " (row " +
-                     std::to_string(i) + ") is not finite");
-  };
-  for (std::size_t i = 0; i < data.points.size(); ++i)
-    if (!data.points[i].allFinite()) fail("the position", i);
-  for (const auto& [name, values] : data.arrays)
-    std::visit(
-        [&](const auto& v) {
-          using T = typename std::decay_t<decltype(v)>::value_type;
-          for (std::size_t i = 0; i < v.size(); ++i) {
-            if constexpr (std::is_same_v<T, scalar>) {
-              if (!std::isfinite(v[i])) fail("field '" + name + "'", i);
-            } else if constexpr (std::is_same_v<T, Vec3>) {
-              if (!v[i].allFinite()) fail("field '" + name + "'", i);
-            }
-          }
-        },
-        values);
-}
-}  // namespace
-
 ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
   const fs::path stateFile = dir / "state";
   std::error_code ec;
@@ -301,7 +265,6 @@ ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
       if (!layout.count(name))
         throw FatalError("cannot read " + where + ": array '" + name + "' is not in " + quoted(firstFile));
 
-    checkFinite(data, where);
     total += data.points.size();
     // The first set's arrays become the fields and the others are appended:
     // at 1 M particles one more copy costs as much as the rest of the read.
@@ -313,6 +276,15 @@ ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
   }
   // Every field now has `total` values; this only records the size.
   particles.resize(total);
+  // A NaN or inf read from disk would only show steps later, far from its
+  // file (or send the pressure solver through its iteration limit on a NaN
+  // residual): it is named where it is read.
+  if (const auto bad = particles.firstNonFinite()) {
+    const std::size_t i = bad->index;
+    throw FatalError("cannot read " + quoted(dir / (typeNames[particles.types()[i]] + ".vtp")) + ": " +
+                     (bad->field == "position" ? std::string("the position") : "field '" + bad->field + "'") +
+                     " of particle " + std::to_string(particles.ids()[i]) + " is not finite");
+  }
   if (stateOut) *stateOut = std::move(state);
   return particles;
 }
@@ -337,6 +309,21 @@ std::vector<TimeDirectoryInfo> listTimeDirectories(const fs::path& caseDir) {
   std::sort(times.begin(), times.end(),
             [](const auto& a, const auto& b) { return a.time != b.time ? a.time < b.time : a.name < b.name; });
   return times;
+}
+
+bool timeFromName(const std::string& name, scalar& value) {
+  if (name.empty() || name.front() == '.') return false;
+  const char* end = name.data() + name.size();
+  const auto result = std::from_chars(name.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
+}
+
+void removeTimeDirectory(const fs::path& caseDir, const std::string& name) {
+  const fs::path aside = caseDir / ("." + name + ".removed");
+  std::error_code ec;
+  fs::remove_all(aside, ec);
+  fs::rename(caseDir / name, aside, ec);
+  fs::remove_all(ec ? caseDir / name : aside);
 }
 
 std::vector<ForeignDirectory> foreignTimeDirectories(const fs::path& caseDir) {

@@ -44,6 +44,14 @@ struct TimeDirectoryInfo {
 };
 std::vector<TimeDirectoryInfo> listTimeDirectories(const std::filesystem::path& caseDir);
 
+// The time a directory's name gives; false when the name is not a finite number
+// (or is hidden: ".0.1.tmp").
+bool timeFromName(const std::string& name, scalar& value);
+
+// Remove caseDir/name: renamed to a hidden name first, so that an interrupted
+// removal never leaves a directory that looks like a time with files missing.
+void removeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name);
+
 // Directories with a time for a name that Spume did not write (no state
 // file, or files besides the state and .vtp files), sorted by time, with the
 // reason: Spume never replaces one, since its other files would be lost.

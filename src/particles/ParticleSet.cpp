@@ -1,6 +1,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace Spume {
 
@@ -149,6 +150,26 @@ void ParticleSet::append(const std::vector<label>& from) {
         },
         data);
   size_ += from.size();
+}
+
+std::optional<ParticleSet::NonFinite> ParticleSet::firstNonFinite() const {
+  for (const auto& [name, data] : fields_) {
+    std::optional<NonFinite> bad;
+    std::visit(
+        [&](const auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          for (std::size_t i = 0; i < v.size() && !bad; ++i) {
+            if constexpr (std::is_same_v<T, scalar>) {
+              if (!std::isfinite(v[i])) bad = NonFinite{name, i};
+            } else if constexpr (std::is_same_v<T, Vec3>) {
+              if (!v[i].allFinite()) bad = NonFinite{name, i};
+            }
+          }
+        },
+        data);
+    if (bad) return bad;
+  }
+  return std::nullopt;
 }
 
 }  // namespace Spume

@@ -4,6 +4,7 @@
 // typeNames(); the writer writes one file per type ("fluid.vtp", ...).
 // "position" (Vec3) and "id" (globalId, stable for the whole run) always exist.
 #include <map>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -63,6 +64,14 @@ class ParticleSet {
   // the sizes hold, as for the snapshot a run keeps every few steps; a fresh
   // allocation costs a page fault a page on first touch).
   void copyFrom(const ParticleSet& o);
+
+  // The first value that is not finite: a position ("position") or a value
+  // of a floating field, and its particle's index; none when all are.
+  struct NonFinite {
+    std::string field;
+    std::size_t index;
+  };
+  std::optional<NonFinite> firstNonFinite() const;
 
  private:
   int dimension_;

@@ -2,17 +2,14 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
-#include <mutex>
+
+#include "dictionary/Keyword.hpp"
 
 namespace Spume {
 
 void traceSelection(const std::string& family, const std::string& model, const std::string& file, int line) {
-  static const char* const trace = std::getenv("SPUME_KEYWORD_TRACE");
-  if (!trace || !*trace) return;
-  static std::mutex mutex;
-  const std::lock_guard<std::mutex> lock(mutex);
-  std::ofstream(trace, std::ios::app) << "select\t" << family << '\t' << model << '\t' << file << '\t' << line << '\n';
+  if (std::getenv("SPUME_KEYWORD_TRACE"))
+    detail::appendTrace("select\t" + family + '\t' + model + '\t' + file + '\t' + std::to_string(line));
 }
 
 std::string FamilyInfo::pluginFor(const std::string& model) const {

@@ -2,7 +2,7 @@
 // One writer per case: spumeRun and spumeGen hold an exclusive lock on
 // <case>/.spume.lock while they run, so a second process in the same case
 // (which would write the same time directories) stops at once with the
-// other's pid and command. The lock is the kernel's (flock): a process that
+// other's application and pid. The lock is the kernel's (flock): a process that
 // dies, even by kill -9, releases it, and the file left behind means nothing.
 #include <filesystem>
 #include <string>

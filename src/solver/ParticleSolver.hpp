@@ -1,9 +1,9 @@
 #pragma once
 // Base class of the solver plugins. spumeRun calls the hooks once per step in
-// this order (DESIGN.md section 5): preSolve, updateNeighbours, explicitStep,
-// pressureStep, correct, postSolve; then the function objects and, when due,
-// the writer. The solver owns the physics; the driver owns time, I/O and
-// error handling.
+// this order (DESIGN.md section 5): checkDeltaT, preSolve, updateNeighbours,
+// explicitStep, pressureStep, correct, postSolve (then checkDeltaT again for a
+// fixed step); then the function objects and, when due, the writer. The solver owns the physics; the driver owns time,
+// I/O and error handling.
 #include <limits>
 #include <memory>
 #include <ostream>

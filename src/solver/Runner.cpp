@@ -122,7 +122,9 @@ void Runner::readInitialState() {
   // a copied or renamed directory, or one of another resolution, would
   // otherwise be run as it says.
   const std::string name = dir.filename().string();
-  const scalar named = std::strtod(name.c_str(), nullptr);
+  scalar named = 0;
+  timeFromName(name, named);  // the directory was found by its time, or as startTime's name
+  lastGoodDirectory_ = name;
   const scalar stateTime = stateTimeKw.read(state, named);
   if (!(std::abs(named - stateTime) <= 1e-9 * std::max(std::abs(stateTime), time.deltaT())))
     throw FatalIOError("the state of time directory '" + name + "' says time " + detail::keywordText(stateTime) +
@@ -157,7 +159,7 @@ void Runner::readInitialState() {
 void Runner::checkForeignDirectories() const {
   std::string list;
   for (const auto& d : foreignTimeDirectories(case_.path()))
-    if (d.time > case_.time().value()) list += "\n    " + d.name + "/ " + d.why;
+    if (d.time > case_.time().value() && d.time <= case_.time().endTime()) list += "\n    " + d.name + "/ " + d.why;
   if (list.empty()) return;
   throw FatalError("the case holds directories named as times of this run that Spume did not write:" + list +
                    "\n    Spume does not replace them (their files would be lost): move them out of " +
@@ -188,7 +190,7 @@ void Runner::purge() {
   if (keep <= 0) return;
   bool removed = false;
   while (written_.size() > static_cast<std::size_t>(keep)) {
-    fs::remove_all(case_.path() / written_.front());
+    removeTimeDirectory(case_.path(), written_.front());
     written_.erase(written_.begin());
     removed = true;
   }
@@ -257,29 +259,15 @@ void Runner::applyBoundaries() {
 
 void Runner::checkState() const {
   const ParticleSet& p = case_.particles();
-  for (const auto& [name, data] : p.fields()) {
-    std::size_t bad = p.size();
-    std::visit(
-        [&](const auto& v) {
-          using T = typename std::decay_t<decltype(v)>::value_type;
-          if constexpr (std::is_same_v<T, scalar>) {
-            for (std::size_t i = 0; i < v.size() && bad == p.size(); ++i)
-              if (!std::isfinite(v[i])) bad = i;
-          } else if constexpr (std::is_same_v<T, Vec3>) {
-            for (std::size_t i = 0; i < v.size() && bad == p.size(); ++i)
-              if (!v[i].allFinite()) bad = i;
-          }
-        },
-        data);
-    if (bad < p.size()) {
-      const Vec3& x = p.positions()[bad];
-      std::ostringstream msg;
-      msg << "the solution diverged at step " << case_.time().timeIndex() << ", time " << case_.time().value()
-          << ": field '" << name << "' of particle " << p.ids()[bad] << " (" << p.typeNames()[p.types()[bad]]
-          << ", at (" << x.x() << ' ' << x.y() << ' ' << x.z() << ")) is not finite";
-      throw FatalError(msg.str());
-    }
-  }
+  const auto bad = p.firstNonFinite();
+  if (!bad) return;
+  const Vec3& x = p.positions()[bad->index];
+  std::ostringstream msg;
+  msg << "the solution diverged at step " << case_.time().timeIndex() << ", time " << case_.time().value()
+      << ": field '" << bad->field << "' of particle " << p.ids()[bad->index] << " ("
+      << p.typeNames()[p.types()[bad->index]] << ", at (" << x.x() << ' ' << x.y() << ' ' << x.z()
+      << ")) is not finite";
+  throw FatalError(msg.str());
 }
 
 RunSummary Runner::run(std::int64_t maxSteps) {
@@ -297,19 +285,23 @@ RunSummary Runner::run(std::int64_t maxSteps) {
   lastGood_.copyFrom(case_.particles());
   lastGoodTime_ = time.value();
   lastGoodIndex_ = time.timeIndex();
-  // The last checked state, written unless it is on disk already (the start,
-  // or a write time): an error on the first step leaves 0/ as spumeGen wrote it.
-  lastGoodWritten_ = true;
+  // The last checked state, written unless it is on disk already (the start
+  // directory, whatever its name, or a write time): an error on the first
+  // step leaves 0/ as spumeGen wrote it. A failure of that write (a full
+  // disk) is logged, and the error that stopped the run is the one reported.
   auto restoreLastGood = [&] {
     case_.particles() = lastGood_;
     time.restart(lastGoodTime_, lastGoodIndex_, time.deltaT(), time.adjustedDeltaT());
-    const fs::path dir = case_.path() / Time::timeName(lastGoodTime_);
-    if (lastGoodWritten_ && fs::is_regular_file(dir / "state")) {
-      log << "The last good state is " << dir.filename().string() << "/, written already\n";
+    if (!lastGoodDirectory_.empty() && fs::is_regular_file(case_.path() / lastGoodDirectory_ / "state")) {
+      log << "The last good state is " << lastGoodDirectory_ << "/, written already\n";
       return;
     }
     log << "Writing the last good state\n";
-    write();
+    try {
+      write();
+    } catch (const std::exception& e) {
+      log << "The last good state could not be written: " << e.what() << "\n";
+    }
   };
   // Every model has read its keywords by now: a misspelt one is reported
   // before the first step, even if the run then stops on an error.
@@ -379,7 +371,7 @@ RunSummary Runner::run(std::int64_t maxSteps) {
     if (time.writeTime()) write();
     log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
     if (checked) {
-      lastGoodWritten_ = time.writeTime();
+      lastGoodDirectory_ = time.writeTime() ? time.timeName() : std::string();
       lastGood_.copyFrom(case_.particles());
       lastGoodTime_ = time.value();
       lastGoodIndex_ = time.timeIndex();

@@ -61,7 +61,7 @@ class Runner {
   ParticleSet lastGood_;
   scalar lastGoodTime_ = 0;
   std::int64_t lastGoodIndex_ = 0;
-  bool lastGoodWritten_ = false;  // lastGood_ is the state of a time directory on disk
+  std::string lastGoodDirectory_;  // the time directory on disk that holds lastGood_; "" if none
 };
 
 }  // namespace Spume

@@ -1,10 +1,9 @@
-// Nonsense never runs to success: each bad input or state that once ran to
-// exit 0, lost data or blamed the wrong thing, end to end on the small MPS
-// dam break of the stability tests (tests/cases/stabilityMps2D) and the SPH
-// hydrostatic tank. Each test states what must happen instead: a non-zero
-// exit, a message naming the keyword, file and line (or the directory, field
-// and particle), and no result lost or written half. The generated sweep of
-// every keyword is tests/unit/testKeywordSweep.cpp.
+// Nonsense never runs to success: bad input and bad states end to end, on the
+// small MPS dam break of the stability tests (tests/cases/stabilityMps2D) and
+// the SPH hydrostatic tank. Each must give a non-zero exit, a message naming
+// the keyword, file and line (or the directory, field and particle), and lose
+// or half-write no result. The numbered tests follow the list of issue 18.
+// The generated sweep of every keyword is tests/unit/testKeywordSweep.cpp.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
@@ -69,7 +68,7 @@ void expectLocated(const RunResult& r, const std::string& keyword, const std::st
 
 }  // namespace
 
-// 1. endTime inf ran one step and wrote a directory "inf/".
+// 1. endTime inf is refused at its line; no directory "inf/".
 TEST(BadInput, AnInfiniteEndTimeIsRefused) {
   const fs::path c = mpsCase("endTimeInf");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
@@ -78,7 +77,7 @@ TEST(BadInput, AnInfiniteEndTimeIsRefused) {
   EXPECT_FALSE(fs::exists(c / "inf"));
 }
 
-// 2. A step longer than the run ran no step and ended with "End", exit 0.
+// 2. A step longer than the run is refused, not a run of no step.
 TEST(BadInput, AStepLongerThanTheRunIsRefused) {
   for (const char* dt : {"1e10", "1e300", "inf"}) {
     SCOPED_TRACE(dt);
@@ -93,11 +92,10 @@ TEST(BadInput, AStepLongerThanTheRunIsRefused) {
   }
 }
 
-// 3. A fixed step over the Courant limit was checked on the state before the
-// step only: the first step from rest (and the last step) ran at Courant 18
-// and more, were written, and a later error wrote the bad state again as the
-// "last good" one. Now the state a fixed step reaches is checked before it
-// is accepted, and 0/ stays as spumeGen wrote it.
+// 3. A fixed step is checked on the state it reaches before that state is
+// accepted: from rest, the first step (here also the last) is within the
+// limit by the state before it and 70 times over by the state after it. It is
+// refused, nothing is written, and 0/ stays as spumeGen wrote it.
 TEST(BadInput, AFixedStepOverTheLimitIsRefusedOnTheStateItReached) {
   for (const char* endTime : {"0.05", "0.1"}) {
     SCOPED_TRACE(endTime);
@@ -113,7 +111,7 @@ TEST(BadInput, AFixedStepOverTheLimitIsRefusedOnTheStateItReached) {
     EXPECT_EQ(timeNames(c), std::vector<std::string>{"0"});
     EXPECT_EQ(slurp(c / "0" / "fluid.vtp"), initial);
   }
-  // The explicit SPH step: the acoustic limit, on its only (last) step.
+  // The explicit SPH step over the acoustic limit (refused before the step).
   const fs::path s = copyCase("sphHydrostatic2D", "fixedStepSph", "spumeBadInput");
   ASSERT_EQ(run(bin + "spumeGen", s).code, 0);
   setEntry(s / "system/controlDict", "adjustTimeStep", "no");
@@ -125,7 +123,7 @@ TEST(BadInput, AFixedStepOverTheLimitIsRefusedOnTheStateItReached) {
   EXPECT_EQ(timeNames(s), std::vector<std::string>{"0"});
 }
 
-// 4. Parameters that switched a model off or made every value NaN ran.
+// 4. Parameters that would switch a model off or make every value NaN.
 TEST(BadInput, NonsenseParametersStopAtTheirLine) {
   struct Case {
     const char* file;
@@ -159,7 +157,7 @@ TEST(BadInput, NonsenseParametersStopAtTheirLine) {
   expectLocated(run(bin + "spumeRun", c), "floorNormal", "system/controlDict");
 }
 
-// 5, 6. No fluid, or NaN gravity, made a case that spumeRun then simulated.
+// 5, 6. No fluid, or NaN gravity: spumeGen writes nothing.
 TEST(BadInput, SpumeGenRefusesNoFluidAndNanGravity) {
   {
     const fs::path c = mpsCase("emptyBox");
@@ -191,8 +189,8 @@ TEST(BadInput, SpumeGenRefusesNoFluidAndNanGravity) {
   }
 }
 
-// 7. A directory named as a time of the run, that a user made, was skipped
-// without a word and then replaced whole, its files lost.
+// 7. A directory named as a time of the run that Spume did not write (a
+// user's) stops the run before its first step and keeps its files.
 TEST(BadInput, ADirectorySpumeDidNotWriteIsNeverReplaced) {
   const fs::path c = mpsCase("foreign");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
@@ -213,6 +211,11 @@ TEST(BadInput, ADirectorySpumeDidNotWriteIsNeverReplaced) {
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "0.05/ holds 'notes.txt'")) << r.err;
   EXPECT_EQ(slurp(c / "0.05" / "notes.txt"), "mine\n");
+  // spumeGen -clean leaves it too, and says why.
+  r = run(bin + "spumeGen -clean", c);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_TRUE(has(r.err, "holds 'notes.txt'")) << r.err;
+  EXPECT_EQ(slurp(c / "0.05" / "notes.txt"), "mine\n");
   // The writer itself refuses too (a directory made during the run).
   ParticleSet p = readTimeDirectory(c / "0");
   Dictionary state;
@@ -220,8 +223,8 @@ TEST(BadInput, ADirectorySpumeDidNotWriteIsNeverReplaced) {
   EXPECT_EQ(slurp(c / "0.05" / "notes.txt"), "mine\n");
 }
 
-// NaN in a field on disk was caught ten steps later, or sent the pressure
-// solver through its iteration limit and was written again as "last good".
+// NaN in a field on disk is named where it is read (the file, field and
+// particle), before the first step, and the directory is left as it was.
 TEST(BadInput, ANonFiniteValueOnDiskIsNamedWhereItIsRead) {
   const fs::path c = mpsCase("nanField");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
@@ -243,20 +246,19 @@ TEST(BadInput, ANonFiniteValueOnDiskIsNamedWhereItIsRead) {
   EXPECT_EQ(slurp(c / "0" / "fluid.vtp"), before);
 }
 
-// A tiny l0 ran spumeGen for 32 s and 3.5 GB into a bad_alloc.
+// A tiny l0 is refused before the lattice is allocated, with the particle
+// count and the memory (6.5e9 particles: beyond the default limit of any
+// machine; without the check, a bad_alloc).
 TEST(BadInput, TooManyParticlesAreRefusedWithTheCountAndMemory) {
   const fs::path c = mpsCase("tinySpacing");
-  setEntry(c / "system/particleDict", "l0", "2e-5");
-  const auto t0 = std::chrono::steady_clock::now();
+  setEntry(c / "system/particleDict", "l0", "1e-6");
   auto r = run(bin + "spumeGen", c);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.code, 1);
   EXPECT_TRUE(has(r.err, "particles (lattice nodes), more than maxParticles")) << r.err;
   EXPECT_TRUE(has(r.err, " GB")) << r.err;
   EXPECT_TRUE(has(r.err, "system/particleDict, line ")) << r.err;
+  EXPECT_FALSE(has(r.err, "unexpected")) << r.err;
   EXPECT_FALSE(fs::exists(c / "0"));
-  // Refused before anything was allocated: far quicker than the 1.6e7 particles' fill.
-  EXPECT_LT(seconds, 60) << "spumeGen took " << seconds << " s";
   // The limit is the user's to set.
   const fs::path d = mpsCase("limit");
   std::ofstream(d / "system/particleDict", std::ios::app) << "maxParticles 100;\n";
@@ -265,8 +267,8 @@ TEST(BadInput, TooManyParticlesAreRefusedWithTheCountAndMemory) {
   EXPECT_TRUE(has(r.err, "more than maxParticles = 100")) << r.err;
 }
 
-// State files were trusted: the time of a renamed directory, the spacing
-// over particleDict's l0, and spumeGen left an earlier run's directories.
+// A state file is checked against its directory's name and particleDict's
+// l0, and spumeGen does not leave an earlier run's directories behind.
 TEST(BadInput, StateFilesAreCheckedAgainstTheCase) {
   const fs::path c = mpsCase("state");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);
@@ -296,8 +298,8 @@ TEST(BadInput, StateFilesAreCheckedAgainstTheCase) {
   EXPECT_TRUE(has(r.err, "0.02/state, line ")) << r.err;
 }
 
-// A full disk said "the VTK pipeline failed" and left a .pvd.tmp behind.
-// Needs a small tmpfs (root); skipped where mounting is not allowed.
+// A full disk is named as such and leaves no partial file. Needs a small
+// tmpfs (root); skipped where mounting is not allowed.
 TEST(BadInput, AFullDiskIsNamedAndLeavesNoPartialFiles) {
   const fs::path mnt = fs::temp_directory_path() / ("spumeFullDisk_" + std::to_string(getpid()));
   fs::create_directories(mnt);
@@ -321,8 +323,8 @@ TEST(BadInput, AFullDiskIsNamedAndLeavesNoPartialFiles) {
   fs::remove_all(mnt);
 }
 
-// spumeDictionary: a mistyped -entry made a new key, two entries passed as
-// one value, a directory gave empty output, a NUL byte went into a keyword.
+// spumeDictionary refuses a mistyped -entry for -set (no new key), two
+// entries as one value, a directory, and a NUL byte in a dictionary.
 TEST(BadInput, SpumeDictionaryRefusesWhatItCannotDo) {
   const fs::path c = mpsCase("dictionary");
   const std::string controlDict = (c / "system/controlDict").string();
@@ -349,8 +351,8 @@ TEST(BadInput, SpumeDictionaryRefusesWhatItCannotDo) {
   EXPECT_TRUE(has(r.err, "nul, line 2")) << r.err;
 }
 
-// spumeInfo: a partial model name had no "did you mean"; a name two families
-// use showed one of them.
+// spumeInfo suggests the model a partial name means, and shows every model
+// of a name that two families use.
 TEST(BadInput, SpumeInfoSuggestsAndShowsEveryModelOfAName) {
   const fs::path c = mpsCase("info");
   auto r = runPlain(bin + "spumeInfo -model wendland", c);
@@ -362,7 +364,7 @@ TEST(BadInput, SpumeInfoSuggestsAndShowsEveryModelOfAName) {
   EXPECT_TRUE(has(r.out, "mpsSourceTerm 'numberDensity'")) << r.out;
 }
 
-// Two spumeRun processes in one case wrote the same directories.
+// A second process in a case stops at once, naming the first.
 TEST(BadInput, ASecondProcessInTheCaseIsStoppedNamingTheFirst) {
   const fs::path c = mpsCase("twoRuns");
   ASSERT_EQ(run(bin + "spumeGen", c).code, 0);

@@ -247,7 +247,7 @@ TracedRun tracedRun(const fs::path& pristine, const fs::path& work, bool generat
 
 // nan, inf, 0, -1 and 1e300 into each entry, in a copy of `pristine`.
 void sweepEntries(const fs::path& pristine, const std::vector<TracedEntry>& entries, const std::string& label,
-                  std::vector<std::string>& failures, std::size_t& variants) {
+                  std::vector<std::string>& failures, std::size_t& variants, std::size_t& skipped) {
   const fs::path c = pristine.string() + ".variant";
   for (const auto& e : entries) {
     for (const std::string number : {"nan", "inf", "0", "-1", "1e300"}) {
@@ -255,7 +255,10 @@ void sweepEntries(const fs::path& pristine, const std::vector<TracedEntry>& entr
       fs::copy(pristine, c, fs::copy_options::recursive);
       fs::remove(c / ".spume.lock");
       const int line = applyValue(c / e.file, e, badValue(e.kind, number));
-      if (line == 0) break;
+      if (line == 0) {
+        ++skipped;
+        break;
+      }
       ++variants;
       RunOptions v = RunOptions::limited(60);
       v.env = "SPUME_PROGRESS=0";
@@ -280,7 +283,7 @@ struct SweepResult {
   std::set<std::string> covered;                 // "family model" run in a case
   std::map<std::string, std::string> unreached;  // "family model" -> why a swap did not run
   std::vector<std::string> failures;
-  std::size_t entries = 0, variants = 0;
+  std::size_t entries = 0, variants = 0, skipped = 0;  // skipped: entries the test could not rewrite
 };
 
 // The base case, then every selection in it switched to each other model of
@@ -300,7 +303,7 @@ SweepResult sweep(const std::string& base, bool feed, const std::map<std::string
   if (t0.trace.entries.size() < 10) s.failures.push_back(base + ": the trace found almost nothing");
   s.entries = t0.trace.entries.size();
   if (feed) {
-    sweepEntries(pristine, {t0.trace.entries.begin(), t0.trace.entries.end()}, "", s.failures, s.variants);
+    sweepEntries(pristine, {t0.trace.entries.begin(), t0.trace.entries.end()}, "", s.failures, s.variants, s.skipped);
   }
   for (const auto& sel : t0.trace.selections) s.covered.insert(sel.family + " " + sel.model);
   std::set<std::string> tried;
@@ -330,11 +333,13 @@ SweepResult sweep(const std::string& base, bool feed, const std::map<std::string
       for (const auto& e : t.trace.entries)
         if (!t0.trace.entries.count(e)) fresh.push_back(e);
       s.entries += fresh.size();
-      if (feed) sweepEntries(swapped, fresh, label, s.failures, s.variants);
+      if (feed) sweepEntries(swapped, fresh, label, s.failures, s.variants, s.skipped);
       fs::remove_all(swapped);
     }
   }
   fs::remove_all(root);
+  std::error_code ec;
+  fs::remove(root.parent_path(), ec);  // once the last case is done
   return s;
 }
 
@@ -347,7 +352,10 @@ class KeywordSweep : public ::testing::TestWithParam<std::string> {};
 TEST_P(KeywordSweep, EveryNumberIsRangeCheckedOrRunsBounded) {
   const SweepResult s = sweep(GetParam(), true, registeredModels());
   std::cout << GetParam() << ": " << s.covered.size() << " models run, " << s.entries << " numeric entries read, "
-            << s.variants << " variants\n";
+            << s.variants << " variants, " << s.skipped << " entries not rewritable (a $macro)\n";
+  // An entry the test cannot find on its line is not swept: a few made by
+  // macros at most, never most of them (a broken rewriter would pass quietly).
+  EXPECT_LE(s.skipped * 10, s.entries) << s.skipped << " of " << s.entries << " entries could not be rewritten";
   std::string all;
   for (const auto& f : s.failures) all += "\n  " + f;
   EXPECT_TRUE(s.failures.empty()) << s.failures.size() << " variants misbehaved:" << all;

@@ -60,6 +60,7 @@ fs::path caseDir(const std::string& name, const std::string& schemes) {
 // One full step of the solver's hooks, as spumeRun runs them.
 void step(Case& c, ParticleSolver& s) {
   c.time().advance();
+  s.checkDeltaT();
   s.preSolve();
   s.updateNeighbours();
   s.explicitStep();
