@@ -76,8 +76,9 @@ class Polygon final : public Solid {
  private:
   static inline const Keyword<std::vector<Vec3>> points{
       "points", {}, "m", "the vertices in order, ((x y 0) ...), z unused; or 'file'"};
-  static inline const Keyword<word> file{"file", "", "-",
-                                         "a file of vertices, one 'x y' per line, relative to the case"};
+  // Either this or `points`: no default of its own (read only when present).
+  static inline const Keyword<word> file{Keyword<word>::computed(
+      "file", "none: the points", "-", "a file of vertices, one 'x y' per line, relative to the case")};
 
   void readFile(const std::filesystem::path& path, const Entry& e) {
     std::ifstream in(path);
