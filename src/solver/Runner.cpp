@@ -303,20 +303,24 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       log << "The last good state could not be written: " << e.what() << "\n";
     }
   };
+  // The present state, which may be an unchecked one (checkInterval): the
+  // last good one instead if it is not finite.
+  auto writeChecked = [&] {
+    try {
+      checkState();
+    } catch (const FatalError&) {
+      restoreLastGood();
+      throw;
+    }
+    write();
+  };
   // Every model has read its keywords by now: a misspelt one is reported
   // before the first step, even if the run then stops on an error.
   case_.reportUnused();
   while (time.running()) {
     if (stopSignal) {
       log << "\nSignal " << stopSignal.load() << " received: writing the current state and stopping\n";
-      // The present state may be an unchecked one (checkInterval).
-      try {
-        checkState();
-      } catch (const FatalError&) {
-        restoreLastGood();
-        throw;
-      }
-      write();
+      writeChecked();
       summary.interrupted = true;
       summary.signal = stopSignal.load();
       break;
@@ -379,15 +383,7 @@ RunSummary Runner::run(std::int64_t maxSteps) {
     progress.update(time.value(), seconds());
     if (maxSteps > 0 && summary.steps >= maxSteps && time.running()) {
       log << "\nStopping after " << summary.steps << " steps (-steps)\n";
-      if (!time.writeTime()) {
-        try {
-          checkState();
-        } catch (const FatalError&) {
-          restoreLastGood();
-          throw;
-        }
-        write();
-      }
+      if (!time.writeTime()) writeChecked();
       break;
     }
   }

@@ -26,8 +26,7 @@ class LaminarViscosity final : public SphViscosity {
   static inline const Keyword<scalar> etaKw{"eta", 0.1, "h", "the regularisation eta of 1 / (r^2 + eta^2)",
                                             Range::above(0, 1)};
   // eta^2 in h^2; the default as 0.01 exactly (0.1 * 0.1 is not, in double).
-  explicit LaminarViscosity(const Dictionary& d)
-      : eta2_(d.found(etaKw.name()) ? std::pow(etaKw.read(d), 2) : 0.01) {}
+  explicit LaminarViscosity(const Dictionary& d) : eta2_(d.found(etaKw.name()) ? std::pow(etaKw.read(d), 2) : 0.01) {}
   static std::vector<KeywordInfo> keywords() { return {etaKw.info()}; }
 
   // The pair term (forEachPair), for this pass and for fused ones.
