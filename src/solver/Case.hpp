@@ -13,6 +13,8 @@
 
 namespace Spume {
 
+class ParticleSolver;
+
 class Case {
  public:
   // Reads <dir>/system/controlDict.
@@ -43,6 +45,12 @@ class Case {
   scalar particleSpacing() const { return l0_; }
   void setParticleSpacing(scalar l0) { l0_ = l0; }
 
+  // The solver of the run, once spumeRun has made it (null before, and in a
+  // program without one): for function objects that ask the method what its
+  // fields mean (ParticleSolver::solvesWallPressure).
+  const ParticleSolver* solver() const { return solver_; }
+  void setSolver(const ParticleSolver* s) { solver_ = s; }
+
   std::ostream& log() const;
   // Warn about every key of every dictionary read that nothing looked up.
   void reportUnused() const;
@@ -55,6 +63,7 @@ class Case {
   std::unique_ptr<Time> time_;
   ParticleSet particles_;
   scalar l0_ = 0;
+  const ParticleSolver* solver_ = nullptr;
 };
 
 }  // namespace Spume

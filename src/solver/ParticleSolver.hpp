@@ -49,6 +49,13 @@ class ParticleSolver {
   virtual scalar courantNumber() const { return 0; }
   // Particle pairs evaluated in the last step (for interactions per second).
   virtual std::size_t interactions() const { return 0; }
+  // True when the pressure field of the wall particles is the wall pressure
+  // the method solves for (MPS: the pressure equation holds on the wall
+  // particles), so that a sensor may read it; false when a wall particle's
+  // pressure is a device of the boundary model (SPH's dynamic boundary: an
+  // equation-of-state pressure; Adami's: an extrapolation to a point behind
+  // the wall), and a sensor extrapolates the fluid's pressure itself.
+  virtual bool solvesWallPressure() const { return false; }
 
   // The driver renumbered, removed, added or moved particles (a boundary
   // condition): new[i] = old[perm[i]], -1 for a particle added at the end;

@@ -74,6 +74,7 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir), lock_(case_.path(), "s
   checkInterval_ = checkIntervalKw.read(cd);
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
+  case_.setSolver(solver_.get());
   readInitialState();
   checkForeignDirectories();
   boundaries_ = BoundaryCondition::list(case_);

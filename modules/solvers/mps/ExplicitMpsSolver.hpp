@@ -19,6 +19,10 @@ class ExplicitMpsSolver : public MpsBase {
   static std::vector<KeywordInfo> keywords();
   void checkDeltaT() const override;
   void pressureStep() override;
+  // A wall particle's pressure is its own equation-of-state pressure, as a
+  // dynamic SPH boundary's is, not one solved with the fluid's: a sensor
+  // extrapolates the fluid's pressure instead.
+  bool solvesWallPressure() const override { return false; }
 
  protected:
   scalar extraDeltaTLimit() const override { return case_.time().maxCourant() * l0_ / c_; }

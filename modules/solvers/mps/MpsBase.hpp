@@ -45,6 +45,7 @@ class MpsBase : public ParticleSolver {
   scalar stableDeltaT() const override;
   scalar courantNumber() const override;
   std::size_t interactions() const override { return interactions_; }
+  bool solvesWallPressure() const override { return wall_->solvesWallPressure(); }
   void report(std::ostream& os) const override { timer_.print(os, steps_); }
   std::vector<std::string> writeFields() const override { return {"U", "p", "n", "freeSurface"}; }
 

@@ -107,6 +107,9 @@ class MpsWall {
   // the fluid particles).
   virtual void constrain(const MpsContext&, std::vector<Vec3>&, std::vector<Vec3>&) const {}
   virtual scalar deltaTLimit(const MpsContext&) const { return std::numeric_limits<scalar>::max(); }
+  // True when the wall is particles whose pressure the solver computes as it
+  // does the fluid's (ParticleSolver::solvesWallPressure).
+  virtual bool solvesWallPressure() const { return false; }
 };
 
 class MpsLaplacian {

@@ -35,6 +35,7 @@ class MpsParticleWalls final : public MpsWall {
       throw FatalError(msg.str());
     }
   }
+  bool solvesWallPressure() const override { return true; }
 
  private:
   word fluid_, wall_, dummy_;

@@ -1,0 +1,297 @@
+#include "WallPressure.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "core/selectIndices.hpp"
+#include "dictionary/Keyword.hpp"
+#include "models/PhysicalProperties.hpp"
+#include "solver/ParticleSolver.hpp"
+
+namespace Spume {
+
+namespace {
+
+const auto centreKw = Keyword<Vec3>::required("centre", "m", "centre of the sensor, on the wall's surface");
+const auto normalKw = Keyword<Vec3>::required("normal", "-", "the wall's normal at the sensor, into the fluid");
+const auto widthKw = Keyword<scalar>::required(
+    "width", "m", "2D: the segment's length; 3D: the disc's diameter, or the rectangle's side along tangent",
+    Range::positive());
+const Keyword<word> shapeKw{"shape", "disc", "3D: the sensor's outline (2D: always a segment)", {"disc", "rectangle"}};
+const auto heightKw =
+    Keyword<scalar>::computed("height", "width", "m", "3D rectangle: its side across tangent", Range::positive());
+const auto tangentKw =
+    Keyword<Vec3>::computed("tangent", "any", "-", "3D rectangle: the direction of its width side (in the wall)");
+const Keyword<scalar> radiusKw{"radius", 3, "l0",
+                               "fluid within this distance wets a point of the sensor; the extrapolation's radius",
+                               Range::positive()};
+const Keyword<word> fromKw{"pressureFrom",
+                           "auto",
+                           "wallParticles (their solved pressure) | fluid (extrapolated, Adami et al. 2012) | auto "
+                           "(wallParticles where the solver solves it: mps with wall particles)",
+                           {"auto", "wallParticles", "fluid"}};
+const Keyword<std::vector<word>> fluidTypesKw{"fluidTypes", {"fluid"}, "-", "the particle types that are the fluid"};
+const Keyword<std::vector<word>> wallTypesKw{
+    "wallTypes", {"wall"}, "-", "pressureFrom wallParticles: the types of the wall particles read"};
+const Keyword<scalar> writeIntervalKw{
+    "writeInterval", 0, "s", "a row this often, the mean since the previous row (0: every step)", Range::nonNegative()};
+
+[[noreturn]] void badEntry(const Dictionary& dict, const char* key, const std::string& message) {
+  if (const Entry* e = key ? dict.findEntry(key) : nullptr) throw FatalIOError("wallPressure: " + message, *e);
+  throw FatalIOError("wallPressure: " + message, dict);
+}
+
+std::string vectorText(const Vec3& v) {
+  std::ostringstream os;
+  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
+  return os.str();
+}
+
+// A flag per type index for the named types; a name the case does not hold
+// is an error when the user gave it (a misspelling would read nothing).
+std::vector<char> typeFlags(const ParticleSet& p, const std::vector<word>& names, const Dictionary& dict,
+                            const char* key) {
+  std::vector<char> flags(p.typeNames().size(), 0);
+  for (const auto& t : names) {
+    const label k = p.findType(t);
+    if (k >= 0) {
+      flags[k] = 1;
+      continue;
+    }
+    if (!dict.found(key)) continue;
+    std::string msg = "unknown particle type '" + t + "' in " + key + "; the case has:";
+    for (const auto& n : p.typeNames()) msg += " " + n;
+    badEntry(dict, key, msg);
+  }
+  return flags;
+}
+
+bool isType(const std::vector<char>& flags, label t) {
+  return t >= 0 && static_cast<std::size_t>(t) < flags.size() && flags[t];
+}
+
+}  // namespace
+
+WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case& c)
+    : FunctionObject(name, dict, c), radius_(radiusKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+  const ParticleSet& p = c.particles();
+  const int dim = p.dimension();
+  const scalar l0 = c.particleSpacing();
+  if (!(l0 > 0)) badEntry(dict, nullptr, "the particle spacing l0 is unknown (not in the initial state)");
+  radius_ *= l0;
+
+  Vec3 centre = centreKw.read(dict);
+  Vec3 normal = normalKw.read(dict);
+  if (dim == 2) {
+    centre[2] = 0;
+    normal[2] = 0;
+  }
+  if (!(normal.norm() > 0)) badEntry(dict, "normal", "normal must not be the zero vector (nor along z in 2D)");
+  normal.normalize();
+  const scalar width = widthKw.read(dict);
+
+  // The sample points: a grid of cell centres over the patch, spacing at most
+  // min(l0, size)/4, each the same share of the area.
+  auto count = [&](scalar side) { return std::max<label>(4, static_cast<label>(std::ceil(side / (l0 / 4)))); };
+  if (dim == 2) {
+    if (dict.found("shape") || dict.found("height") || dict.found("tangent"))
+      badEntry(dict,
+               dict.found("shape")    ? "shape"
+               : dict.found("height") ? "height"
+                                      : "tangent",
+               "a 2D sensor is a segment of the wall: width alone gives its length");
+    const Vec3 t(-normal[1], normal[0], 0);
+    const label n = count(width);
+    for (label k = 0; k < n; ++k) points_.push_back(centre + t * width * ((k + 0.5) / n - 0.5));
+    area_ = width;
+  } else {
+    const word shape = shapeKw.read(dict);
+    const bool disc = shape == "disc";
+    if (disc && (dict.found("height") || dict.found("tangent")))
+      badEntry(dict, dict.found("height") ? "height" : "tangent",
+               "height and tangent are for shape rectangle; a disc has its diameter, width");
+    const scalar height = disc ? width : heightKw.read(dict, width);
+    Vec3 t1 = tangentKw.read(dict, std::abs(normal[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0));
+    t1 -= normal * normal.dot(t1);
+    if (!(t1.norm() > 1e-9 * std::max<scalar>(1, t1.norm())))
+      badEntry(dict, "tangent", "tangent must not be along the normal");
+    t1.normalize();
+    const Vec3 t2 = normal.cross(t1);
+    const label n1 = count(width), n2 = count(height);
+    for (label a = 0; a < n1; ++a) {
+      for (label b = 0; b < n2; ++b) {
+        const scalar u = width * ((a + 0.5) / n1 - 0.5), v = height * ((b + 0.5) / n2 - 0.5);
+        if (disc && u * u + v * v > 0.25 * width * width) continue;
+        points_.push_back(centre + t1 * u + t2 * v);
+      }
+    }
+    area_ = disc ? std::numbers::pi * width * width / 4 : width * height;
+  }
+
+  fluidType_ = typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes");
+  wallType_ = typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes");
+  const word from = fromKw.read(dict);
+  const ParticleSolver* solver = c.solver();
+  fromWall_ = from == "wallParticles" || (from == "auto" && solver && solver->solvesWallPressure());
+
+  if (c.hasDict("constant/physicalProperties")) {
+    const PhysicalProperties props(c.dict("constant/physicalProperties"));
+    g_ = props.g;
+    rho_ = props.rho;
+  }
+  if (!fromWall_ && !p.hasField("rho") && !(rho_ > 0))
+    badEntry(dict, "pressureFrom",
+             "pressureFrom fluid needs the fluid's density: the particles have no rho field and "
+             "constant/physicalProperties gives no rho");
+  if (!p.hasField("p")) badEntry(dict, nullptr, "the particles have no pressure field p");
+
+  // A sensor read from wall particles must lie on them: every point within
+  // l0 of a wall particle (one under each point, for a wall at rest).
+  if (fromWall_) {
+    const auto& x = p.positions();
+    const auto& type = p.types();
+    Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
+    for (const auto& q : points_) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    std::vector<Vec3> walls;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!isType(wallType_, type[i])) continue;
+      const Vec3 d = (x[i] - lo.cwiseMax(x[i].cwiseMin(hi))).cwiseAbs();
+      if (d.head(dim).maxCoeff() <= l0) walls.push_back(x[i]);
+    }
+    for (const Vec3& q : points_) {
+      bool near = false;
+      for (std::size_t k = 0; k < walls.size() && !near; ++k) near = (walls[k] - q).head(dim).squaredNorm() <= l0 * l0;
+      if (!near)
+        badEntry(dict, "centre",
+                 "no wall particle within l0 of the sensor's point " + vectorText(q) +
+                     ": the sensor must lie on the wall's surface (pressureFrom wallParticles)");
+    }
+  }
+
+  const scalar t0 = c.time().value();
+  sample();
+  tPrev_ = rowStart_ = t0;
+  pPrev_ = pNow_;
+  nextRow_ = t0 + writeInterval_;
+
+  out_ = std::make_unique<std::ofstream>(outputDir() / "wallPressure.dat");
+  std::ostream& os = *out_;
+  os << std::setprecision(12);
+  os << "# wallPressure: the pressure on a sensor of area " << area_ << (dim == 2 ? " m^2 per m of depth" : " m^2")
+     << " (" << (dim == 2 ? "segment" : shapeKw.read(dict)) << ", width " << width << " m), centre "
+     << vectorText(centre) << ", normal " << vectorText(normal) << ", " << points_.size() << " sample points\n";
+  os << "# pressure from "
+     << (fromWall_ ? "the nearest wall particle's solved pressure"
+                   : "the fluid, extrapolated to the wall (Adami et al. 2012)")
+     << "; a point is wet with fluid within " << radius_ << " m (" << radius_ / l0 << " l0), a dry one reads 0\n";
+  os << "# p: the area average, its mean since the previous row; pLast: the last step's; wet: the wet fraction of "
+        "the area; particles: the particles read at the last step\n";
+  os << "# Time p pLast wet particles\n";
+  os.flush();
+}
+
+std::vector<KeywordInfo> WallPressure::keywords() {
+  return {centreKw.info(),     normalKw.info(),    widthKw.info(),        shapeKw.info(),
+          heightKw.info(),     tangentKw.info(),   radiusKw.info(),       fromKw.info(),
+          fluidTypesKw.info(), wallTypesKw.info(), writeIntervalKw.info()};
+}
+
+void WallPressure::sample() {
+  const ParticleSet& p = case_.particles();
+  const int dim = p.dimension();
+  const auto& x = p.positions();
+  const auto& type = p.types();
+  const auto& pr = p.field<scalar>("p");
+  const std::vector<scalar>* rho = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
+
+  Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
+  for (const auto& q : points_) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  lo.array() -= radius_;
+  hi.array() += radius_;
+  static_assert(sizeof(Vec3) == 3 * sizeof(scalar));
+  const scalar* xs = x.empty() ? nullptr : x[0].data();
+  const scalar lz = dim == 3 ? lo[2] : -std::numeric_limits<scalar>::infinity();
+  const scalar hz = dim == 3 ? hi[2] : std::numeric_limits<scalar>::infinity();
+  const std::size_t n = selectIndices(p.size(), inBox_, [&](std::size_t i) {
+    const scalar px = xs[3 * i], py = xs[3 * i + 1], pz = dim == 3 ? xs[3 * i + 2] : 0;
+    return (px >= lo[0]) & (px <= hi[0]) & (py >= lo[1]) & (py <= hi[1]) & (pz >= lz) & (pz <= hz);
+  });
+  used_.assign(n, 0);
+
+  const scalar r2max = radius_ * radius_, invR = 1 / radius_;
+  const scalar l02 = case_.particleSpacing() * case_.particleSpacing();
+  scalar sum = 0;
+  label wet = 0;
+  for (const Vec3& q : points_) {
+    scalar wSum = 0, wp = 0, best = l02;
+    std::size_t nearest = n;
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t i = static_cast<std::size_t>(inBox_[c]);
+      const Vec3 d = q - x[i];
+      scalar r2 = d[0] * d[0] + d[1] * d[1];
+      if (dim == 3) r2 += d[2] * d[2];
+      if (fromWall_ && isType(wallType_, type[i]) && r2 <= best) {
+        best = r2;
+        nearest = c;
+      }
+      if (r2 >= r2max || !isType(fluidType_, type[i])) continue;
+      const scalar s = std::sqrt(r2) * invR, a = 1 - s;
+      const scalar w = a * a * a * a * (1 + 4 * s);
+      wSum += w;
+      if (!fromWall_) {
+        wp += w * (pr[i] + (rho ? (*rho)[i] : rho_) * g_.dot(d));
+        used_[c] = 1;
+      }
+    }
+    if (!(wSum > 0)) continue;  // dry: reads 0
+    ++wet;
+    if (fromWall_) {
+      if (nearest == n) continue;
+      sum += pr[static_cast<std::size_t>(inBox_[nearest])];
+      used_[nearest] = 1;
+    } else {
+      sum += wp / wSum;
+    }
+  }
+  const scalar np = static_cast<scalar>(points_.size());
+  pNow_ = sum / np;
+  wetNow_ = wet / np;
+  usedNow_ = static_cast<label>(std::count(used_.begin(), used_.end(), 1));
+}
+
+void WallPressure::execute() {
+  const Time& time = case_.time();
+  const scalar t = time.value();
+  sample();
+  integral_ += 0.5 * (pPrev_ + pNow_) * (t - tPrev_);
+  tPrev_ = t;
+  pPrev_ = pNow_;
+  // A row at the first step at or past the next row's time (every step with
+  // writeInterval 0).
+  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  const scalar span = t - rowStart_;
+  const scalar mean = span > 0 ? integral_ / span : pNow_;
+  std::ostream& os = *out_;
+  os << time.timeName() << ' ' << mean << ' ' << pNow_ << ' ' << wetNow_ << ' ' << usedNow_ << '\n';
+  integral_ = 0;
+  rowStart_ = t;
+  if (writeInterval_ > 0)
+    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
+  if (flush_.due()) out_->flush();
+}
+
+SPUME_REGISTER(FunctionObject, WallPressure, "wallPressure",
+               "pressure on a wall sensor (segment, disc, rectangle): area average, dry points 0")
+
+}  // namespace Spume

@@ -1,0 +1,142 @@
+#include "WaterGauge.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "dictionary/Keyword.hpp"
+#include "models/PhysicalProperties.hpp"
+
+namespace Spume {
+
+namespace {
+
+const auto positionKw = Keyword<Vec3>::required("position", "m", "the station's foot: a point on the floor");
+const auto upKw = Keyword<Vec3>::computed("up", "-g", "-", "the gauge's vertical (normalised)");
+const Keyword<scalar> widthKw{"width", 2, "l0", "the footprint: a strip (2D) or a square in plan (3D) of this width",
+                              Range::atLeast(1)};
+const Keyword<std::vector<word>> fluidTypesKw{"fluidTypes", {"fluid"}, "-", "the particle types that are the fluid"};
+const Keyword<scalar> writeIntervalKw{"writeInterval", 0, "s", "a row this often (0: every step)",
+                                      Range::nonNegative()};
+
+[[noreturn]] void badEntry(const Dictionary& dict, const char* key, const std::string& message) {
+  if (const Entry* e = key ? dict.findEntry(key) : nullptr) throw FatalIOError("waterGauge: " + message, *e);
+  throw FatalIOError("waterGauge: " + message, dict);
+}
+
+std::string vectorText(const Vec3& v) {
+  std::ostringstream os;
+  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
+  return os.str();
+}
+
+// The length of [a - l0/2, a + l0/2] inside [-w/2, w/2].
+scalar overlap(scalar a, scalar l0, scalar w) {
+  return std::max<scalar>(0, std::min(a + l0 / 2, w / 2) - std::max(a - l0 / 2, -w / 2));
+}
+
+}  // namespace
+
+WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
+    : FunctionObject(name, dict, c), foot_(positionKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+  const ParticleSet& p = c.particles();
+  const int dim = p.dimension();
+  const scalar l0 = c.particleSpacing();
+  if (!(l0 > 0)) badEntry(dict, nullptr, "the particle spacing l0 is unknown (not in the initial state)");
+  width_ = widthKw.read(dict) * l0;
+
+  Vec3 g = Vec3::Zero();
+  if (c.hasDict("constant/physicalProperties")) g = PhysicalProperties(c.dict("constant/physicalProperties")).g;
+  if (!dict.found("up") && !(g.norm() > 0))
+    badEntry(dict, nullptr, "the case has no gravity to say which way is up: give up (x y z)");
+  up_ = upKw.read(dict, -g);
+  if (dim == 2) {
+    foot_[2] = 0;
+    up_[2] = 0;
+  }
+  if (!(up_.norm() > 0)) badEntry(dict, "up", "up must not be the zero vector (nor along z in 2D)");
+  up_.normalize();
+  if (dim == 2) {
+    across1_ = Vec3(up_[1], -up_[0], 0);
+    across2_ = Vec3::Zero();
+  } else {
+    across1_ = (std::abs(up_[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)).cross(up_).normalized();
+    across2_ = up_.cross(across1_);
+  }
+
+  fluidType_.assign(p.typeNames().size(), 0);
+  for (const auto& t : fluidTypesKw.read(dict)) {
+    const label k = p.findType(t);
+    if (k >= 0) {
+      fluidType_[k] = 1;
+    } else if (dict.found("fluidTypes")) {
+      std::string msg = "unknown particle type '" + t + "' in fluidTypes; the case has:";
+      for (const auto& n : p.typeNames()) msg += " " + n;
+      badEntry(dict, "fluidTypes", msg);
+    }
+  }
+
+  nextRow_ = c.time().value() + writeInterval_;
+  out_ = std::make_unique<std::ofstream>(outputDir() / "waterGauge.dat");
+  std::ostream& os = *out_;
+  os << std::setprecision(12);
+  os << "# waterGauge: the depth above " << vectorText(foot_) << " along " << vectorText(up_) << ", from the fluid in "
+     << (dim == 2 ? "a strip " : "a square ") << width_ << " m wide (" << width_ / l0 << " l0)\n";
+  os << "# h: the depth from the fluid's volume (each particle's l0 cell, the part inside the footprint); hTop: the "
+        "top of the highest particle; particles: in the footprint\n";
+  os << "# Time h hTop particles\n";
+  sample();
+  os << c.time().timeName() << ' ' << depth_ << ' ' << top_ << ' ' << count_ << '\n';
+  os.flush();
+}
+
+std::vector<KeywordInfo> WaterGauge::keywords() {
+  return {positionKw.info(), upKw.info(), widthKw.info(), fluidTypesKw.info(), writeIntervalKw.info()};
+}
+
+void WaterGauge::sample() {
+  const ParticleSet& p = case_.particles();
+  const int dim = p.dimension();
+  const scalar l0 = case_.particleSpacing();
+  const auto& x = p.positions();
+  const auto& type = p.types();
+  const scalar reach = width_ / 2 + l0 / 2;
+  scalar volume = 0, top = 0;
+  label count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : volume, count) reduction(max : top)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const label t = type[i];
+    if (t < 0 || static_cast<std::size_t>(t) >= fluidType_.size() || !fluidType_[t]) continue;
+    const Vec3 d = x[i] - foot_;
+    const scalar a = d.dot(across1_), b = dim == 3 ? d.dot(across2_) : 0;
+    if (std::abs(a) >= reach || std::abs(b) >= reach) continue;
+    const scalar h = d.dot(up_);
+    if (h < 0) continue;  // below the foot: not over this floor
+    const scalar share = overlap(a, l0, width_) * (dim == 3 ? overlap(b, l0, width_) : 1);
+    if (!(share > 0)) continue;
+    volume += share * l0;
+    ++count;
+    top = std::max(top, h + l0 / 2);
+  }
+  depth_ = volume / (dim == 3 ? width_ * width_ : width_);
+  top_ = top;
+  count_ = count;
+}
+
+void WaterGauge::execute() {
+  const Time& time = case_.time();
+  const scalar t = time.value();
+  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  sample();
+  *out_ << time.timeName() << ' ' << depth_ << ' ' << top_ << ' ' << count_ << '\n';
+  if (writeInterval_ > 0)
+    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
+  if (flush_.due()) out_->flush();
+}
+
+SPUME_REGISTER(FunctionObject, WaterGauge, "waterGauge",
+               "water depth at a station from the fluid's volume (a flying sheet is not the level)")
+
+}  // namespace Spume
