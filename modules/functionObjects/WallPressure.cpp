@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "WallExtrapolation.hpp"
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
@@ -234,7 +235,8 @@ void WallPressure::sample() {
   scalar sum = 0;
   label wet = 0;
   for (const Vec3& q : points_) {
-    scalar wSum = 0, wp = 0, best = l02;
+    WallExtrapolation e;
+    scalar best = l02;
     std::size_t nearest = n;
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t i = static_cast<std::size_t>(inBox_[c]);
@@ -247,21 +249,17 @@ void WallPressure::sample() {
       }
       if (r2 >= r2max || !isType(fluidType_, type[i])) continue;
       const scalar s = std::sqrt(r2) * invR, a = 1 - s;
-      const scalar w = a * a * a * a * (1 + 4 * s);
-      wSum += w;
-      if (!fromWall_) {
-        wp += w * (pr[i] + (rho ? (*rho)[i] : rho_) * g_.dot(d));
-        used_[c] = 1;
-      }
+      e.add(a * a * a * a * (1 + 4 * s), pr[i], rho ? (*rho)[i] : rho_, g_, d);
+      if (!fromWall_) used_[c] = 1;
     }
-    if (!(wSum > 0)) continue;  // dry: reads 0
+    if (!e.wet()) continue;  // dry: reads 0
     ++wet;
     if (fromWall_) {
       if (nearest == n) continue;
       sum += pr[static_cast<std::size_t>(inBox_[nearest])];
       used_[nearest] = 1;
     } else {
-      sum += wp / wSum;
+      sum += e.pressure();
     }
   }
   const scalar np = static_cast<scalar>(points_.size());

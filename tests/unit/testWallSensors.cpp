@@ -325,3 +325,85 @@ TEST_F(WallSensors, WaterGaugeIn3DAndItsErrors) {
   auto up = make(noG, "up", "type waterGauge; position (0.5 0 0.5); up (0 1 0);");
   EXPECT_NEAR(lastRow(noG, *up, "waterGauge.dat")[1], H, 1e-12);
 }
+
+namespace {
+
+// Water [0, 1] x [0, H] in a tank: a floor 4 layers deep under x in
+// [-0.4, 1.4] and walls 4 layers thick (2 wall, 2 dummy) up to y = 1.4, the
+// lattice of spacing l0 continued; p = rho g (H - y) everywhere, U = (gamma
+// y, 0, 0) in the fluid, 0 in the walls.
+void closedTankScene(Case& c, scalar gamma) {
+  c.setParticleSpacing(l0);
+  c.particles() = ParticleSet(2);
+  ParticleSet& p = c.particles();
+  p.setTypeNames({"fluid", "wall", "dummy"});
+  for (int i = -4; i < 14; ++i) {
+    for (int j = -4; j < 14; ++j) {
+      const Vec3 x((i + 0.5) * l0, (j + 0.5) * l0, 0);
+      const int depth = std::max({-1 - i, i - 10, -1 - j});  // layers into the solid, from 0
+      if (depth >= 0)
+        add(p, x, depth < 2 ? "wall" : "dummy");
+      else if (j < 10)
+        add(p, x, "fluid");
+    }
+  }
+  auto& pr = p.addField<scalar>("p", 0);
+  auto& U = p.addField<Vec3>("U", Vec3::Zero());
+  const label fluid = p.findType("fluid");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    pr[i] = hydrostatic(p.positions()[i].y());
+    if (p.types()[i] == fluid) U[i] = Vec3(gamma * p.positions()[i].y(), 0, 0);
+  }
+}
+
+}  // namespace
+
+// At rest the walls carry the water's weight, rho g H per metre of floor, and
+// the side wall rho g H^2 / 2 at H / 3 above the floor. The pair sum is a
+// discrete surface integral, off at the corners, where the lattice's kernel
+// sums are one-sided in two directions: 0.26 % low in both forces and 0.7 %
+// in the moment here.
+TEST_F(WallSensors, ForcesOfAHydrostaticTankAreItsWeightAndTheSideWallsLoad) {
+  Case c(freshCaseDir("forces", 2));
+  closedTankScene(c, 0);
+  for (const char* from : {"fluid", "wallParticles"}) {
+    SCOPED_TRACE(from);
+    const std::string f = std::string(" pressureFrom ") + from + ";";
+    auto all = make(c, std::string("all_") + from, "type forces;" + f);
+    auto right = make(c, std::string("right_") + from, "type forces; box ((1 -1 0) (2 2 0)); CofR (1 0 0);" + f);
+    const auto a = lastRow(c, *all, "forces.dat");
+    const auto r = lastRow(c, *right, "forces.dat");
+    ASSERT_EQ(a.size(), 13u);
+    ASSERT_EQ(r.size(), 13u);
+    const scalar weight = rho * g * H * 1.0;
+    EXPECT_NEAR(a[1], 0, 1e-9 * weight);  // the side walls' loads cancel
+    EXPECT_NEAR(a[2], -weight, 0.005 * weight);
+    EXPECT_NEAR(r[1], rho * g * H * H / 2, 0.005 * rho * g * H * H / 2);
+    EXPECT_NEAR(r[9], -rho * g * H * H * H / 6, 0.015 * rho * g * H * H * H / 6);  // M_z about the foot
+    for (int k = 4; k <= 6; ++k) EXPECT_EQ(a[k], 0);                               // nu = 0 here
+  }
+}
+
+// A shear flow U = gamma y over the floor drags it with mu gamma per metre.
+// The wall's velocity is Adami's mirror of the fluid's kernel average, not
+// the profile continued exactly: the reading is 3.4 % low.
+TEST_F(WallSensors, ForcesOfAShearFlowDragTheFloor) {
+  const fs::path dir = freshCaseDir("shear", 2);
+  std::ofstream(dir / "constant" / "physicalProperties") << "rho " << rho << ";\nnu 1e-3;\ng (0 -" << g << " 0);\n";
+  Case c(dir);
+  const scalar gamma = 2;
+  closedTankScene(c, gamma);
+  auto floor = make(c, "floor", "type forces; box ((-1 -1 0) (2 0 0));");
+  const auto r = lastRow(c, *floor, "forces.dat");
+  const scalar mu = rho * 1e-3;
+  EXPECT_NEAR(r[4], mu * gamma * 1.0, 0.05 * mu * gamma);
+}
+
+TEST_F(WallSensors, BadForcesAreLocatedErrors) {
+  Case c(freshCaseDir("badForces", 2));
+  closedTankScene(c, 0);
+  expectIOError(c, "type forces;\nbox ((0 0 0));\n", 2, "two corners");
+  expectIOError(c, "type forces;\nparticleTypes (wall fluid);\n", 2, "both in the set and the fluid");
+  expectIOError(c, "type forces;\nparticleTypes (wal);\n", 2, "unknown particle type 'wal'");
+  expectIOError(c, "type forces;\nkernel { type mps; }\n", 2, "no gradient");
+}

@@ -1,0 +1,249 @@
+#include "Forces.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "WallExtrapolation.hpp"
+#include "dictionary/Keyword.hpp"
+#include "models/PhysicalProperties.hpp"
+#include "solver/ParticleSolver.hpp"
+
+namespace Spume {
+
+namespace {
+
+const Keyword<std::vector<word>> typesKw{
+    "particleTypes", {"wall", "dummy"}, "-", "the types of the set's particles (the solid's whole depth)"};
+const auto boxKw = Keyword<std::vector<Vec3>>::computed("box", "everywhere", "m",
+                                                        "((min) (max)): only the set's particles inside this box");
+const Keyword<Vec3> cofrKw{"CofR", Vec3::Zero(), "m", "the point the moments are about"};
+const Keyword<std::vector<word>> fluidTypesKw{"fluidTypes", {"fluid"}, "-", "the particle types that are the fluid"};
+const Keyword<word> fromKw{"pressureFrom",
+                           "auto",
+                           "the set's pressure: wallParticles (the solved pressure of wallTypes) | fluid "
+                           "(extrapolated, Adami et al. 2012) | auto (wallParticles where the solver solves it)",
+                           {"auto", "wallParticles", "fluid"}};
+const Keyword<std::vector<word>> wallTypesKw{
+    "wallTypes", {"wall"}, "-", "pressureFrom wallParticles: the types whose pressure is solved"};
+const Keyword<scalar> writeIntervalKw{"writeInterval", 0, "s", "a row this often (0: every step)",
+                                      Range::nonNegative()};
+
+[[noreturn]] void badEntry(const Dictionary& dict, const char* key, const std::string& message) {
+  if (const Entry* e = key ? dict.findEntry(key) : nullptr) throw FatalIOError("forces: " + message, *e);
+  throw FatalIOError("forces: " + message, dict);
+}
+
+std::vector<char> typeFlags(const ParticleSet& p, const std::vector<word>& names, const Dictionary& dict,
+                            const char* key) {
+  std::vector<char> flags(p.typeNames().size(), 0);
+  for (const auto& t : names) {
+    const label k = p.findType(t);
+    if (k >= 0) {
+      flags[k] = 1;
+      continue;
+    }
+    if (!dict.found(key)) continue;
+    std::string msg = "unknown particle type '" + t + "' in " + key + "; the case has:";
+    for (const auto& n : p.typeNames()) msg += " " + n;
+    badEntry(dict, key, msg);
+  }
+  return flags;
+}
+
+bool isType(const std::vector<char>& flags, label t) {
+  return t >= 0 && static_cast<std::size_t>(t) < flags.size() && flags[t];
+}
+
+void writeVector(std::ostream& os, const Vec3& v) { os << ' ' << v[0] << ' ' << v[1] << ' ' << v[2]; }
+
+}  // namespace
+
+Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
+    : FunctionObject(name, dict, c), cofr_(cofrKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+  const ParticleSet& p = c.particles();
+  const int dim = p.dimension();
+  const scalar l0 = c.particleSpacing();
+  if (!(l0 > 0)) badEntry(dict, nullptr, "the particle spacing l0 is unknown (not in the initial state)");
+
+  setType_ = typeFlags(p, typesKw.read(dict), dict, "particleTypes");
+  fluidType_ = typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes");
+  for (std::size_t t = 0; t < setType_.size(); ++t)
+    if (setType_[t] && fluidType_[t])
+      badEntry(dict, "particleTypes", "type '" + p.typeNames()[t] + "' is both in the set and the fluid");
+  if (dict.found("box")) {
+    const auto corners = boxKw.read(dict, {});
+    if (corners.size() != 2) badEntry(dict, "box", "box takes two corners ((min) (max))");
+    boxMin_ = corners[0].cwiseMin(corners[1]);
+    boxMax_ = corners[0].cwiseMax(corners[1]);
+    hasBox_ = true;
+  }
+  const word from = fromKw.read(dict);
+  const ParticleSolver* solver = c.solver();
+  const bool fromWall = from == "wallParticles" || (from == "auto" && solver && solver->solvesWallPressure());
+  solvedType_ =
+      fromWall ? typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes") : std::vector<char>(p.typeNames().size(), 0);
+
+  if (c.hasDict("constant/physicalProperties")) {
+    const PhysicalProperties props(c.dict("constant/physicalProperties"));
+    g_ = props.g;
+    rho_ = props.rho;
+    nu_ = props.nu;
+  }
+  if (!(rho_ > 0) && !p.hasField("rho"))
+    badEntry(dict, nullptr, "the fluid's density is unknown: no rho field and no constant/physicalProperties rho");
+  if (!p.hasField("p")) badEntry(dict, nullptr, "the particles have no pressure field p");
+
+  const Dictionary kernelDict =
+      dict.found("kernel") ? dict.subDict("kernel") : Dictionary::fromString("type wendlandC2; h 1.5;", dict.name());
+  kernel_ = Kernel::New(kernelDict, dim, l0);
+  if (!kernel_->hasGradient()) badEntry(dict, "kernel", "the kernel has no gradient");
+  eta2_ = 0.0025 * kernel_->radius() * kernel_->radius();
+  search_ = std::make_unique<NeighbourSearch>(dim, kernel_->radius());
+
+  nextRow_ = c.time().value() + writeInterval_;
+  out_ = std::make_unique<std::ofstream>(outputDir() / "forces.dat");
+  std::ostream& os = *out_;
+  os << std::setprecision(12);
+  os << "# forces: on the particles of types (";
+  const auto types = typesKw.read(dict);
+  for (std::size_t k = 0; k < types.size(); ++k) os << (k ? " " : "") << types[k];
+  os << ")";
+  if (hasBox_) os << " in the box (" << boxMin_.transpose() << ") (" << boxMax_.transpose() << ")";
+  os << ", from the fluid; moments about (" << cofr_.transpose() << ")" << (dim == 2 ? ", per m of depth" : "")
+     << "\n# the set's pressure: "
+     << (fromWall ? "the solved pressure of its wall particles (others extrapolated)"
+                  : "the fluid's, extrapolated (Adami et al. 2012)")
+     << "; kernel support " << kernel_->radius() << " m\n";
+  os << "# Time Fp_x Fp_y Fp_z Fv_x Fv_y Fv_z Mp_x Mp_y Mp_z Mv_x Mv_y Mv_z\n";
+  os.flush();
+}
+
+Forces::~Forces() = default;
+
+std::vector<KeywordInfo> Forces::keywords() {
+  return {typesKw.info(),
+          boxKw.info(),
+          cofrKw.info(),
+          fluidTypesKw.info(),
+          fromKw.info(),
+          wallTypesKw.info(),
+          writeIntervalKw.info(),
+          {"kernel", "{ type wendlandC2; h 1.5; }", "-", "the pair forces' kernel (spumeInfo -family kernel)", ""}};
+}
+
+void Forces::compute() {
+  const ParticleSet& p = case_.particles();
+  const int dim = p.dimension();
+  const auto& x = p.positions();
+  const auto& type = p.types();
+  const auto& pr = p.field<scalar>("p");
+  const std::vector<scalar>* rhoField = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
+  const std::vector<Vec3>* U = p.hasField("U") ? &p.field<Vec3>("U") : nullptr;
+  const scalar R = kernel_->radius();
+
+  // The set, and the fluid within R of the set's bounding box.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
+  auto inSet = [&](std::size_t i) {
+    if (!isType(setType_, type[i])) return false;
+    if (!hasBox_) return true;
+    for (int d = 0; d < dim; ++d)
+      if (x[i][d] < boxMin_[d] || x[i][d] > boxMax_[d]) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!inSet(i)) continue;
+    lo = lo.cwiseMin(x[i]);
+    hi = hi.cwiseMax(x[i]);
+  }
+  fp_ = fv_ = mp_ = mv_ = Vec3::Zero();
+  if (!(lo[0] <= hi[0])) return;  // an empty set
+  lo.array() -= R;
+  hi.array() += R;
+  local_.clear();
+  isSet_.clear();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool s = inSet(i);
+    if (!s) {
+      if (!isType(fluidType_, type[i])) continue;
+      bool inside = true;
+      for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= lo[d] && x[i][d] <= hi[d];
+      if (!inside) continue;
+    }
+    local_.push_back(static_cast<label>(i));
+    isSet_.push_back(s ? 1 : 0);
+  }
+  xLocal_.resize(local_.size());
+  for (std::size_t k = 0; k < local_.size(); ++k) xLocal_[k] = x[static_cast<std::size_t>(local_[k])];
+  search_->build(xLocal_, list_, isSet_);
+
+  const scalar l0 = case_.particleSpacing();
+  const scalar V = dim == 2 ? l0 * l0 : l0 * l0 * l0;
+  for (std::size_t a = 0; a < local_.size(); ++a) {
+    if (!isSet_[a] || list_.begin(a) == list_.end(a)) continue;
+    const std::size_t s = static_cast<std::size_t>(local_[a]);
+    // The set particle's pressure (solved, or the fluid's extrapolated) and
+    // its no-slip velocity, mirrored about its own: 2 U_s - the fluid's
+    // Shepard average around s (Adami et al. 2012, eq. 22-23).
+    WallExtrapolation e;
+    Vec3 uf = Vec3::Zero();
+    for (std::size_t k = list_.begin(a); k < list_.end(a); ++k) {
+      const std::size_t f = static_cast<std::size_t>(local_[static_cast<std::size_t>(list_.j[k])]);
+      if (!isType(fluidType_, type[f])) continue;
+      const scalar w = kernel_->w(list_.dist[k]);
+      e.add(w, pr[f], rhoField ? (*rhoField)[f] : rho_, g_, -list_.rij[k]);
+      if (U) uf += w * (*U)[f];
+    }
+    if (!e.wet()) continue;
+    const scalar ps = isType(solvedType_, type[s]) ? pr[s] : e.pressure();
+    const Vec3 us = U ? Vec3(2 * (*U)[s] - uf / e.wSum) : Vec3::Zero();
+    Vec3 fpS = Vec3::Zero(), fvS = Vec3::Zero();
+    for (std::size_t k = list_.begin(a); k < list_.end(a); ++k) {
+      const std::size_t f = static_cast<std::size_t>(local_[static_cast<std::size_t>(list_.j[k])]);
+      if (!isType(fluidType_, type[f])) continue;
+      const scalar r = list_.dist[k];
+      if (!(r > 0)) continue;
+      const Vec3 xsf = -list_.rij[k];  // x_s - x_f
+      const Vec3 gradW = kernel_->dwdr(r) / r * xsf;
+      fpS -= V * V * (pr[f] + ps) * gradW;
+      if (nu_ > 0 && U) {
+        const scalar rhoF = rhoField ? (*rhoField)[f] : rho_;
+        fvS += V * V * 2 * rhoF * nu_ * xsf.dot(gradW) / (r * r + eta2_) * (us - (*U)[f]);
+      }
+    }
+    fp_ += fpS;
+    fv_ += fvS;
+    const Vec3 arm = x[s] - cofr_;
+    mp_ += arm.cross(fpS);
+    mv_ += arm.cross(fvS);
+  }
+  if (dim == 2) {
+    fp_[2] = fv_[2] = 0;
+    mp_[0] = mp_[1] = mv_[0] = mv_[1] = 0;
+  }
+}
+
+void Forces::execute() {
+  const Time& time = case_.time();
+  const scalar t = time.value();
+  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  compute();
+  std::ostream& os = *out_;
+  os << time.timeName();
+  writeVector(os, fp_);
+  writeVector(os, fv_);
+  writeVector(os, mp_);
+  writeVector(os, mv_);
+  os << '\n';
+  if (writeInterval_ > 0)
+    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
+  if (flush_.due()) out_->flush();
+}
+
+SPUME_REGISTER(FunctionObject, Forces, "forces",
+               "force and moment of the fluid on a set of solid particles: pressure and viscous parts")
+
+}  // namespace Spume
