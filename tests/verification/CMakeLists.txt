@@ -49,3 +49,34 @@ foreach(method mps wcsph)
 endforeach()
 set_tests_properties(mpsHydrostatic2D PROPERTIES LABELS "verification")
 set_tests_properties(wcsphHydrostatic2D PROPERTIES LABELS "verification")
+# The tutorial has Adami's boundary; its wall sensors with the dynamic one.
+add_test(NAME wcsphHydrostatic2D.dynamicBoundary COMMAND verifyHydrostatic wcsph -boundary dynamic)
+set_tests_properties(wcsphHydrostatic2D.dynamicBoundary PROPERTIES
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
+  RUN_SERIAL TRUE TIMEOUT 1800 LABELS "verification")
+
+# The MARIN dam break: the pressure at sensor P1 against Buchner (2002). H/40
+# in CI (wcsph about 65 s, mps about 45 s at 2 threads), H/80 long. -require
+# names the figures each method meets today; verifyMarin reports all four.
+add_executable(verifyMarin verifyMarin.cpp)
+target_link_libraries(verifyMarin PRIVATE spumeCore)
+target_compile_definitions(verifyMarin PRIVATE
+  SPUME_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  SPUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPUME_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set(SPUME_MARIN_REQUIRE_wcsph "impact,plateau,sampling")
+set(SPUME_MARIN_REQUIRE_mps "impact,sampling")
+foreach(method mps wcsph)
+  foreach(res 40 80)
+    set(name ${method}MarinDamBreak2D.HOver${res})
+    add_test(NAME ${name} COMMAND verifyMarin ${method} ${res} -require ${SPUME_MARIN_REQUIRE_${method}})
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
+      RUN_SERIAL TRUE TIMEOUT 3600)
+    if(res EQUAL 40)
+      set_tests_properties(${name} PROPERTIES LABELS "verification")
+    else()
+      set_tests_properties(${name} PROPERTIES LABELS "verification;long")
+    endif()
+  endforeach()
+endforeach()

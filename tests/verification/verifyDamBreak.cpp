@@ -27,11 +27,16 @@
 #include <string>
 #include <vector>
 
+#include "Curves.hpp"
 #include "RunCase.hpp"
 #include "dictionary/Dictionary.hpp"
 
 namespace fs = std::filesystem;
-using Curve = std::vector<std::pair<double, double>>;
+using verification::Curve;
+using verification::interpolate;
+using verification::lastValue;
+using verification::median;
+using verification::readColumns;
 
 namespace {
 
@@ -40,30 +45,6 @@ constexpr double a = 0.05715;  // column width, 2.25 in
 // a/20 to a/80 runs (periods of 1e-4 s to 1e-3 s), short against the draining
 // of the column (0.1 s).
 constexpr double noiseWindow = 0.01;
-
-Curve readColumns(const fs::path& file, char sep, int tCol, int zCol) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  Curve c;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#' || !(std::isdigit(line[0]) || line[0] == '-' || line[0] == '.')) continue;
-    std::replace(line.begin(), line.end(), sep, ' ');
-    std::istringstream ss(line);
-    std::vector<double> v;
-    for (std::string w; ss >> w;) v.push_back(w == "nan" ? NAN : std::stod(w));
-    if (static_cast<int>(v.size()) > std::max(tCol, zCol) && std::isfinite(v[zCol])) c.emplace_back(v[tCol], v[zCol]);
-  }
-  return c;
-}
-
-double interpolate(const Curve& c, double t) {
-  if (c.empty() || t < c.front().first || t > c.back().first) return NAN;
-  auto it = std::lower_bound(c.begin(), c.end(), std::make_pair(t, -1e300));
-  if (it == c.begin()) return it->second;
-  auto prev = it - 1;
-  const double f = (t - prev->first) / (it->first - prev->first);
-  return prev->second + f * (it->second - prev->second);
-}
 
 double maxError(const Curve& sim, const Curve& exp, double shift) {
   double e = 0;
@@ -109,22 +90,6 @@ double movingAverageNoise(const Curve& f, double window) {
     ++count;
   }
   return count ? std::sqrt(ss / static_cast<double>(count)) : NAN;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// The text after `prefix` on the last line of `file` that starts with it.
-std::string lastValue(const fs::path& file, const std::string& prefix) {
-  std::ifstream in(file);
-  std::string value = "nan";
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind(prefix, 0) == 0) value = line.substr(prefix.size());
-  return value;
 }
 
 }  // namespace
@@ -203,12 +168,7 @@ int main(int argc, char** argv) {
     const double speedErr = std::abs(speedSim - speedExp) / speedExp;
     const fs::path runLog = c / "log.spumeRun";
     const std::string steps = lastValue(runLog, "Steps: "), msPerStep = lastValue(runLog, "Time per step: ");
-    std::vector<double> dts;
-    {
-      std::ifstream log(runLog);
-      for (std::string line; std::getline(log, line);)
-        if (line.rfind("deltaT = ", 0) == 0) dts.push_back(std::stod(line.substr(9)));
-    }
+    const std::vector<double> dts = verification::stepSizes(runLog);
     const std::string start = lastValue(runLog, "Starting from time ");
     const auto comma = start.rfind(", ");
     const std::string particles =

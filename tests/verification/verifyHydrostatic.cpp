@@ -8,10 +8,15 @@
 // the instantaneous error, relative to rho g H (the issue's wording: "within
 // 3% of rho g H") and, in brackets, to the local rho g (H - y) (a stricter
 // reading, reported, not asserted). Criteria: mean within 3% and
-// instantaneous RMS within 8% of rho g H at every probe. Exit status 0 when
-// all hold.
+// instantaneous RMS within 8% of rho g H at every probe.
 //
-// usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-keep]
+// The tutorial's wallPressure sensors (issue 16), over the same window: the
+// time mean of their rows (each the mean since the previous row) against
+// rho g (H - y) at the sensor's centre, y its height above the floor, within
+// 2% of rho g H (and, in brackets, relative to rho g (H - y), reported).
+// Exit status 0 when all hold.
+//
+// usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-keep]
 #include <unistd.h>
 
 #include <cmath>
@@ -29,6 +34,7 @@ namespace {
 
 constexpr double window = 0.25;  // s averaged at the end of the run
 constexpr double meanLimit = 0.03, rmsLimit = 0.08;
+constexpr double sensorLimit = 0.02;
 
 // Rows of the probes file: time, then one value per probe.
 std::vector<std::vector<double>> readRows(const fs::path& file) {
@@ -49,17 +55,19 @@ std::vector<std::vector<double>> readRows(const fs::path& file) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-keep]\n";
+    std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-keep]\n";
     return 2;
   }
   const std::string method = argv[1];
   const std::string tutorialMethod = method == "wcsph" ? "sph" : method;
-  std::string endTime;
+  std::string endTime, boundary;
   bool keep = false;
   for (int i = 2; i < argc; ++i) {
     const std::string option = argv[i];
     if (option == "-endTime" && i + 1 < argc)
       endTime = argv[++i];
+    else if (option == "-boundary" && i + 1 < argc)
+      boundary = argv[++i];
     else if (option == "-keep")
       keep = true;
     else {
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
     fs::remove_all(c / "postProcessing");
     if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);
     if (method != tutorialMethod) Spume::setEntryInFile(c / "system" / "controlDict", "solver", method);
+    if (!boundary.empty()) Spume::setEntryInFile(c / "system" / "schemes", "boundary/type", boundary);
 
     const double wall = verification::generateAndRun(c);
 
@@ -99,8 +108,8 @@ int main(int argc, char** argv) {
       for (std::string line; std::getline(log, line);)
         if (line.rfind("Steps: ", 0) == 0) steps = line.substr(7);
     }
-    std::printf("hydrostatic 2D, %s: H = %g m, end time %g s, %s steps, wall %.1f s\n", method.c_str(), H, tEnd,
-                steps.c_str(), wall);
+    std::printf("hydrostatic 2D, %s%s%s: H = %g m, end time %g s, %s steps, wall %.1f s\n", method.c_str(),
+                boundary.empty() ? "" : ", boundary ", boundary.c_str(), H, tEnd, steps.c_str(), wall);
     std::printf(
         "  over the last %g s: mean error and instantaneous RMS error, relative to rho g H "
         "[to rho g (H - y)]; limits %g%% and %g%% of rho g H\n",
@@ -123,6 +132,32 @@ int main(int argc, char** argv) {
       std::printf("  probe %zu y = %-6g p = %7.1f Pa: mean %+6.2f%% [%+6.2f%%], rms %6.2f%% [%6.2f%%]  %s\n", k, y,
                   exact, 100 * mean / scale, 100 * mean / exact, 100 * rms / scale, 100 * rms / exact,
                   pass ? "ok" : "FAIL");
+    }
+    int sensors = 0;
+    for (const auto& e : control.subDict("functions").entries()) {
+      if (!e->isDict() || e->dict().get<std::string>("type") != "wallPressure") continue;
+      ++sensors;
+      const double y = e->dict().get<Spume::Vec3>("centre")[1] - bottom, exact = rho * g * (H - y);
+      const auto sensorRows = readRows(c / "postProcessing" / e->keyword() / "0" / "wallPressure.dat");
+      double integral = 0, span = 0;
+      for (std::size_t r = 1; r < sensorRows.size(); ++r) {
+        if (sensorRows[r][0] <= tEnd - window) continue;
+        const double dt = sensorRows[r][0] - sensorRows[r - 1][0];
+        integral += sensorRows[r][1] * dt;
+        span += dt;
+      }
+      const double mean = span > 0 ? integral / span : NAN;
+      const double scale = rho * g * H;
+      const bool pass = std::abs(mean - exact) <= sensorLimit * scale;
+      ok = ok && pass;
+      std::printf(
+          "  wallPressure %-8s y = %-6g p = %7.1f Pa: time mean %7.1f Pa, %+6.2f%% [%+6.2f%%] (limit %g%%)  %s\n",
+          e->keyword().c_str(), y, exact, mean, 100 * (mean - exact) / scale, 100 * (mean - exact) / exact,
+          100 * sensorLimit, pass ? "ok" : "FAIL");
+    }
+    if (sensors == 0) {
+      std::printf("  no wallPressure sensor in the tutorial\n");
+      ok = false;
     }
     std::printf("%s\n", ok ? "PASS" : "FAIL");
     if (ok && !keep)
