@@ -34,7 +34,7 @@ foreach(res 20 40 80)
     RUN_SERIAL TRUE TIMEOUT 3600 LABELS "verification;long")
 endforeach()
 
-# Water at rest: the probes' pressure against rho g (H - y). Both in CI: mps
+# Water at rest: the probes' and wall sensors' pressure against rho g (H - y). In CI: mps
 # about 5 s, wcsph (acoustic step, Verlet pair list) about 22 s at one thread.
 add_executable(verifyHydrostatic verifyHydrostatic.cpp)
 target_link_libraries(verifyHydrostatic PRIVATE spumeCore)

@@ -10,6 +10,14 @@
 // of the step. The coefficients are dynamic: the compensation grows with the
 // density error and its rate, and vanishes for an exactly incompressible
 // state, so it needs no tuning.
+//
+// Near rest both coefficients are tiny, and so is the compensation: on the
+// hydrostatic tank the drift of the higherOrder source (see there) is not
+// held, and the run diverges at 0.27 s (0.57 s with periodic sides); with
+// the higher-order Laplacian it runs to 1 s but the water does not come to
+// rest (0.08-0.1 m/s). It is stable in the channel flows (tests/cases/
+// poiseuilleMps2D, taylorCouetteMps2D), where the walls are full of fluid
+// and there is no free surface at a wall.
 #include <cmath>
 
 #include "MpsOptions.hpp"

@@ -4,6 +4,13 @@
 // pressure smooth; the number-density term, weighted by gamma (0.01 to 0.05
 // in the paper), keeps the density from drifting. n^k is the number density at
 // the start of the step.
+//
+// On the hydrostatic tank it diverges at 0.15-0.19 s for gamma 0.01 to 0.2,
+// at the free-surface particle next to a side wall (see higherOrder). With
+// periodic sides (gamma 0.05) the water stays still, 2e-4 m/s, until an
+// oscillation grows from it at 0.3 s and diverges at 0.4 s (0.72 s at a
+// quarter of the time step; n* in place of n^k does not help): a mode of the
+// coupled equations that grows, not a drift.
 #include "MpsOptions.hpp"
 #include "dictionary/Keyword.hpp"
 
