@@ -154,25 +154,20 @@ WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case
   // A sensor read from wall particles must lie on them: every point within
   // l0 of a wall particle (one under each point, for a wall at rest).
   if (fromWall_) {
-    const auto& x = p.positions();
+    gather();
     const auto& type = p.types();
-    Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
-    for (const auto& q : points_) {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    std::vector<Vec3> walls;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (!isType(wallType_, type[i])) continue;
-      const Vec3 d = (x[i] - lo.cwiseMax(x[i].cwiseMin(hi))).cwiseAbs();
-      if (d.head(dim).maxCoeff() <= l0) walls.push_back(x[i]);
-    }
-    for (const Vec3& q : points_) {
+    const scalar l02 = l0 * l0;
+    for (std::size_t k = 0; k < points_.size(); ++k) {
+      const std::size_t a = inBox_.size() + k;
       bool near = false;
-      for (std::size_t k = 0; k < walls.size() && !near; ++k) near = (walls[k] - q).head(dim).squaredNorm() <= l0 * l0;
+      for (std::size_t m = list_.begin(a); m < list_.end(a) && !near; ++m) {
+        const std::size_t c = static_cast<std::size_t>(list_.j[m]);
+        near = c < inBox_.size() && isType(wallType_, type[static_cast<std::size_t>(inBox_[c])]) &&
+               list_.dist[m] * list_.dist[m] <= l02;
+      }
       if (!near)
         badEntry(dict, "centre",
-                 "no wall particle within l0 of the sensor's point " + vectorText(q) +
+                 "no wall particle within l0 of the sensor's point " + vectorText(points_[k]) +
                      ": the sensor must lie on the wall's surface (pressureFrom wallParticles)");
     }
   }
@@ -205,21 +200,22 @@ std::vector<KeywordInfo> WallPressure::keywords() {
           fluidTypesKw.info(), wallTypesKw.info(), writeIntervalKw.info()};
 }
 
-void WallPressure::sample() {
+// The particles within reach of the sensor's points (inBox_), and each
+// point's neighbours among them: a search over those particles and the
+// points, with rows for the points only (the points come after the
+// particles in the search).
+void WallPressure::gather() {
   const ParticleSet& p = case_.particles();
   const int dim = p.dimension();
   const auto& x = p.positions();
-  const auto& type = p.types();
-  const auto& pr = p.field<scalar>("p");
-  const std::vector<scalar>* rho = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
-
+  const scalar reach = std::max(radius_, case_.particleSpacing());
   Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
   for (const auto& q : points_) {
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
-  lo.array() -= radius_;
-  hi.array() += radius_;
+  lo.array() -= reach;
+  hi.array() += reach;
   static_assert(sizeof(Vec3) == 3 * sizeof(scalar));
   const scalar* xs = x.empty() ? nullptr : x[0].data();
   const scalar lz = dim == 3 ? lo[2] : -std::numeric_limits<scalar>::infinity();
@@ -228,28 +224,48 @@ void WallPressure::sample() {
     const scalar px = xs[3 * i], py = xs[3 * i + 1], pz = dim == 3 ? xs[3 * i + 2] : 0;
     return (px >= lo[0]) & (px <= hi[0]) & (py >= lo[1]) & (py <= hi[1]) & (pz >= lz) & (pz <= hz);
   });
+  inBox_.resize(n);
+  searchX_.resize(n + points_.size());
+  needsRow_.assign(n + points_.size(), 0);
+  for (std::size_t c = 0; c < n; ++c) searchX_[c] = x[static_cast<std::size_t>(inBox_[c])];
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    searchX_[n + k] = points_[k];
+    needsRow_[n + k] = 1;
+  }
+  if (!search_) search_ = std::make_unique<NeighbourSearch>(dim, reach);
+  search_->build(searchX_, list_, needsRow_);
+}
+
+void WallPressure::sample() {
+  const ParticleSet& p = case_.particles();
+  const auto& type = p.types();
+  const auto& pr = p.field<scalar>("p");
+  const std::vector<scalar>* rho = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
+  gather();
+  const std::size_t n = inBox_.size();
   used_.assign(n, 0);
 
-  const scalar r2max = radius_ * radius_, invR = 1 / radius_;
+  const scalar invR = 1 / radius_;
   const scalar l02 = case_.particleSpacing() * case_.particleSpacing();
   scalar sum = 0;
   label wet = 0;
-  for (const Vec3& q : points_) {
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    const std::size_t a = n + k;
     WallExtrapolation e;
     scalar best = l02;
     std::size_t nearest = n;
-    for (std::size_t c = 0; c < n; ++c) {
+    for (std::size_t m = list_.begin(a); m < list_.end(a); ++m) {
+      const std::size_t c = static_cast<std::size_t>(list_.j[m]);
+      if (c >= n) continue;  // another sample point
       const std::size_t i = static_cast<std::size_t>(inBox_[c]);
-      const Vec3 d = q - x[i];
-      scalar r2 = d[0] * d[0] + d[1] * d[1];
-      if (dim == 3) r2 += d[2] * d[2];
-      if (fromWall_ && isType(wallType_, type[i]) && r2 <= best) {
-        best = r2;
+      const scalar r = list_.dist[m];
+      if (fromWall_ && isType(wallType_, type[i]) && r * r <= best) {
+        best = r * r;
         nearest = c;
       }
-      if (r2 >= r2max || !isType(fluidType_, type[i])) continue;
-      const scalar s = std::sqrt(r2) * invR, a = 1 - s;
-      e.add(a * a * a * a * (1 + 4 * s), pr[i], rho ? (*rho)[i] : rho_, g_, d);
+      if (r >= radius_ || !isType(fluidType_, type[i])) continue;
+      const scalar s = r * invR, w = 1 - s;
+      e.add(w * w * w * w * (1 + 4 * s), pr[i], rho ? (*rho)[i] : rho_, g_, -list_.rij[m]);
       if (!fromWall_) used_[c] = 1;
     }
     if (!e.wet()) continue;  // dry: reads 0

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "FlushClock.hpp"
+#include "particles/NeighbourSearch.hpp"
 #include "solver/FunctionObject.hpp"
 
 namespace Spume {
@@ -66,6 +67,7 @@ class WallPressure final : public FunctionObject {
   bool fromWallParticles() const { return fromWall_; }
 
  private:
+  void gather();
   void sample();
 
   std::vector<Vec3> points_;
@@ -83,6 +85,10 @@ class WallPressure final : public FunctionObject {
   scalar tPrev_ = 0, pPrev_ = 0, rowStart_ = 0, integral_ = 0, nextRow_ = 0;
 
   std::vector<label> inBox_;
+  std::vector<Vec3> searchX_;
+  std::vector<unsigned char> needsRow_;
+  std::unique_ptr<NeighbourSearch> search_;
+  NeighbourList list_;
   std::vector<char> used_;
   std::unique_ptr<std::ofstream> out_;
   FlushClock flush_;
