@@ -199,7 +199,10 @@ int main(int argc, char** argv) {
 
     std::printf("MARIN dam break 2D, %s, l0 = H/%d: %s fluid particles, %s steps, median dt %.3g s, wall %.1f s\n",
                 method.c_str(), resolution, fluid.c_str(), steps.c_str(), dt, wall);
-    if (!failure.empty()) std::printf("  the run stopped: %s\n", failure.c_str());
+    if (!failure.empty()) {
+      const std::string cause = verification::lastValue(runLog, "--> FATAL ERROR: ");
+      std::printf("  the run stopped (%s): %s\n", failure.c_str(), cause.c_str());
+    }
     std::printf("  impact T (P = 0.2): %.3f vs %.3f\n", s.impact, e.impact);
     std::printf("  plateau mean P over 3 <= T <= 5: %.3f vs %.3f\n", s.plateau, e.plateau);
     std::printf("  first peak (0.01 s moving average): %.3f vs %.3f; sampled every 1 ms: %.3f\n", s.peak, e.peak,
