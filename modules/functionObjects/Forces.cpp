@@ -10,7 +10,6 @@
 #include "WallExtrapolation.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
-#include "solver/ParticleSolver.hpp"
 
 namespace Spume {
 
@@ -23,10 +22,10 @@ const auto boxKw = Keyword<std::vector<Vec3>>::computed("box", "everywhere", "m"
 const Keyword<Vec3> cofrKw{"CofR", Vec3::Zero(), "m", "the point the moments are about"};
 const Keyword<std::vector<word>> fluidTypesKw{"fluidTypes", {"fluid"}, "-", "the particle types that are the fluid"};
 const Keyword<word> fromKw{"pressureFrom",
-                           "auto",
-                           "the set's pressure: wallParticles (the solved pressure of wallTypes) | fluid "
-                           "(extrapolated, Adami et al. 2012) | auto (wallParticles where the solver solves it)",
-                           {"auto", "wallParticles", "fluid"}};
+                           "wallParticles",
+                           "the set's pressure: wallParticles (the pressure field of its wallTypes, as the solver "
+                           "sets it; other types extrapolated) | fluid (all extrapolated, Adami et al. 2012)",
+                           {"wallParticles", "fluid"}};
 const Keyword<std::vector<word>> wallTypesKw{
     "wallTypes", {"wall"}, "-", "pressureFrom wallParticles: the types whose pressure is solved"};
 const Keyword<scalar> writeIntervalKw{"writeInterval", 0, "s", "a row this often (0: every step)",
@@ -81,9 +80,7 @@ Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
     boxMax_ = corners[0].cwiseMax(corners[1]);
     hasBox_ = true;
   }
-  const word from = fromKw.read(dict);
-  const ParticleSolver* solver = c.solver();
-  const bool fromWall = from == "wallParticles" || (from == "auto" && solver && solver->solvesWallPressure());
+  const bool fromWall = fromKw.read(dict) == "wallParticles";
   solvedType_ =
       fromWall ? typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes") : std::vector<char>(p.typeNames().size(), 0);
 
@@ -115,7 +112,7 @@ Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
   if (hasBox_) os << " in the box (" << boxMin_.transpose() << ") (" << boxMax_.transpose() << ")";
   os << ", from the fluid; moments about (" << cofr_.transpose() << ")" << (dim == 2 ? ", per m of depth" : "")
      << "\n# the set's pressure: "
-     << (fromWall ? "the solved pressure of its wall particles (others extrapolated)"
+     << (fromWall ? "its wall particles' own pressure (others extrapolated)"
                   : "the fluid's, extrapolated (Adami et al. 2012)")
      << "; kernel support " << kernel_->radius() << " m\n";
   os << "# Time Fp_x Fp_y Fp_z Fv_x Fv_y Fv_z Mp_x Mp_y Mp_z Mv_x Mv_y Mv_z\n";

@@ -15,18 +15,23 @@
 // the pressure term of Monaghan 1992 and the laminar stress of Morris, Fox &
 // Zhu 1997 (J. Comput. Phys. 136, 214-226), nu and rho from
 // physicalProperties. U_s is the no-slip velocity of Adami et al. 2012
-// (eq. 22-23), 2 u_s - the kernel average of the fluid's U around s, with
-// u_s the particle's own velocity (0 at rest): the fluid's profile continued
-// into the wall, so that the pairs across the surface see the shear the fluid
-// has there. Summed
-// over a solid that fills the kernel's reach, sum_s sum_f V_s V_f grad_s W
-// is the surface integral of the normal, so F_p is the integral of p n over
-// the wetted surface, corners included, without any normal of the wall being
-// known. p_s is the wall pressure as wallPressure takes it: the solved
-// pressure of the wall particles where the solver solves it (mps with wall
-// particles; the set's particles of other types, dummy ones, are
-// extrapolated) or the fluid's, extrapolated to each s (WallExtrapolation.hpp
-// with weights W). The moment is sum_s (x_s - CofR) x F_s.
+// (eq. 22-23), 2 u_s - the kernel average of the fluid's U around s, with u_s
+// the particle's own velocity (0 at rest): the fluid's profile continued into
+// the wall, so that the pairs across the surface see the shear the fluid has
+// there.
+//
+// Summed over a solid that fills the kernel's reach, sum_s sum_f V_s V_f
+// grad_s W is the surface integral of the normal, so F_p is the integral of
+// p n over the wetted surface, corners included, without any normal of the
+// wall being known. p_s is, by default, the pressure field of the set's wall
+// particles as the solver sets it (pressureFrom wallParticles; the set's
+// particles of other types, dummy ones, are extrapolated from the fluid):
+// F_p is then the reaction of the pressure force the method's walls exert on
+// the fluid, in SPH's symmetric form, whatever keeps the fluid off the wall.
+// SPH's dynamic boundary holds it about 2 l0 off, and an extrapolated wall
+// pressure (pressureFrom fluid: every p_s the fluid's, extrapolated to s by
+// WallExtrapolation.hpp with weights W) misses most of the load there: a
+// tenth of it on the MARIN dam break. The moment is sum_s (x_s - CofR) x F_s.
 //
 // Writes postProcessing/<name>/<startTime>/forces.dat: Time, then the
 // pressure force, the viscous force, the pressure moment and the viscous
