@@ -11,7 +11,11 @@
 // - plateau: the time mean of P over 3 <= T <= 5, within 10 %;
 // - peak: the largest centred 0.01 s moving average of P before T = 4,
 //   within 15 %;
-// - sampling: that peak read from P1sampled differs from P1's by at most 1 %.
+// - sampling: the same peak from P1sampled differs from P1's by at most 1 %,
+//   both taken over the windows that start at P1sampled's rows (a window
+//   between rows would split a row of P1sampled, whose mean says nothing of
+//   how its interval was spread, and the impact's acoustic spikes are
+//   shorter than a row).
 // The moving average is taken from the time integral of the rows, each the
 // sensor's mean since the previous row, so that both sensors give it alike.
 // -require lists the figures whose failure fails the run (default all);
@@ -78,6 +82,19 @@ double peak(const Curve& I, double w, double t0, double t1) {
   return best;
 }
 
+// The largest moving average of width w over the windows [t, t + w] that
+// start at the times of `starts` with centres in [t0, t1].
+double alignedPeak(const Curve& I, const Curve& starts, double w, double t0, double t1) {
+  double best = -INFINITY;
+  for (const auto& row : starts) {
+    const double t = row.first;
+    if (t + w / 2 < t0 || t + w / 2 > t1) continue;
+    const double m = windowMean(I, t, t + w);
+    if (std::isfinite(m)) best = std::max(best, m);
+  }
+  return best;
+}
+
 // The first T at which the curve reaches `level`, linear between points.
 double firstCrossing(const Curve& c, double level) {
   for (std::size_t k = 1; k < c.size(); ++k)
@@ -107,11 +124,12 @@ Figures figures(const Curve& P, const Curve& I, double window) {
 int main(int argc, char** argv) {
   const std::string usage =
       "usage: verifyMarin <mps|wcsph> <resolution H/l0> [-require impact,plateau,peak,sampling] [-soundSpeed k]\n"
-      "                   [-keep dir] [-tutorials dir]\n"
+      "                   [-keep dir] [-tutorials dir] [-case dir]\n"
       "  -require     the figures whose failure fails the run (default: all four)\n"
       "  -soundSpeed  wcsph: c0 = k sqrt(g H) instead of the tutorial's\n"
       "  -keep dir    copy the logs and postProcessing/ of the run into dir\n"
-      "  -tutorials dir  run the case from this copy of tutorials/\n";
+      "  -tutorials dir  run the case from this copy of tutorials/\n"
+      "  -case dir    no run: the figures of the run already made in dir (a case kept by an earlier call)\n";
   if (argc < 3 || argc % 2 == 0) {
     std::cerr << usage;
     return 2;
@@ -123,7 +141,7 @@ int main(int argc, char** argv) {
   }
   const int resolution = std::stoi(argv[2]);
   std::set<std::string> required = {"impact", "plateau", "peak", "sampling"};
-  std::string keep, soundSpeed, tutorials = SPUME_SOURCE_DIR "/tutorials";
+  std::string keep, soundSpeed, existing, tutorials = SPUME_SOURCE_DIR "/tutorials";
   for (int i = 3; i < argc; i += 2) {
     const std::string option = argv[i], value = argv[i + 1];
     if (option == "-require") {
@@ -140,6 +158,8 @@ int main(int argc, char** argv) {
       soundSpeed = value;
     } else if (option == "-keep") {
       keep = value;
+    } else if (option == "-case") {
+      existing = value;
     } else if (option == "-tutorials") {
       tutorials = value;
     } else {
@@ -149,30 +169,36 @@ int main(int argc, char** argv) {
   }
   const std::string tutorialMethod = method == "wcsph" ? "sph" : "mps";
   try {
-    const fs::path work = fs::temp_directory_path() /
-                          ("spumeVerifyMarin_" + method + std::to_string(resolution) + "_" + std::to_string(getpid()));
-    fs::remove_all(work);
-    fs::create_directories(work / tutorialMethod);
-    const fs::path c = work / tutorialMethod / "marinDamBreak2D";
-    fs::copy(fs::path(tutorials) / tutorialMethod / "marinDamBreak2D", c, fs::copy_options::recursive);
-    for (const auto& e : fs::directory_iterator(c))
-      if (std::isdigit(e.path().filename().string()[0])) fs::remove_all(e.path());
-    fs::remove_all(c / "postProcessing");
+    const fs::path work = existing.empty()
+                              ? fs::temp_directory_path() / ("spumeVerifyMarin_" + method + std::to_string(resolution) +
+                                                             "_" + std::to_string(getpid()))
+                              : fs::path();
+    const fs::path c = existing.empty() ? work / tutorialMethod / "marinDamBreak2D" : fs::path(existing);
+    if (existing.empty()) {
+      fs::remove_all(work);
+      fs::create_directories(work / tutorialMethod);
+      fs::copy(fs::path(tutorials) / tutorialMethod / "marinDamBreak2D", c, fs::copy_options::recursive);
+      for (const auto& e : fs::directory_iterator(c))
+        if (std::isdigit(e.path().filename().string()[0])) fs::remove_all(e.path());
+      fs::remove_all(c / "postProcessing");
+    }
     const auto props = Spume::Dictionary::fromFile(c / "constant" / "physicalProperties");
     const double rho = props.get<double>("rho"), g = props.get<Spume::Vec3>("g").norm();
-    char text[64];
-    std::snprintf(text, sizeof text, "%.10g", H / resolution);
-    Spume::setEntryInFile(c / "system" / "particleDict", "l0", text);
-    if (!soundSpeed.empty()) {
-      std::snprintf(text, sizeof text, "%.6g", std::stod(soundSpeed) * std::sqrt(g * H));
-      Spume::setEntryInFile(c / "constant" / "physicalProperties", "soundSpeed", text);
-    }
     double wall = NAN;
     std::string failure;
-    try {
-      wall = verification::generateAndRun(c);
-    } catch (const std::exception& e) {
-      failure = e.what();  // a run that stops is a result too: its figures up to the stop
+    if (existing.empty()) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.10g", H / resolution);
+      Spume::setEntryInFile(c / "system" / "particleDict", "l0", text);
+      if (!soundSpeed.empty()) {
+        std::snprintf(text, sizeof text, "%.6g", std::stod(soundSpeed) * std::sqrt(g * H));
+        Spume::setEntryInFile(c / "constant" / "physicalProperties", "soundSpeed", text);
+      }
+      try {
+        wall = verification::generateAndRun(c);
+      } catch (const std::exception& e) {
+        failure = e.what();  // a run that stops is a result too: its figures up to the stop
+      }
     }
 
     const Curve exp = verification::readColumns(SPUME_TEST_DATA_DIR "/buchner2002_P1.csv", ',', 0, 1);
@@ -183,12 +209,13 @@ int main(int argc, char** argv) {
     const Curve Ps =
         dimensionless(verification::readColumns(pp / "P1sampled" / "0" / "wallPressure.dat", ' ', 0, 1), rho, g);
     const Figures s = figures(P, integral(P), window);
-    const double sampledPeak = peak(integral(Ps), window, 2, 4);
+    const double sampledPeak = alignedPeak(integral(Ps), Ps, window, 2, 4);
+    const double stepPeak = alignedPeak(integral(P), Ps, window, 2, 4);
 
     std::map<std::string, double> err = {{"impact", std::abs(s.impact - e.impact) / e.impact},
                                          {"plateau", std::abs(s.plateau - e.plateau) / e.plateau},
                                          {"peak", std::abs(s.peak - e.peak) / e.peak},
-                                         {"sampling", std::abs(sampledPeak - s.peak) / std::abs(s.peak)}};
+                                         {"sampling", std::abs(sampledPeak - stepPeak) / std::abs(stepPeak)}};
     const std::map<std::string, double> limit = {
         {"impact", 0.03}, {"plateau", 0.10}, {"peak", 0.15}, {"sampling", 0.01}};
     const fs::path runLog = c / "log.spumeRun";
@@ -205,8 +232,9 @@ int main(int argc, char** argv) {
     }
     std::printf("  impact T (P = 0.2): %.3f vs %.3f\n", s.impact, e.impact);
     std::printf("  plateau mean P over 3 <= T <= 5: %.3f vs %.3f\n", s.plateau, e.plateau);
-    std::printf("  first peak (0.01 s moving average): %.3f vs %.3f; sampled every 1 ms: %.3f\n", s.peak, e.peak,
-                sampledPeak);
+    std::printf(
+        "  first peak (0.01 s moving average): %.3f vs %.3f; on the 1 ms rows' windows %.3f, sampled every 1 ms %.3f\n",
+        s.peak, e.peak, stepPeak, sampledPeak);
     bool ok = failure.empty();
     for (const auto& [name, value] : err) {
       const bool pass = std::isfinite(value) && value <= limit.at(name);
@@ -223,13 +251,13 @@ int main(int argc, char** argv) {
       fs::copy(pp, fs::path(keep) / "postProcessing",
                fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
-    if (!ok) std::printf("case kept in %s\n", c.string().c_str());
+    if (!ok && existing.empty()) std::printf("case kept in %s\n", c.string().c_str());
     std::printf(
         "RESULT method=%s resolution=%d fluid=%s steps=%s dt=%.4g wall=%.2f impact=%.4f plateau=%.4f peak=%.4f "
         "sampledPeak=%.4f impactError=%.4f plateauError=%.4f peakError=%.4f samplingError=%.4f stopped=%d pass=%d\n",
         method.c_str(), resolution, fluid.c_str(), steps.c_str(), dt, wall, s.impact, s.plateau, s.peak, sampledPeak,
         err["impact"], err["plateau"], err["peak"], err["sampling"], failure.empty() ? 0 : 1, ok ? 1 : 0);
-    if (ok) fs::remove_all(work);
+    if (ok && existing.empty()) fs::remove_all(work);
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "verifyMarin: " << e.what() << "\n";

@@ -16,7 +16,7 @@
 // pressure equation (their n is near n0, counting the wall's own layers)
 // and carry 10-20 Pa where the fluid's surface particles hold p = 0, which
 // pushes it off the wall with no number-density error to push it back.
-// A tenth of the time step delays the divergence; neither the standard
+// An eighth of the time step delays the divergence; neither the standard
 // gradient, the higher-order Laplacian nor the plain number-density surface
 // test removes it. Use it inside errorCompensated, or use numberDensity.
 #include "MpsOptions.hpp"
