@@ -59,11 +59,11 @@ set_tests_properties(wcsphHydrostatic2D.dynamicBoundary PROPERTIES
 # in CI (wcsph about 50 s, mps about 45 s at 2 threads), H/80 long (about 10
 # min each). verifyMarin reports all four figures of issue 16; -require names
 # those that hold today, so that a run that loses one fails:
-#   wcsph H/40: impact 1.3 %, plateau 3.3 %, sampling 0.2 % (peak 700 %: the
-#               acoustic spike of the impact);
-#   wcsph H/80: sampling 0.3 % (impact 3.7 %, plateau 20 %, peak 470 %);
-#   mps H/40 and H/80: impact 0.2 % and 2.9 %, sampling under 1 % (plateau
-#               66 % and 70 % high, peak 200 %).
+#   wcsph H/40: impact 1.4 %, plateau 8.3 %, sampling 0.5 % (peak 650 %: the
+#               acoustic spikes of the impact);
+#   wcsph H/80: sampling 0.0 % (impact 4.0 %, plateau 23 %, peak 410 %);
+#   mps H/40 and H/80: impact 0.2 % and 2.5 %, sampling 0.0 % (plateau 64 %
+#               and 69 % high, peak 200-240 %).
 add_executable(verifyMarin verifyMarin.cpp)
 target_link_libraries(verifyMarin PRIVATE spumeCore)
 target_compile_definitions(verifyMarin PRIVATE
