@@ -3,6 +3,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -37,6 +38,14 @@ const auto solverKw =
 const Keyword<std::vector<word>> libsKw{"libs", {}, "-", "further plugin libraries to load, (\"libX.so\" ...)"};
 const auto minDeltaTKw = Keyword<scalar>::computed(
     "minDeltaT", "1e-6 deltaT", "s", "stop as diverging when the stable step falls below this", Range::positive());
+// A stable step ten thousand times below the largest the run has taken means
+// speeds ten thousand times those it has had (Courant) or far beyond the
+// sound speed (acoustic limit): no flow does that, a diverging one does it in
+// a few steps, and below an absolute minDeltaT it would crawl on for minutes.
+const Keyword<scalar> minDeltaTRatioKw{"minDeltaTRatio", 1e-4, "-",
+                                       "stop as diverging when the stable step falls below this times the largest "
+                                       "step of the run",
+                                       Range::above(0, 1)};
 const Keyword<label> checkIntervalKw{"checkInterval", 10, "steps",
                                      "check the state for NaN (and keep it as the last good one) this often",
                                      Range::atLeast(1)};
@@ -57,7 +66,7 @@ void Runner::requestStop(int signal) { stopSignal = signal; }
 std::vector<KeywordInfo> Runner::keywords() {
   std::vector<KeywordInfo> k = {solverKw.info(), libsKw.info()};
   for (const auto& from : {Case::keywords(), Time::keywords()}) k.insert(k.end(), from.begin(), from.end());
-  k.insert(k.end(), {minDeltaTKw.info(), checkIntervalKw.info(), writeCompressionKw.info()});
+  k.insert(k.end(), {minDeltaTKw.info(), minDeltaTRatioKw.info(), checkIntervalKw.info(), writeCompressionKw.info()});
   for (const auto& i : Domain::keywords()) k.push_back(i);
   k.push_back(
       {"functions", "none", "-", "name { type probes|surgeFront|...; ... } (spumeInfo -family functionObject)", ""});
@@ -71,6 +80,7 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir), lock_(case_.path(), "s
                  : (c == "zlib" || c == "on") ? VtkCompression::zlib
                                               : VtkCompression::none;
   minDeltaT_ = minDeltaTKw.read(cd, 1e-6 * case_.time().deltaT());
+  minDeltaTRatio_ = minDeltaTRatioKw.read(cd);
   checkInterval_ = checkIntervalKw.read(cd);
   loadLibraries();
   solver_ = ParticleSolver::Table::New(case_.controlDict(), "solver", case_);
@@ -327,15 +337,20 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       break;
     }
     const scalar stable = solver_->stableDeltaT();
-    if (time.adjustTimeStep() && !(stable >= minDeltaT_)) {
+    const scalar floor = std::max(minDeltaT_, minDeltaTRatio_ * largestDeltaT_);
+    if (time.adjustTimeStep() && !(stable >= floor)) {
       // A collapsing stable step means the velocities are blowing up; a NaN
       // one, that a field is no longer finite, which checkState names. The
       // present state may be neither checked nor finite: the last checked
       // one is written, as for an error inside the step.
       std::ostringstream msg;
       msg << "the solution is diverging at step " << time.timeIndex() << ", time " << time.value()
-          << ": the stable time step fell to " << stable << " s, below minDeltaT = " << minDeltaT_
-          << " s (Courant number " << solver_->courantNumber() << ")";
+          << ": the stable time step fell to " << stable << " s, below ";
+      if (floor > minDeltaT_)
+        msg << "minDeltaTRatio " << minDeltaTRatio_ << " times the run's largest step " << largestDeltaT_ << " s";
+      else
+        msg << "minDeltaT = " << minDeltaT_ << " s";
+      msg << " (Courant number " << solver_->courantNumber() << ")";
       try {
         checkState();
         throw FatalError(msg.str());
@@ -346,6 +361,7 @@ RunSummary Runner::run(std::int64_t maxSteps) {
     }
     time.adjustDeltaT(stable);
     time.advance();
+    largestDeltaT_ = std::max(largestDeltaT_, time.deltaT());
     progress.clear();
     log << "Time = " << time.timeName() << "\n";
     const bool checked = time.writeTime() || time.timeIndex() % checkInterval_ == 0;

@@ -56,6 +56,8 @@ class Runner {
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries
   std::vector<std::string> written_;                            // time names written by this run (purgeWrite)
   scalar minDeltaT_ = 0;
+  scalar minDeltaTRatio_ = 0;
+  scalar largestDeltaT_ = 0;         // of the steps taken so far
   std::int64_t checkInterval_ = 10;  // steps between checks of the state for NaN
   VtkCompression compression_ = VtkCompression::none;
   ParticleSet lastGood_;

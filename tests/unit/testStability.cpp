@@ -202,6 +202,21 @@ TEST(Stability, ExplicitMpsFixedStepOverTheAcousticLimitStops) {
   fs::remove_all(c);
 }
 
+// The relative floor: the falling column runs at maxDeltaT = 1e-3 s until
+// its stable step 0.2 l0 / u falls below 0.95 of that (as the other test's
+// below 9e-4 s); with minDeltaTRatio 0.95 that is a divergence, named with
+// the ratio and the run's largest step.
+TEST(Stability, MpsStepFarBelowTheRunsLargestStops) {
+  const fs::path c = freshCase("stabilityMps2D", "mpsMinDeltaTRatio");
+  std::ofstream(c / "system/controlDict", std::ios::app) << "minDeltaTRatio 0.95;\n";
+  ASSERT_EQ(run("spumeGen", c).code, 0);
+  const RunResult r = run("spumeRun", c);
+  expectClearStop(c, r,
+                  {"the solution is diverging at step ",
+                   "below minDeltaTRatio 0.95 times the run's largest step 0.001 s", "Courant number"});
+  fs::remove_all(c);
+}
+
 // minDeltaT above the step the falling column needs (0.2 l0 / u falls below
 // 9e-4 s once u > 1.3 m/s): the driver stops naming the step and writes the
 // last state it checked (every checkInterval = 10 steps), not the present one.
