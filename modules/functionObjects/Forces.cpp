@@ -7,11 +7,14 @@
 #include <limits>
 #include <sstream>
 
+#include "SensorSupport.hpp"
 #include "WallExtrapolation.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
 
 namespace Spume {
+
+using sensors::isType;
 
 namespace {
 
@@ -36,40 +39,19 @@ const Keyword<scalar> writeIntervalKw{"writeInterval", 0, "s", "a row this often
   throw FatalIOError("forces: " + message, dict);
 }
 
-std::vector<char> typeFlags(const ParticleSet& p, const std::vector<word>& names, const Dictionary& dict,
-                            const char* key) {
-  std::vector<char> flags(p.typeNames().size(), 0);
-  for (const auto& t : names) {
-    const label k = p.findType(t);
-    if (k >= 0) {
-      flags[k] = 1;
-      continue;
-    }
-    if (!dict.found(key)) continue;
-    std::string msg = "unknown particle type '" + t + "' in " + key + "; the case has:";
-    for (const auto& n : p.typeNames()) msg += " " + n;
-    badEntry(dict, key, msg);
-  }
-  return flags;
-}
-
-bool isType(const std::vector<char>& flags, label t) {
-  return t >= 0 && static_cast<std::size_t>(t) < flags.size() && flags[t];
-}
-
 void writeVector(std::ostream& os, const Vec3& v) { os << ' ' << v[0] << ' ' << v[1] << ' ' << v[2]; }
 
 }  // namespace
 
 Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
-    : FunctionObject(name, dict, c), cofr_(cofrKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+    : FunctionObject(name, dict, c), cofr_(cofrKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
   if (!(l0 > 0)) badEntry(dict, nullptr, "the particle spacing l0 is unknown (not in the initial state)");
 
-  setType_ = typeFlags(p, typesKw.read(dict), dict, "particleTypes");
-  fluidType_ = typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes");
+  setType_ = sensors::typeFlags(p, typesKw.read(dict), dict, "particleTypes", "forces");
+  fluidType_ = sensors::typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes", "forces");
   for (std::size_t t = 0; t < setType_.size(); ++t)
     if (setType_[t] && fluidType_[t])
       badEntry(dict, "particleTypes", "type '" + p.typeNames()[t] + "' is both in the set and the fluid");
@@ -81,8 +63,8 @@ Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
     hasBox_ = true;
   }
   const bool fromWall = fromKw.read(dict) == "wallParticles";
-  solvedType_ =
-      fromWall ? typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes") : std::vector<char>(p.typeNames().size(), 0);
+  solvedType_ = fromWall ? sensors::typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes", "forces")
+                         : std::vector<char>(p.typeNames().size(), 0);
 
   if (c.hasDict("constant/physicalProperties")) {
     const PhysicalProperties props(c.dict("constant/physicalProperties"));
@@ -101,7 +83,6 @@ Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
   eta2_ = 0.0025 * kernel_->radius() * kernel_->radius();
   search_ = std::make_unique<NeighbourSearch>(dim, kernel_->radius());
 
-  nextRow_ = c.time().value() + writeInterval_;
   out_ = std::make_unique<std::ofstream>(outputDir() / "forces.dat");
   std::ostream& os = *out_;
   os << std::setprecision(12);
@@ -225,8 +206,7 @@ void Forces::compute() {
 
 void Forces::execute() {
   const Time& time = case_.time();
-  const scalar t = time.value();
-  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  if (!rows_.due(time)) return;
   compute();
   std::ostream& os = *out_;
   os << time.timeName();
@@ -235,8 +215,6 @@ void Forces::execute() {
   writeVector(os, mp_);
   writeVector(os, mv_);
   os << '\n';
-  if (writeInterval_ > 0)
-    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
   if (flush_.due()) out_->flush();
 }
 

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "FlushClock.hpp"
+#include "SensorSupport.hpp"
 #include "numerics/Kernel.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/FunctionObject.hpp"
@@ -71,7 +72,7 @@ class Forces final : public FunctionObject {
   Vec3 cofr_ = Vec3::Zero();
   Vec3 g_ = Vec3::Zero();
   scalar rho_ = 0, nu_ = 0;
-  scalar writeInterval_ = 0, nextRow_ = 0;
+  sensors::RowClock rows_;
   std::unique_ptr<Kernel> kernel_;
   scalar eta2_ = 0;
 

@@ -6,10 +6,13 @@
 #include <limits>
 #include <sstream>
 
+#include "SensorSupport.hpp"
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
 
 namespace Spume {
+
+using sensors::vectorText;
 
 namespace {
 
@@ -35,12 +38,6 @@ void writeValue(std::ostream& os, scalar v) {
     os << "nan";
   else
     os << v;
-}
-
-std::string vectorText(const Vec3& v) {
-  std::ostringstream os;
-  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
-  return os.str();
 }
 
 }  // namespace

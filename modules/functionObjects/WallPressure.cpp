@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "SensorSupport.hpp"
 #include "WallExtrapolation.hpp"
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
@@ -15,6 +16,9 @@
 #include "solver/ParticleSolver.hpp"
 
 namespace Spume {
+
+using sensors::isType;
+using sensors::vectorText;
 
 namespace {
 
@@ -47,39 +51,10 @@ const Keyword<scalar> writeIntervalKw{
   throw FatalIOError("wallPressure: " + message, dict);
 }
 
-std::string vectorText(const Vec3& v) {
-  std::ostringstream os;
-  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
-  return os.str();
-}
-
-// A flag per type index for the named types; a name the case does not hold
-// is an error when the user gave it (a misspelling would read nothing).
-std::vector<char> typeFlags(const ParticleSet& p, const std::vector<word>& names, const Dictionary& dict,
-                            const char* key) {
-  std::vector<char> flags(p.typeNames().size(), 0);
-  for (const auto& t : names) {
-    const label k = p.findType(t);
-    if (k >= 0) {
-      flags[k] = 1;
-      continue;
-    }
-    if (!dict.found(key)) continue;
-    std::string msg = "unknown particle type '" + t + "' in " + key + "; the case has:";
-    for (const auto& n : p.typeNames()) msg += " " + n;
-    badEntry(dict, key, msg);
-  }
-  return flags;
-}
-
-bool isType(const std::vector<char>& flags, label t) {
-  return t >= 0 && static_cast<std::size_t>(t) < flags.size() && flags[t];
-}
-
 }  // namespace
 
 WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case& c)
-    : FunctionObject(name, dict, c), radius_(radiusKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+    : FunctionObject(name, dict, c), radius_(radiusKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -134,8 +109,8 @@ WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case
     area_ = disc ? std::numbers::pi * width * width / 4 : width * height;
   }
 
-  fluidType_ = typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes");
-  wallType_ = typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes");
+  fluidType_ = sensors::typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes", "wallPressure");
+  wallType_ = sensors::typeFlags(p, wallTypesKw.read(dict), dict, "wallTypes", "wallPressure");
   const word from = fromKw.read(dict);
   const ParticleSolver* solver = c.solver();
   fromWall_ = from == "wallParticles" || (from == "auto" && solver && solver->solvesWallPressure());
@@ -176,7 +151,6 @@ WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case
   sample();
   tPrev_ = rowStart_ = t0;
   pPrev_ = pNow_;
-  nextRow_ = t0 + writeInterval_;
 
   out_ = std::make_unique<std::ofstream>(outputDir() / "wallPressure.dat");
   std::ostream& os = *out_;
@@ -291,17 +265,13 @@ void WallPressure::execute() {
   integral_ += 0.5 * (pPrev_ + pNow_) * (t - tPrev_);
   tPrev_ = t;
   pPrev_ = pNow_;
-  // A row at the first step at or past the next row's time (every step with
-  // writeInterval 0).
-  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  if (!rows_.due(time)) return;
   const scalar span = t - rowStart_;
   const scalar mean = span > 0 ? integral_ / span : pNow_;
   std::ostream& os = *out_;
   os << time.timeName() << ' ' << mean << ' ' << pNow_ << ' ' << wetNow_ << ' ' << usedNow_ << '\n';
   integral_ = 0;
   rowStart_ = t;
-  if (writeInterval_ > 0)
-    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
   if (flush_.due()) out_->flush();
 }
 

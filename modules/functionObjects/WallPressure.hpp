@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "FlushClock.hpp"
+#include "SensorSupport.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/FunctionObject.hpp"
 
@@ -77,12 +78,12 @@ class WallPressure final : public FunctionObject {
   std::vector<char> fluidType_, wallType_;  // by type index
   Vec3 g_ = Vec3::Zero();
   scalar rho_ = 0;  // when the particles have no rho field
-  scalar writeInterval_ = 0;
+  sensors::RowClock rows_;
 
   scalar pNow_ = 0, wetNow_ = 0;
   label usedNow_ = 0;
   // The time integral of the pressure since the last row.
-  scalar tPrev_ = 0, pPrev_ = 0, rowStart_ = 0, integral_ = 0, nextRow_ = 0;
+  scalar tPrev_ = 0, pPrev_ = 0, rowStart_ = 0, integral_ = 0;
 
   std::vector<label> inBox_;
   std::vector<Vec3> searchX_;

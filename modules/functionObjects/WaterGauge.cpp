@@ -6,10 +6,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "SensorSupport.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
 
 namespace Spume {
+
+using sensors::vectorText;
 
 namespace {
 
@@ -26,12 +29,6 @@ const Keyword<scalar> writeIntervalKw{"writeInterval", 0, "s", "a row this often
   throw FatalIOError("waterGauge: " + message, dict);
 }
 
-std::string vectorText(const Vec3& v) {
-  std::ostringstream os;
-  os << std::setprecision(12) << '(' << v[0] << ' ' << v[1] << ' ' << v[2] << ')';
-  return os.str();
-}
-
 // The length of [a - l0/2, a + l0/2] inside [-w/2, w/2].
 scalar overlap(scalar a, scalar l0, scalar w) {
   return std::max<scalar>(0, std::min(a + l0 / 2, w / 2) - std::max(a - l0 / 2, -w / 2));
@@ -40,7 +37,7 @@ scalar overlap(scalar a, scalar l0, scalar w) {
 }  // namespace
 
 WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
-    : FunctionObject(name, dict, c), foot_(positionKw.read(dict)), writeInterval_(writeIntervalKw.read(dict)) {
+    : FunctionObject(name, dict, c), foot_(positionKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -66,19 +63,8 @@ WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
     across2_ = up_.cross(across1_);
   }
 
-  fluidType_.assign(p.typeNames().size(), 0);
-  for (const auto& t : fluidTypesKw.read(dict)) {
-    const label k = p.findType(t);
-    if (k >= 0) {
-      fluidType_[k] = 1;
-    } else if (dict.found("fluidTypes")) {
-      std::string msg = "unknown particle type '" + t + "' in fluidTypes; the case has:";
-      for (const auto& n : p.typeNames()) msg += " " + n;
-      badEntry(dict, "fluidTypes", msg);
-    }
-  }
+  fluidType_ = sensors::typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes", "waterGauge");
 
-  nextRow_ = c.time().value() + writeInterval_;
   out_ = std::make_unique<std::ofstream>(outputDir() / "waterGauge.dat");
   std::ostream& os = *out_;
   os << std::setprecision(12);
@@ -127,12 +113,9 @@ void WaterGauge::sample() {
 
 void WaterGauge::execute() {
   const Time& time = case_.time();
-  const scalar t = time.value();
-  if (t < nextRow_ - 1e-9 * std::max<scalar>(writeInterval_, time.deltaT())) return;
+  if (!rows_.due(time)) return;
   sample();
   *out_ << time.timeName() << ' ' << depth_ << ' ' << top_ << ' ' << count_ << '\n';
-  if (writeInterval_ > 0)
-    while (nextRow_ <= t + 1e-9 * writeInterval_) nextRow_ += writeInterval_;
   if (flush_.due()) out_->flush();
 }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "FlushClock.hpp"
+#include "SensorSupport.hpp"
 #include "solver/FunctionObject.hpp"
 
 namespace Spume {
@@ -47,7 +48,7 @@ class WaterGauge final : public FunctionObject {
   Vec3 foot_, up_, across1_, across2_;
   scalar width_ = 0;
   std::vector<char> fluidType_;
-  scalar writeInterval_ = 0, nextRow_ = 0;
+  sensors::RowClock rows_;
   scalar depth_ = 0, top_ = 0;
   label count_ = 0;
   std::unique_ptr<std::ofstream> out_;
