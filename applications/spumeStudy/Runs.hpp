@@ -1,0 +1,61 @@
+#pragma once
+// Running a study's variants: each in its own copy of its base case, with
+// spumeGen and spumeRun as child processes, N at a time with the threads
+// divided between them. A variant whose directory holds the result of a run
+// with the same inputs (the base case's files and the settings) is not run
+// again; SIGINT or SIGTERM lets the running ones write their state and stop,
+// starts no more, and leaves them to be run by the next call.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "Study.hpp"
+
+namespace Spume::study {
+
+struct RunResult {
+  // completed: spumeRun ended normally; stopped: it stopped with a message
+  // (a stability guard, a divergence, an input error); crashed: it was killed
+  // by a signal; failed: spumeGen failed; interrupted: the study was stopped.
+  std::string status = "pending";
+  std::string cause;               // the message the run stopped with
+  double wallTime = notAvailable;  // spumeRun's, measured by spumeStudy (s)
+  double steps = notAvailable;
+  double medianDt = notAvailable;
+  double msPerStep = notAvailable;
+  double particles = notAvailable;
+  double maxRssMB = notAvailable;
+  double threads = notAvailable;
+  double load = notAvailable;                    // 1-minute load average when the run started
+  bool reused = false;                           // found finished, not run by this call
+  double cost(const std::string& column) const;  // a cost column by name
+};
+
+struct RunRequest {
+  Variant variant;
+  fs::path dir;
+};
+
+// The text that identifies a variant's inputs (written as <dir>/study.inputs).
+std::string inputsKey(const Variant& v);
+
+// The result recorded in a run directory, or status "pending".
+RunResult readResult(const fs::path& dir);
+
+class Executor {
+ public:
+  // threads: in all (0: the machine's cores); parallel: runs at once.
+  Executor(int threads, int parallel);
+  std::vector<RunResult> run(const std::vector<RunRequest>& runs);
+  int threadsPerRun() const { return threadsPerRun_; }
+  int parallel() const { return parallel_; }
+  // SIGINT/SIGTERM handlers are installed by the constructor.
+  static bool interrupted();
+  static int interruptSignal();
+
+ private:
+  int threadsPerRun_, parallel_;
+  fs::path binDir_;
+};
+
+}  // namespace Spume::study
