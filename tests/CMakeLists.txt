@@ -14,6 +14,10 @@ set(SPUME_RUN_TESTS_testRegions "Regions.SpumeGenReportsEachRegionAndUnknownType
 # Sources of a plugin that a test compiles in to reach a class the plugin
 # does not export: SPUME_TEST_SOURCES_<file>.
 set(SPUME_TEST_SOURCES_testSphBlocks ${PROJECT_SOURCE_DIR}/modules/solvers/sph/SphBlocks.cpp)
+# spumeStudy's sources but its main(); the study runs are end-to-end.
+file(GLOB SPUME_TEST_SOURCES_testStudy ${PROJECT_SOURCE_DIR}/applications/spumeStudy/*.cpp)
+list(FILTER SPUME_TEST_SOURCES_testStudy EXCLUDE REGEX "/main\\.cpp$")
+set(SPUME_RUN_TESTS_testStudy "StudyRuns.*")
 function(spume_discover_tests target label)
   gtest_discover_tests(${target} ${ARGN} PROPERTIES LABELS ${label}
     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
@@ -25,6 +29,9 @@ foreach(src ${SPUME_UNIT_TESTS})
   target_link_libraries(${name} PRIVATE spumeCore GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
   # tests/common: helpers shared by the end-to-end tests (CaseRun.hpp).
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  if(name STREQUAL "testStudy")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/applications/spumeStudy)
+  endif()
   target_compile_definitions(${name} PRIVATE
     SPUME_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPUME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -89,7 +89,13 @@ Row evaluateRow(const Study& s, const RunRequest& rq, const RunResult& r) {
     if (!(v >= b.min && v <= b.max)) {
       row.bounded = false;
       std::ostringstream why;
-      why << b.metric << " = " << v << " outside [" << b.min << ", " << b.max << "]";
+      why << b.metric << " = " << v;
+      if (b.min > -1e300 && b.max < 1e300)
+        why << " outside [" << b.min << ", " << b.max << "]";
+      else if (b.max < 1e300)
+        why << " above " << b.max;
+      else
+        why << " below " << b.min;
       row.unbounded = why.str();
     }
   }

@@ -69,7 +69,10 @@ std::vector<fs::path> inputFiles(const fs::path& base) {
     if (!isInput(e, gen)) continue;
     if (e.is_directory()) {
       for (const auto& f : fs::recursive_directory_iterator(e.path()))
-        if (f.is_regular_file()) files.push_back(fs::relative(f.path(), base));
+        // The study's own dictionary is no input of a run: editing it must
+        // not make every variant new.
+        if (f.is_regular_file() && fs::relative(f.path(), base) != fs::path("system/studyDict"))
+          files.push_back(fs::relative(f.path(), base));
     } else if (e.is_regular_file()) {
       files.push_back(fs::relative(e.path(), base));
     }

@@ -36,6 +36,21 @@ void apply(Variant& v, const Parameter& p, const Level& l) {
   v.settings.insert(v.settings.end(), l.settings.begin(), l.settings.end());
 }
 
+// What an axis sets: "controlDict/maxCourant", or "physicalProperties/maxVelocity = 0.25 x".
+std::string axisText(const StabilityAxis& a) {
+  std::ostringstream ss;
+  ss << a.entry;
+  if (a.factor != 1) ss << " = " << a.factor << " x";
+  return ss.str();
+}
+
+// An end of an axis' plotted range: its range with a margin of 6 % (of the
+// span, or of the ratio on a log axis).
+double padded(const StabilityAxis& a, bool upper) {
+  if (a.log) return upper ? a.hi * std::pow(a.hi / a.lo, 0.06) : a.lo / std::pow(a.hi / a.lo, 0.06);
+  return upper ? a.hi + 0.06 * (a.hi - a.lo) : a.lo - 0.06 * (a.hi - a.lo);
+}
+
 // A table cell " y |" when the map has a y axis.
 std::string cell(const StabilityAxis* ay, double y) {
   std::string c;
@@ -113,10 +128,10 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
   const auto request = [&](const Line& line, double x) {
     RunRequest rq;
     rq.variant = bases[line.base];
-    rq.variant.settings.push_back({ax.entry, value(x), "stability x"});
+    rq.variant.settings.push_back({ax.entry, value(x * ax.factor), ax.where});
     std::string name = safeName(ax.name + "-" + value(x));
     if (ay) {
-      rq.variant.settings.push_back({ay->entry, value(line.y), "stability y"});
+      rq.variant.settings.push_back({ay->entry, value(line.y * ay->factor), ay->where});
       name.append("_").append(safeName(ay->name + "-" + value(line.y)));
     }
     const std::string series = seriesNames[line.base].empty() ? "all" : safeName(seriesNames[line.base]);
@@ -198,7 +213,7 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
   std::ostringstream csv, md, dat;
   csv << "series,x,y,state,medianDt,steps,wallTime,cause\n";
   md << "# Stability of " << s.caseDir.filename().string() << "\n\n"
-     << "x = " << ax.name << " (" << ax.entry << ")" << (ay ? ", y = " + ay->name + " (" + ay->entry + ")" : "")
+     << "x = " << ax.name << " (" << axisText(ax) << ")" << (ay ? ", y = " + ay->name + " (" + axisText(*ay) + ")" : "")
      << ". Bounded: the run completed";
   if (!s.bounds.empty()) {
     md << " with";
@@ -287,11 +302,17 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
        << "set xlabel '" << ax.name << "'\nset grid\nset key outside right top\n"
        << "set title '" << s.caseDir.filename().string() << ": stability"
        << (ay && !seriesNames[m].empty() ? " of " + seriesNames[m] : "") << "'\n"
-       << "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n";
-    if (ax.log) gp << "set logscale x\nset format x '%g'\n";
+       << "set xrange [" << padded(ax, false) << ":" << padded(ax, true) << "]\n";
+    // A log axis is labelled at its grid points (a decade may hold none).
+    const auto tics = [](const StabilityAxis& a) {
+      std::string t = "(";
+      for (int i = 0; i < a.points; ++i) t += (i ? ", " : "") + number(a.at(i));
+      return t + ")";
+    };
+    if (ax.log) gp << "set logscale x\nset xtics " << tics(ax) << "\n";
     if (ay) {
-      gp << "set ylabel '" << ay->name << "'\n";
-      if (ay->log) gp << "set logscale y\nset format y '%g'\n";
+      gp << "set ylabel '" << ay->name << "'\nset yrange [" << padded(*ay, false) << ":" << padded(*ay, true) << "]\n";
+      if (ay->log) gp << "set logscale y\nset ytics " << tics(*ay) << "\n";
     } else {
       gp << "set ylabel '" << (st.series.empty() ? "" : st.series) << "'\nset yrange [-0.5:" << bases.size() - 0.5
          << "]\nset ytics (";

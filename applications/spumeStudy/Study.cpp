@@ -205,6 +205,7 @@ Study readStudy(const fs::path& caseDir) {
       p.name = e->keyword();
       if (pd.found("entry") && !pd.isDict("entry")) {
         const Entry& entry = pd.lookupEntry("entry");
+        p.list = true;
         const std::string path = pd.get<word>("entry");
         const Entry& valuesEntry = pd.lookupEntry("values");
         std::vector<std::string> values;
@@ -330,11 +331,13 @@ Study readStudy(const fs::path& caseDir) {
         throw FatalIOError("range needs (lo hi) with lo < hi (and lo > 0 with log yes)", ad->lookupEntry("range"));
       a.lo = range[0];
       a.hi = range[1];
+      a.factor = ad->getOrDefault<scalar>("factor", 1.0);
+      if (!(a.factor > 0)) throw FatalIOError("factor must be > 0", ad->lookupEntry("factor"));
       a.points = ad->getOrDefault<label>("points", 5);
       if (a.points < 2) throw FatalIOError("points must be at least 2", ad->lookupEntry("points"));
       a.tolerance = ad->getOrDefault<scalar>("tolerance", 0.0);
       if (a.tolerance < 0) throw FatalIOError("tolerance must be >= 0", ad->lookupEntry("tolerance"));
-      resolveSetting(s.baseCase, {a.entry, "", where(ad->lookupEntry("entry"))});
+      a.where = where(ad->lookupEntry("entry"));
       st.axes.push_back(a);
     }
     if (st.axes.size() == 2 && st.axes[1].tolerance > 0)
@@ -348,11 +351,24 @@ Study readStudy(const fs::path& caseDir) {
     throw FatalIOError("keyword '" + e->keyword() + "' is not a studyDict keyword (misspelt?)", *e);
   }
 
-  // Every setting must name a dictionary of the case it will be applied to.
-  for (const auto& st : s.common) resolveSetting(s.baseCase, st);
-  for (const auto& p : s.parameters)
+  // Every setting must name a dictionary of the case it is applied to. A
+  // swept entry (a list parameter's, a stability axis') must be one the case
+  // has: sweeping a misspelt one would vary nothing. A named set or `set` may
+  // add an entry (a model's keyword), with a warning.
+  const auto check = [](const fs::path& base, const Setting& st, bool mustExist) {
+    const auto [file, entry] = resolveSetting(base, st);
+    if (Dictionary::fromFile(file).found(entry)) return;
+    const std::string msg = st.where + ": " + file.string() + " has no entry '" + entry + "'";
+    if (mustExist) throw FatalError(msg + " to vary (misspelt?)");
+    warning(msg + ": the study adds it");
+  };
+  for (const auto& st : s.common) check(s.baseCase, st, false);
+  for (const auto& p : s.parameters) {
     for (const auto& l : p.levels)
-      for (const auto& st : l.settings) resolveSetting(l.baseCase.value_or(s.baseCase), st);
+      for (const auto& st : l.settings) check(l.baseCase.value_or(s.baseCase), st, p.list);
+  }
+  if (s.stability)
+    for (const auto& a : s.stability->axes) check(s.baseCase, {a.entry, "", a.where}, true);
   return s;
 }
 

@@ -35,6 +35,7 @@ struct Level {
 
 struct Parameter {
   std::string name;
+  bool list = false;  // `entry` and `values`: one entry swept (it must exist in the case)
   std::vector<Level> levels;
 };
 
@@ -77,7 +78,9 @@ struct Plot {
 
 struct StabilityAxis {
   std::string name, entry;
+  std::string where;  // of the entry keyword, for messages
   double lo = 0, hi = 0, tolerance = 0;
+  double factor = 1;  // the entry is set to factor x the axis value (an axis of c0/u_max sets c0)
   int points = 5;
   bool log = false;
   double at(int i) const;  // grid point i of points

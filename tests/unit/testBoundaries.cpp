@@ -128,7 +128,12 @@ TEST_P(Inflow, ARestartFindsTheBufferAgain) {
   for (std::size_t i = 0; i < a.size(); ++i) xa[a.ids()[i]] = a.positions()[i];
   for (std::size_t i = 0; i < b.size(); ++i) {
     ASSERT_TRUE(xa.count(b.ids()[i])) << "id " << b.ids()[i];
-    EXPECT_NEAR((xa[b.ids()[i]] - b.positions()[i]).norm(), 0, 1e-9 * l0) << "id " << b.ids()[i];
+    // Equal to round-off: wcsph's AVX-512 pair loop sums each row in an order
+    // set by when its lists were built, which a restart changes, and the
+    // round-off grows over the steps. On an AVX-512 machine the restart is
+    // 2.1e-8 l0 off after 0.1 s (the AVX-512 and scalar loops differ by 1.2e-7
+    // l0 after 0.2 s); with SPUME_SIMD=off it is within 1e-9 l0, as mps is.
+    EXPECT_NEAR((xa[b.ids()[i]] - b.positions()[i]).norm(), 0, 1e-7 * l0) << "id " << b.ids()[i];
   }
 }
 

@@ -331,3 +331,27 @@ TEST_F(FunctionObjects, BadKeywordsAreLocatedErrors) {
   expectIOError(c, "type surgeFront;\ncolumnWidth 0.5;\n", 2, "needs g");
   expectIOError(c, "type surgeFrnt;\n", 1, "did you mean 'surgeFront'?");
 }
+
+// fieldMinMax on the linear field: the fluid spans x, y in (0, 2) at cell
+// centres 0.05 .. 1.95, so p = 3 + 5 y runs from 3.25 to 12.75 and the
+// fastest fluid is at the far corner, |U| = |(1 + 2 x, -y)| with x = y = 1.95.
+// The dummy particles' 1e6 is outside the default types; asked for, it shows.
+TEST_F(FunctionObjects, FieldMinMaxOverTheChosenTypes) {
+  Case c(freshCaseDir("fieldMinMax"));
+  linearFieldScene(c);
+  make(c, "fluidOnly", "type fieldMinMax;")->execute();
+  const fs::path file = c.path() / "postProcessing" / "fluidOnly" / "0" / "fieldMinMax.dat";
+  EXPECT_EQ(headerLine(file, "# Time"), "# Time U_magMax p_min p_max");
+  const auto r = rows(file);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].size(), 4u);
+  EXPECT_NEAR(r[0][1], std::hypot(1 + 2 * 1.95, 1.95), 1e-9);
+  EXPECT_NEAR(r[0][2], 3.25, 1e-9);
+  EXPECT_NEAR(r[0][3], 12.75, 1e-9);
+  make(c, "withDummies", "type fieldMinMax; fields (p); particleTypes (fluid dummy);")->execute();
+  const auto d = rows(c.path() / "postProcessing" / "withDummies" / "0" / "fieldMinMax.dat");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].at(2), 1e6);
+  expectIOError(c, "type fieldMinMax;\nfields (p q);\n", 2, "no scalar or vector field 'q'");
+  expectIOError(c, "type fieldMinMax;\nparticleTypes (fluid wal);\n", 2, "unknown particle type 'wal'");
+}

@@ -26,3 +26,31 @@ TEST(Tutorials, TutorialsRunCopiedAlone) {
   EXPECT_GE(count, 9);
   fs::remove_all(tmp);
 }
+
+// The studies of tutorials/studies run copies of the dam-break tutorials
+// (each study is self-contained, as a tutorial is): the copies must stay
+// what the tutorials are, file for file.
+TEST(Tutorials, StudyCasesAreCopiesOfTheTutorials) {
+  const fs::path root = fs::path(SPUME_SOURCE_DIR) / "tutorials";
+  const std::vector<std::pair<std::string, std::string>> copies{
+      {"studies/damBreakMethods/mps", "mps/damBreak2D"},
+      {"studies/damBreakMethods/wcsph", "sph/damBreak2D"},
+      {"studies/damBreakStabilityMps/mps", "mps/damBreak2D"},
+      {"studies/damBreakStabilityWcsph/wcsph", "sph/damBreak2D"}};
+  for (const auto& [copy, original] : copies) {
+    int files = 0;
+    for (const char* part : {"system", "constant"})
+      for (const auto& f : fs::recursive_directory_iterator(root / original / part)) {
+        if (!f.is_regular_file()) continue;
+        const fs::path rel = fs::relative(f.path(), root / original);
+        EXPECT_EQ(slurp(root / copy / rel), slurp(f.path()))
+            << copy << "/" << rel.string() << " differs from " << original << "/" << rel.string();
+        ++files;
+      }
+    EXPECT_GE(files, 4) << original;
+    for (const char* part : {"system", "constant"})
+      for (const auto& f : fs::recursive_directory_iterator(root / copy / part))
+        EXPECT_TRUE(fs::exists(root / original / fs::relative(f.path(), root / copy)))
+            << f.path() << " is not in " << original;
+  }
+}

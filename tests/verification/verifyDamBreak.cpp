@@ -11,7 +11,7 @@
 // reported too. Exit status 0 when every criterion holds.
 //
 // The last line, "RESULT key=value ...", carries the run's cost and accuracy
-// for tools/compareMethods.sh: particles (all and fluid), time steps, median
+// for a study or a script: particles (all and fluid), time steps, median
 // dt, time per step, wall time, the errors above and the pressure noise at
 // the wallProbe probe of the tutorial (RMS of p minus its centred moving
 // average over noiseWindow, over rho g 2a: what a wall gauge would see as
