@@ -183,8 +183,19 @@ void writeResults(const Study& s, const std::vector<Row>& rows, const fs::path& 
              << m.reference.filename().string() << (m.shift > 0 ? ", best shift |s| <= " + number(m.shift) : "");
       if (m.type == "final") head << ", error against " << number(m.value) << (m.relative ? " (relative)" : "");
       if (m.type == "noise") head << ", RMS about a moving average of width " << number(m.average);
-      if (m.type == "statistic") head << ", " << m.op;
+      if (m.type == "statistic") {
+        head << ", " << m.op;
+        if (m.op == "firstAbove") head << " " << number(m.level);
+        if (m.average > 0) head << " of the moving average of width " << number(m.average);
+        if (!m.reference.empty())
+          head << ", error against the same of " << m.reference.filename().string() << " (" << number(m.value) << ")";
+        else if (!std::isnan(m.value))
+          head << ", error against " << number(m.value);
+        if (!std::isnan(m.value) && m.relative) head << " (relative)";
+      }
       if (m.lo > -1e300 || m.hi < 1e300) head << ", over [" << number(m.lo) << ", " << number(m.hi) << "]";
+      if (m.xScale != 1 || m.yScale != 1)
+        head << ", the run's x times " << number(m.xScale) << " and y times " << number(m.yScale);
       if (m.scale != 1) head << ", divided by " << number(m.scale);
       head << "\n";
     }
@@ -244,8 +255,8 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
     std::vector<std::string> allNames, missing;
     int block = 0;
     for (const auto& sn : seriesNames) {
-      std::vector<std::pair<double, std::string>> pts;
       std::vector<double> xs, ys;
+      std::vector<std::string> labels;
       for (const auto& r : rows) {
         if (!sn.empty() && r.variant.level.at(p.series) != sn) continue;
         const double x = columnValue(s, r, p.x), y = columnValue(s, r, p.y);
@@ -256,6 +267,14 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
         }
         xs.push_back(x);
         ys.push_back(y);
+        // A point is labelled with its levels other than the series' (a20).
+        std::string label;
+        for (const auto& [param, level] : r.variant.level)
+          if (param != p.series && param != p.x) {
+            if (!label.empty()) label += ' ';
+            label += level;
+          }
+        labels.push_back(gnuplotText(label));
         allX.push_back(x);
         allY.push_back(y);
         allNames.push_back(r.variant.name);
@@ -265,7 +284,7 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::sort(order.begin(), order.end(), [&](auto a, auto b) { return xs[a] < xs[b]; });
       dat << "# " << (sn.empty() ? "all" : sn) << "\n";
-      for (auto i : order) dat << std::setprecision(10) << xs[i] << " " << ys[i] << "\n";
+      for (auto i : order) dat << std::setprecision(10) << xs[i] << " " << ys[i] << " \"" << labels[i] << "\"\n";
       dat << "\n\n";
       std::string title = sn.empty() ? p.y : sn;
       if (p.fitOrder) {
@@ -273,7 +292,9 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
         if (std::isfinite(order)) title += " (order " + number(order, 3) + ")";
       }
       plot << (block ? ", \\\n     " : "plot ") << "'" << p.name << ".dat' index " << block
-           << " using 1:2 with linespoints lw 2 pt 7 ps 1.3 title '" << title << "'";
+           << " using 1:2 with linespoints lt " << block + 1 << " lw 2 pt 7 ps 1.3 title '" << title << "', \\\n     '"
+           << p.name << ".dat' index " << block << " using 1:2:3 with labels tc lt " << block + 1
+           << " offset char 0, char 1 notitle";
       ++block;
     }
     if (block == 0) {
@@ -286,7 +307,7 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
       for (auto i : front) dat << std::setprecision(10) << allX[i] << " " << allY[i] << "\n";
       dat << "\n\n";
       plot << ", \\\n     '" << p.name << ".dat' index " << block
-           << " using 1:2 with lines lw 3 dt 2 lc rgb '#444444' title 'Pareto front'";
+           << " using 1:2 with linespoints lw 2 dt 2 pt 6 ps 3 lc rgb '#444444' title 'Pareto front'";
     }
     std::ostringstream gp;
     gp << "# spumeStudy: " << p.y << " against " << p.x << " (gnuplot " << p.name << ".gp in this folder)\n"
@@ -295,7 +316,7 @@ std::vector<std::string> writePlots(const Study& s, const std::vector<Row>& rows
        << "set xlabel '" << gnuplotText(label(p.xLabel, p.x)) << "'\nset ylabel '" << gnuplotText(label(p.yLabel, p.y))
        << "'\nset grid\nset key top right\n"
        << "set title '" << s.caseDir.filename().string() << ": " << p.y << " against " << p.x << "'\n"
-       << "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n";
+       << "set autoscale fix\nset offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n";
     if (p.logX) gp << "set logscale x\nset format x '%g'\n";
     if (p.logY) gp << "set logscale y\nset format y '%g'\n";
     if (!missing.empty()) {

@@ -262,6 +262,10 @@ Executor::Executor(int threads, int parallel) {
   parallel_ = std::max(1, std::min(parallel, total));
   threadsPerRun_ = std::max(1, total / parallel_);
   binDir_ = executableDir();
+  for (const char* app : {"spumeGen", "spumeRun"})
+    if (access((binDir_ / app).c_str(), X_OK) != 0)
+      throw FatalError(std::string("spumeStudy runs the ") + app + " beside it, and " + (binDir_ / app).string() +
+                       " is not there (build it, or install both)");
   struct sigaction sa {};
   sa.sa_handler = onStopSignal;
   sigemptyset(&sa.sa_mask);

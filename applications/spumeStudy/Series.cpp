@@ -241,14 +241,44 @@ double noise(const Series& s, double window, double lo, double hi) {
 }
 
 bool isStatistic(const std::string& op) {
-  return op == "min" || op == "max" || op == "absMax" || op == "mean" || op == "first" || op == "last" || op == "slope";
+  return op == "min" || op == "max" || op == "absMax" || op == "mean" || op == "first" || op == "last" ||
+         op == "slope" || op == "firstAbove";
 }
 
-double statistic(const Series& s, const std::string& op, double lo, double hi) {
+Series movingAverage(const Series& s, double window) {
+  Series out = s;
+  const std::size_t n = s.x.size();
+  std::size_t a = 0, b = 0, finite = 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (b < n && s.x[b] <= s.x[i] + window / 2) {
+      if (std::isfinite(s.y[b])) sum += s.y[b], ++finite;
+      ++b;
+    }
+    while (a < b && s.x[a] < s.x[i] - window / 2) {
+      if (std::isfinite(s.y[a])) sum -= s.y[a], --finite;
+      ++a;
+    }
+    out.y[i] = finite ? sum / static_cast<double>(finite) : notAvailable;
+  }
+  return out;
+}
+
+double statistic(const Series& s, const std::string& op, double lo, double hi, double level) {
   std::vector<std::size_t> in;
   for (std::size_t i = 0; i < s.x.size(); ++i)
     if (s.x[i] >= lo && s.x[i] <= hi) in.push_back(i);
   if (in.empty()) return notAvailable;
+  if (op == "firstAbove") {
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const std::size_t i = in[k];
+      if (!(s.y[i] >= level)) continue;
+      if (k == 0 || !std::isfinite(s.y[in[k - 1]])) return s.x[i];
+      const std::size_t j = in[k - 1];
+      return s.x[j] + (level - s.y[j]) / (s.y[i] - s.y[j]) * (s.x[i] - s.x[j]);
+    }
+    return notAvailable;
+  }
   if (op == "slope") {
     // Least squares over the finite points.
     double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;

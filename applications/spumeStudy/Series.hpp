@@ -64,9 +64,15 @@ SeriesError seriesError(const Series& sim, const Series& ref, Norm norm, bool re
 double noise(const Series& s, double window, double lo, double hi);
 
 // min, max, absMax, mean (trapezoidal, by x), first, last, slope (least
-// squares) over [lo, hi]. NaN rows are skipped; NaN if no row is left.
-double statistic(const Series& s, const std::string& op, double lo, double hi);
+// squares) or firstAbove over [lo, hi]. NaN rows are skipped; NaN if no row is left.
+// firstAbove: the first x in [lo, hi] at which y reaches `level` (linear
+// between points; an impact time).
+double statistic(const Series& s, const std::string& op, double lo, double hi, double level = 0);
 bool isStatistic(const std::string& op);
+
+// The centred moving average of width `window` at every point (the points
+// whose window is cut by the ends average what lies inside).
+Series movingAverage(const Series& s, double window);
 
 // Least-squares slope of log y against log x over the finite positive
 // points: the order of convergence when x is a resolution and y an error.

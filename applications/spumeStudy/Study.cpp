@@ -79,7 +79,9 @@ Metric readMetric(const Dictionary& d, const std::string& name, const fs::path& 
   m.y = columnKey(d, "y", "2");
   m.scale = d.getOrDefault<scalar>("scale", 1.0);
   m.xScale = d.getOrDefault<scalar>("xScale", 1.0);
-  if (!(m.scale != 0) || !(m.xScale > 0)) throw FatalIOError("scale must not be 0 and xScale must be positive", d);
+  m.yScale = d.getOrDefault<scalar>("yScale", 1.0);
+  if (!(m.scale != 0) || !(m.xScale > 0) || !(m.yScale != 0))
+    throw FatalIOError("scale and yScale must not be 0 and xScale must be positive", d);
   readWindow(d, m.lo, m.hi);
   if (m.type == "timeSeries") {
     m.reference = d.get<word>("reference");
@@ -111,8 +113,11 @@ Metric readMetric(const Dictionary& d, const std::string& name, const fs::path& 
   } else {
     m.op = d.get<word>("op");
     if (!isStatistic(m.op))
-      throw FatalIOError("unknown op '" + m.op + "': min, max, absMax, mean, first, last or slope",
+      throw FatalIOError("unknown op '" + m.op + "': min, max, absMax, mean, first, last, slope or firstAbove",
                          d.lookupEntry("op"));
+    if (m.op == "firstAbove") m.level = d.get<scalar>("level");
+    m.average = d.getOrDefault<scalar>("average", 0.0);
+    if (m.average < 0) throw FatalIOError("average (a smoothing width) must be >= 0", d.lookupEntry("average"));
     // Optionally against the same statistic of a reference series, or a number.
     m.relative = d.getOrDefault<bool>("relative", false);
     if (d.found("reference")) {
@@ -121,7 +126,9 @@ Metric readMetric(const Dictionary& d, const std::string& name, const fs::path& 
       m.referenceX = columnKey(d, "referenceX", "1");
       m.referenceY = columnKey(d, "referenceY", "2");
       try {
-        m.value = statistic(series(readTable(m.reference), m.referenceX, m.referenceY), m.op, m.lo, m.hi);
+        Series ref = series(readTable(m.reference), m.referenceX, m.referenceY);
+        if (m.average > 0) ref = movingAverage(ref, m.average);
+        m.value = statistic(ref, m.op, m.lo, m.hi, m.level);
       } catch (const FatalError& e) {
         throw FatalIOError(std::string("reference of metric '") + name + "': " + e.what(), d.lookupEntry("reference"));
       }
@@ -406,6 +413,7 @@ MetricValue evaluate(const Metric& m, const fs::path& runDir) {
   try {
     Series sim = series(readTable(file), m.x, m.y);
     for (auto& x : sim.x) x *= m.xScale;
+    for (auto& y : sim.y) y *= m.yScale;
     if (m.type == "timeSeries") {
       const Series ref = series(readTable(m.reference), m.referenceX, m.referenceY);
       const auto e = seriesError(sim, ref, m.norm, m.relative, m.lo, m.hi, m.shift);
@@ -418,7 +426,8 @@ MetricValue evaluate(const Metric& m, const fs::path& runDir) {
     } else if (m.type == "noise") {
       r.value = noise(sim, m.average, m.lo, m.hi) / m.scale;
     } else {
-      const double v = statistic(sim, m.op, m.lo, m.hi);
+      if (m.average > 0) sim = movingAverage(sim, m.average);
+      const double v = statistic(sim, m.op, m.lo, m.hi, m.level);
       if (std::isnan(m.value))
         r.value = v / m.scale;
       else

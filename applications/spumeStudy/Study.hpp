@@ -58,9 +58,11 @@ struct Metric {
   double shift = 0;                // timeSeries: the largest |shift|
   double value = notAvailable;     // final, statistic: the answer (a statistic: of its reference)
   std::string op = "last";         // statistic
-  double average = 0;              // noise: the moving-average width
+  double average = 0;              // noise: the moving-average width; statistic: smoothing first
   double scale = 1;                // every figure is divided by it
   double xScale = 1;               // x of the run's series is multiplied by it
+  double yScale = 1;               // y of the run's series is multiplied by it (before any comparison)
+  double level = 0;                // statistic firstAbove: the level
 };
 
 // A run counts as bounded if it completed and every bound holds.

@@ -79,6 +79,17 @@ TEST(StudySeries, NoiseAndStatistics) {
   EXPECT_NEAR(statistic(line, "first", 0.5, 1), 1.0, 1e-12);
   EXPECT_NEAR(statistic(line, "last", 0, 1), 2.0, 1e-12);
   EXPECT_TRUE(std::isnan(statistic(line, "max", 2, 3)));
+  // y = 2x reaches 0.5 at x = 0.25, between two points; never reaches 3.
+  EXPECT_NEAR(statistic(line, "firstAbove", 0, 1, 0.5), 0.25, 1e-12);
+  EXPECT_NEAR(statistic(line, "firstAbove", 0.3, 1, 0.5), 0.3, 1e-12);
+  EXPECT_TRUE(std::isnan(statistic(line, "firstAbove", 0, 1, 3)));
+  // A centred moving average keeps a straight line where its window is whole,
+  // and flattens a spike to its share of the window.
+  const Series avg = movingAverage(line, 0.2);
+  EXPECT_NEAR(avg.y[50], 1.0, 1e-12);
+  Series spike = sampled(0, 1, 0.01, [](double) { return 0.0; });
+  spike.y[50] = 21;
+  EXPECT_NEAR(statistic(movingAverage(spike, 0.205), "max", 0, 1), 1.0, 1e-12);  // 21 points
   // The order of convergence of y = 3 x^2, and the Pareto front of four points.
   EXPECT_NEAR(fittedOrder({0.1, 0.05, 0.025}, {0.03, 0.0075, 0.001875}), 2.0, 1e-12);
   const auto front = paretoFront({1, 2, 3, 4}, {5, 6, 1, 0.5});
@@ -338,7 +349,7 @@ TEST(StudyDict, ShippedStudiesRead) {
     EXPECT_GE(variants(s).size(), 1u);
     ++studies;
   }
-  EXPECT_GE(studies, 3);
+  EXPECT_GE(studies, 5);
   const Study methods = readStudy(root / "damBreakMethods");
   EXPECT_EQ(variants(methods).size(), 9u);
 }

@@ -36,7 +36,11 @@ TEST(Tutorials, StudyCasesAreCopiesOfTheTutorials) {
       {"studies/damBreakMethods/mps", "mps/damBreak2D"},
       {"studies/damBreakMethods/wcsph", "sph/damBreak2D"},
       {"studies/damBreakStabilityMps/mps", "mps/damBreak2D"},
-      {"studies/damBreakStabilityWcsph/wcsph", "sph/damBreak2D"}};
+      {"studies/damBreakStabilityWcsph/wcsph", "sph/damBreak2D"},
+      {"studies/hydrostaticMethods/mps", "mps/hydrostatic2D"},
+      {"studies/hydrostaticMethods/wcsph", "sph/hydrostatic2D"},
+      {"studies/marinImpact/mps", "mps/marinDamBreak2D"},
+      {"studies/marinImpact/wcsph", "sph/marinDamBreak2D"}};
   for (const auto& [copy, original] : copies) {
     int files = 0;
     for (const char* part : {"system", "constant"})
