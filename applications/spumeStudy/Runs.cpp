@@ -184,6 +184,9 @@ void prepare(const RunRequest& rq, const std::string& key) {
     fs::remove_all(dir);
   }
   fs::create_directories(dir);
+  // Marks the directory as spumeStudy's before anything is copied, so that a
+  // copy cut short (a full disk, a signal) is replaced by the next call.
+  std::ofstream(dir / "study.inputs") << "incomplete copy\n";
   const fs::path& base = rq.variant.baseCase;
   for (const auto& f : inputFiles(base)) {
     fs::create_directories((dir / f).parent_path());

@@ -65,6 +65,31 @@ Table readTable(const std::filesystem::path& path) {
       lastComment = fields(line.substr(b + 1), false);
       continue;
     }
+    // A vector "(a b c)" of a function object's row is three columns; its
+    // name N in the header becomes N_x N_y N_z.
+    std::vector<int> groupSize;
+    if (!csv && line.find('(') != std::string::npos) {
+      std::string flat = line;
+      int depth = 0;
+      for (char& ch : flat) {
+        if (ch == '(' || ch == ')') {
+          depth += ch == '(' ? 1 : -1;
+          ch = ' ';
+        }
+      }
+      if (depth != 0) throw FatalError("'" + t.file + "', line " + std::to_string(lineNo) + ": unbalanced parentheses");
+      std::istringstream ss(line);
+      for (std::string w; ss >> w;) {
+        if (w.front() == '(') {
+          int n = 1;
+          while (w.back() != ')' && ss >> w) ++n;
+          groupSize.push_back(n);
+        } else {
+          groupSize.push_back(1);
+        }
+      }
+      line = flat;
+    }
     auto f = fields(line, csv);
     std::vector<double> row(f.size());
     bool numeric = true;
@@ -85,6 +110,12 @@ Table readTable(const std::filesystem::path& path) {
     if (t.columns.empty()) {
       t.columns.resize(row.size());
       if (t.names.empty() && lastComment.size() == row.size()) t.names = lastComment;
+      if (t.names.empty() && !groupSize.empty() && lastComment.size() == groupSize.size()) {
+        static const char* axis[] = {"_x", "_y", "_z"};
+        for (std::size_t g = 0; g < groupSize.size(); ++g)
+          for (int k = 0; k < groupSize[g]; ++k)
+            t.names.push_back(groupSize[g] == 1 ? lastComment[g] : lastComment[g] + (k < 3 ? axis[k] : "_"));
+      }
     }
     if (row.size() != t.columns.size())
       throw FatalError("'" + t.file + "', line " + std::to_string(lineNo) + " has " + std::to_string(row.size()) +

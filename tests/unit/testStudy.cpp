@@ -102,11 +102,18 @@ TEST(StudySeries, TablesOfFunctionObjectsAndCsv) {
   std::ofstream(dir / "probe.dat") << "# probes: p\n# Time p0 p1\n0 1 nan\n0.1 2 3\n";
   std::ofstream(dir / "ref.csv") << "# a comment\nT,Z\n1,2\n2,4\n";
   std::ofstream(dir / "ragged.dat") << "0 1\n0.1 2 3\n";
+  std::ofstream(dir / "U.dat") << "# Probe 0 (1 1 0)\n# Time U0 U1\n0 (1 2 3) (4 5 6)\n0.5 (7 nan 9) (1 1 1)\n";
   const Table t = readTable(dir / "probe.dat");
   EXPECT_EQ(t.names, (std::vector<std::string>{"Time", "p0", "p1"}));
   EXPECT_EQ(t.column("p0")[1], 2);
   EXPECT_EQ(t.column("3")[1], 3);
   EXPECT_TRUE(std::isnan(t.column("p1")[0]));
+  // Vectors of probes: three columns each, named by component.
+  const Table u = readTable(dir / "U.dat");
+  EXPECT_EQ(u.names, (std::vector<std::string>{"Time", "U0_x", "U0_y", "U0_z", "U1_x", "U1_y", "U1_z"}));
+  EXPECT_EQ(u.column("U1_y")[0], 5);
+  EXPECT_EQ(u.column("U0_x")[1], 7);
+  EXPECT_TRUE(std::isnan(u.column("U0_y")[1]));
   const Table c = readTable(dir / "ref.csv");
   EXPECT_EQ(c.column("Z")[1], 4);
   try {
@@ -349,7 +356,7 @@ TEST(StudyDict, ShippedStudiesRead) {
     EXPECT_GE(variants(s).size(), 1u);
     ++studies;
   }
-  EXPECT_GE(studies, 5);
+  EXPECT_GE(studies, 6);
   const Study methods = readStudy(root / "damBreakMethods");
   EXPECT_EQ(variants(methods).size(), 9u);
 }

@@ -27,9 +27,9 @@ TEST(Tutorials, TutorialsRunCopiedAlone) {
   fs::remove_all(tmp);
 }
 
-// The studies of tutorials/studies run copies of the dam-break tutorials
-// (each study is self-contained, as a tutorial is): the copies must stay
-// what the tutorials are, file for file.
+// The studies of tutorials/studies run copies of tutorials (and of the
+// Poiseuille test cases): each study is self-contained, as a tutorial is,
+// and the copies must stay what the originals are, file for file.
 TEST(Tutorials, StudyCasesAreCopiesOfTheTutorials) {
   const fs::path root = fs::path(SPUME_SOURCE_DIR) / "tutorials";
   const std::vector<std::pair<std::string, std::string>> copies{
@@ -40,7 +40,9 @@ TEST(Tutorials, StudyCasesAreCopiesOfTheTutorials) {
       {"studies/hydrostaticMethods/mps", "mps/hydrostatic2D"},
       {"studies/hydrostaticMethods/wcsph", "sph/hydrostatic2D"},
       {"studies/marinImpact/mps", "mps/marinDamBreak2D"},
-      {"studies/marinImpact/wcsph", "sph/marinDamBreak2D"}};
+      {"studies/marinImpact/wcsph", "sph/marinDamBreak2D"},
+      {"studies/poiseuilleMethods/mps", "../tests/cases/poiseuilleMps2D"},
+      {"studies/poiseuilleMethods/wcsph", "../tests/cases/poiseuilleSph2D"}};
   for (const auto& [copy, original] : copies) {
     int files = 0;
     for (const char* part : {"system", "constant"})
