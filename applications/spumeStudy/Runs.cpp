@@ -108,24 +108,40 @@ std::string fatalMessage(const fs::path& log) {
   return msg;
 }
 
-// Steps, median step, time per step, threads and particles from a spumeRun log.
-void readLog(const fs::path& log, RunResult& r) {
-  std::ifstream in(log);
+// The logs of a run in order: those of the parts an interruption ended
+// (log.spumeRun.part1, ...), then log.spumeRun.
+std::vector<fs::path> runLogs(const fs::path& dir) {
+  std::vector<fs::path> logs;
+  for (int k = 1; fs::exists(dir / ("log.spumeRun.part" + std::to_string(k))); ++k)
+    logs.push_back(dir / ("log.spumeRun.part" + std::to_string(k)));
+  logs.push_back(dir / "log.spumeRun");
+  return logs;
+}
+
+// Steps, median step, time per step, threads and particles from the logs of
+// a run (one, or the parts of a run resumed after interruptions).
+void readLog(const fs::path& dir, RunResult& r) {
+  const auto logs = runLogs(dir);
   std::vector<double> dts;
-  for (std::string line; std::getline(in, line);) {
-    double v = 0;
-    if (line.rfind("deltaT = ", 0) == 0) {
-      if (std::sscanf(line.c_str(), "deltaT = %lf", &v) == 1) dts.push_back(v);
-    } else if (line.rfind("Threads: ", 0) == 0) {
-      if (std::sscanf(line.c_str(), "Threads: %lf", &v) == 1) r.threads = v;
-    } else if (line.rfind("Time per step: ", 0) == 0) {
-      if (std::sscanf(line.c_str(), "Time per step: %lf", &v) == 1) r.msPerStep = v;
-    } else if (line.rfind("Starting from time", 0) == 0) {
-      const auto close = line.rfind("), ");
-      if (close != std::string::npos && std::sscanf(line.c_str() + close + 3, "%lf", &v) == 1) r.particles = v;
+  for (const auto& log : logs) {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+      double v = 0;
+      if (line.rfind("deltaT = ", 0) == 0) {
+        if (std::sscanf(line.c_str(), "deltaT = %lf", &v) == 1) dts.push_back(v);
+      } else if (line.rfind("Threads: ", 0) == 0) {
+        if (std::sscanf(line.c_str(), "Threads: %lf", &v) == 1) r.threads = v;
+      } else if (line.rfind("Time per step: ", 0) == 0) {
+        if (std::sscanf(line.c_str(), "Time per step: %lf", &v) == 1) r.msPerStep = v;
+      } else if (line.rfind("Starting from time", 0) == 0) {
+        const auto close = line.rfind("), ");
+        if (close != std::string::npos && std::sscanf(line.c_str() + close + 3, "%lf", &v) == 1) r.particles = v;
+      }
     }
   }
   r.steps = static_cast<double>(dts.size());
+  // A run in parts: the last part's own figure covers that part only.
+  if (logs.size() > 1) r.msPerStep = notAvailable;
   if (!dts.empty()) {
     std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
     r.medianDt = dts[dts.size() / 2];
@@ -133,8 +149,8 @@ void readLog(const fs::path& log, RunResult& r) {
   if (!std::isfinite(r.msPerStep) && r.steps > 0 && std::isfinite(r.wallTime)) r.msPerStep = 1e3 * r.wallTime / r.steps;
 }
 
-void writeResult(const fs::path& dir, const RunResult& r) {
-  const fs::path tmp = dir / "study.result.tmp";
+void writeResult(const fs::path& dir, const RunResult& r, const std::string& name) {
+  const fs::path tmp = dir / (name + ".tmp");
   {
     std::ofstream out(tmp);
     out << std::setprecision(10) << "status " << r.status << "\nwallTime " << r.wallTime << "\nsteps " << r.steps
@@ -143,7 +159,7 @@ void writeResult(const fs::path& dir, const RunResult& r) {
         << "\n";
     if (!out) throw FatalError("cannot write " + tmp.string());
   }
-  fs::rename(tmp, dir / "study.result");  // a result is whole or absent
+  fs::rename(tmp, dir / name);  // a result is whole or absent
 }
 
 fs::path executableDir() {
@@ -227,9 +243,9 @@ std::string inputsKey(const Variant& v) {
   return key.str();
 }
 
-RunResult readResult(const fs::path& dir) {
+RunResult readResult(const fs::path& dir, const std::string& name) {
   RunResult r;
-  std::ifstream in(dir / "study.result");
+  std::ifstream in(dir / name);
   if (!in) return r;
   for (std::string line; std::getline(in, line);) {
     const auto sp = line.find(' ');
@@ -284,20 +300,25 @@ std::vector<RunResult> Executor::run(const std::vector<RunRequest>& runs) {
   std::vector<RunResult> results(runs.size());
   std::vector<std::size_t> queue;
   std::vector<std::string> keys(runs.size());
+  std::vector<char> resume(runs.size(), 0);
   // Every pending copy is made before any run starts: a setting that cannot
   // be applied stops the study with nothing run.
   for (std::size_t i = 0; i < runs.size(); ++i) {
     keys[i] = inputsKey(runs[i].variant);
     const fs::path& dir = runs[i].dir;
     RunResult done = readResult(dir);
-    if (done.status != "pending" && done.status != "interrupted" && readFile(dir / "study.inputs") == keys[i]) {
+    const bool sameInputs = readFile(dir / "study.inputs") == keys[i];
+    if (done.status != "pending" && sameInputs) {
       done.reused = true;
       results[i] = done;
       continue;
     }
+    // A spumeRun that a signal stopped wrote its state: it goes on from there.
+    resume[i] = sameInputs && fs::is_regular_file(dir / "study.interrupted");
     queue.push_back(i);
   }
-  for (auto i : queue) prepare(runs[i], keys[i]);
+  for (auto i : queue)
+    if (!resume[i]) prepare(runs[i], keys[i]);
 
   const fs::path spumeGen = binDir_ / "spumeGen", spumeRun = binDir_ / "spumeRun";
   struct Running {
@@ -329,7 +350,12 @@ std::vector<RunResult> Executor::run(const std::vector<RunRequest>& runs) {
   while ((next < queue.size() && !stopSignal) || !running.empty()) {
     while (running.size() < static_cast<std::size_t>(parallel_) && next < queue.size() && !stopSignal) {
       const std::size_t i = queue[next++];
-      if (generates(runs[i].dir)) {
+      if (resume[i]) {
+        int k = 1;
+        while (fs::exists(runs[i].dir / ("log.spumeRun.part" + std::to_string(k)))) ++k;
+        fs::rename(runs[i].dir / "log.spumeRun", runs[i].dir / ("log.spumeRun.part" + std::to_string(k)));
+        startRun(i);
+      } else if (generates(runs[i].dir)) {
         const pid_t pid =
             spawn(spumeGen, {"-case", runs[i].dir.string()}, runs[i].dir / "log.spumeGen", threadsPerRun_);
         running[pid] = {i, true, std::chrono::steady_clock::now()};
@@ -370,7 +396,13 @@ std::vector<RunResult> Executor::run(const std::vector<RunRequest>& runs) {
     } else {
       r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - job.start).count();
       r.maxRssMB = static_cast<double>(usage.ru_maxrss) / 1024.0;
-      readLog(dir / "log.spumeRun", r);
+      if (resume[job.index]) {
+        // The parts before: their wall time and peak memory.
+        const RunResult before = readResult(dir, "study.interrupted");
+        if (std::isfinite(before.wallTime)) r.wallTime += before.wallTime;
+        if (std::isfinite(before.maxRssMB)) r.maxRssMB = std::max(r.maxRssMB, before.maxRssMB);
+      }
+      readLog(dir, r);
       if (exited && code == 0) {
         r.status = "completed";
       } else if ((exited && code > 128) || (stopSignal && !exited)) {
@@ -387,7 +419,12 @@ std::vector<RunResult> Executor::run(const std::vector<RunRequest>& runs) {
                   strsignal(WTERMSIG(status)) + ")";
       }
     }
-    if (r.status != "interrupted") writeResult(dir, r);
+    if (r.status != "interrupted") {
+      writeResult(dir, r, "study.result");
+      fs::remove(dir / "study.interrupted");
+    } else if (!job.generating) {
+      writeResult(dir, r, "study.interrupted");
+    }
     report(job.index);
   }
   for (std::size_t k = next; k < queue.size(); ++k) results[queue[k]].status = "interrupted";

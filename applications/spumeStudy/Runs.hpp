@@ -4,7 +4,8 @@
 // divided between them. A variant whose directory holds the result of a run
 // with the same inputs (the base case's files and the settings) is not run
 // again; SIGINT or SIGTERM lets the running ones write their state and stop,
-// starts no more, and leaves them to be run by the next call.
+// and starts no more; the next call resumes those from the state they wrote
+// (spumeRun's startFrom latestTime), their cost summed over the parts.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -39,8 +40,10 @@ struct RunRequest {
 // The text that identifies a variant's inputs (written as <dir>/study.inputs).
 std::string inputsKey(const Variant& v);
 
-// The result recorded in a run directory, or status "pending".
-RunResult readResult(const fs::path& dir);
+// The result recorded in a run directory (study.result), or status
+// "pending". study.interrupted holds the same for the parts of a run that a
+// signal stopped, which the next call resumes from its written state.
+RunResult readResult(const fs::path& dir, const std::string& name = "study.result");
 
 class Executor {
  public:

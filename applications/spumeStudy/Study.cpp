@@ -403,6 +403,38 @@ std::vector<Variant> variants(const Study& s) {
   return out;
 }
 
+Series runSeries(const fs::path& file, const std::string& x, const std::string& y) {
+  // A function object writes to postProcessing/<name>/<startTime>/: a run
+  // resumed at t writes the rest to <t>/. The parts are joined in time order,
+  // each later part replacing the rows of the earlier ones from its start.
+  const fs::path timeDir = file.parent_path(), objectDir = timeDir.parent_path();
+  std::vector<std::pair<double, fs::path>> parts;
+  char* end = nullptr;
+  std::strtod(timeDir.filename().c_str(), &end);
+  if (end && *end == '\0' && fs::is_directory(objectDir)) {
+    for (const auto& e : fs::directory_iterator(objectDir)) {
+      const std::string n = e.path().filename().string();
+      const double t = std::strtod(n.c_str(), &end);
+      if (!n.empty() && *end == '\0' && fs::is_regular_file(e.path() / file.filename()))
+        parts.push_back({t, e.path() / file.filename()});
+    }
+    std::sort(parts.begin(), parts.end());
+  }
+  if (parts.size() <= 1) return series(readTable(file), x, y);
+  Series joined;
+  for (const auto& [start, path] : parts) {
+    const Series part = series(readTable(path), x, y);
+    if (part.x.empty()) continue;
+    while (!joined.x.empty() && joined.x.back() >= part.x.front()) {
+      joined.x.pop_back();
+      joined.y.pop_back();
+    }
+    joined.x.insert(joined.x.end(), part.x.begin(), part.x.end());
+    joined.y.insert(joined.y.end(), part.y.begin(), part.y.end());
+  }
+  return joined;
+}
+
 MetricValue evaluate(const Metric& m, const fs::path& runDir) {
   MetricValue r;
   const fs::path file = runDir / m.file;
@@ -411,7 +443,7 @@ MetricValue evaluate(const Metric& m, const fs::path& runDir) {
     return r;
   }
   try {
-    Series sim = series(readTable(file), m.x, m.y);
+    Series sim = runSeries(file, m.x, m.y);
     for (auto& x : sim.x) x *= m.xScale;
     for (auto& y : sim.y) y *= m.yScale;
     if (m.type == "timeSeries") {

@@ -128,4 +128,8 @@ struct MetricValue {
 };
 MetricValue evaluate(const Metric& m, const fs::path& runDir);
 
+// The series of a function object's file; for postProcessing/<name>/<t0>/<file>,
+// the parts a resumed run wrote to the other start times joined in.
+Series runSeries(const fs::path& file, const std::string& x, const std::string& y);
+
 }  // namespace Spume::study

@@ -2,8 +2,9 @@
 // dictionary's errors, and whole studies of the falling-particles test solver
 // (tests/cases/studyFalling2D, label run): variants made and run, the table's
 // rows and columns, exact metrics, a deliberately unstable variant recorded
-// as such, resuming without running anything twice, a clean stop on SIGINT,
-// and a stability boundary found where it is known to be.
+// as such, resuming without running anything twice, a clean stop on SIGINT
+// and a run resumed from the state it wrote, and a stability boundary found
+// where it is known to be.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -336,11 +337,27 @@ TEST(StudyRuns, SigintStopsCleanlyAndTheNextCallGoesOn) {
   EXPECT_NE(Spume::test::slurp(log).find("Signal 2 received"), std::string::npos) << Spume::test::slurp(log);
   EXPECT_FALSE(fs::exists(c / "study" / "courant-0.2_clean" / "study.result"));
   EXPECT_FALSE(fs::exists(c / "study" / "courant-0.2_failing" / "log.spumeRun"));
+  EXPECT_TRUE(fs::exists(c / "study" / "courant-0.2_clean" / "study.interrupted"));
   const auto next = runStudy(c);
   ASSERT_EQ(next.code, 0) << next.out << next.err;
+  // The interrupted run went on from the state it wrote, not from t = 0.
+  const fs::path dir = c / "study" / "courant-0.2_clean";
+  const std::string firstPart = Spume::test::slurp(dir / "log.spumeRun.part1");
+  const std::string resumed = Spume::test::slurp(dir / "log.spumeRun");
+  EXPECT_NE(firstPart.find("Starting from time 0 "), std::string::npos) << firstPart.substr(0, 2000);
+  EXPECT_EQ(resumed.find("Starting from time 0 "), std::string::npos) << resumed.substr(0, 2000);
+  EXPECT_NE(resumed.find("Starting from time "), std::string::npos) << resumed.substr(0, 2000);
+  EXPECT_FALSE(fs::exists(dir / "study.interrupted"));
   const auto rows = readCsv(c / "study" / "results.csv");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].at("status"), "completed");
+  // The steps of both parts are counted.
+  const auto count = [](const std::string& log) {
+    std::size_t n = 0;
+    for (std::size_t at = 0; (at = log.find("\ndeltaT = ", at)) != std::string::npos; ++at) ++n;
+    return n;
+  };
+  EXPECT_EQ(std::stod(rows[0].at("steps")), static_cast<double>(count(firstPart) + count(resumed)));
   EXPECT_EQ(rows[0].at("endTime"), "3");
   EXPECT_EQ(rows[1].at("status"), "stopped");
 }
