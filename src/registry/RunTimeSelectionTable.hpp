@@ -46,18 +46,25 @@ class RunTimeSelectionTable {
 
   static bool found(const std::string& name) { return family().models.count(name) != 0; }
 
-  // Make sure `name` is registered, loading the family's plugin if needed.
+  // Make sure `name` is registered, loading the family's plugin if needed,
+  // then lib<plugin>-<name>.so: a model with a heavy dependency of its own
+  // (amg and hypre/MPI in liblinearSolvers-amg.so) lives in a library of its
+  // own, loaded only by a case that names it.
   static const ModelInfo& lookup(const std::string& name, const std::string& file = "", int line = 0) {
     auto& f = family();
+    auto& loader = PluginLoader::global();
     if (!f.models.count(name)) {
       const std::string lib = f.pluginFor(name);
-      auto& loader = PluginLoader::global();
       if (!loader.isLoaded(lib) && loader.find(lib)) loader.load(lib, file, line);
+    }
+    if (!f.models.count(name) && f.pluginPattern.find("{name}") == std::string::npos) {
+      const std::string own = "lib" + f.pluginPattern + "-" + name + ".so";
+      if (!loader.isLoaded(own) && loader.find(own)) loader.load(own, file, line);
     }
     auto it = f.models.find(name);
     if (it == f.models.end() && f.pluginPattern.find("{name}") != std::string::npos) {
       // One library per model (solvers): load them all to say what was meant.
-      PluginLoader::global().loadAllMatching(f);
+      loader.loadAllMatching(f);
       it = f.models.find(name);
     }
     if (it == f.models.end()) {

@@ -1,4 +1,4 @@
-// Linear solvers (cg, iccg, cholmod) on two symmetric positive definite
+// Linear solvers (cg, iccg, cholmod, amg) on two symmetric positive definite
 // matrices: the 5-point Laplacian of a square with a Dirichlet top row, and an
 // MPS-like matrix on scattered particles (weights re/r - 1, the particles near
 // the top Dirichlet). Each solver reaches its tolerance, they agree, a warm
@@ -20,7 +20,7 @@ using Vector = LinearSolver::Vector;
 
 namespace {
 
-const char* solverNames[] = {"cg", "iccg", "cholmod"};
+const char* solverNames[] = {"cg", "iccg", "cholmod", "amg"};
 
 // A solver selected the way a case selects it: solvers { p { ... } }.
 std::unique_ptr<LinearSolver> makeSolver(const std::string& name, const std::string& extra = "") {
@@ -202,7 +202,7 @@ TEST(LinearSolvers, WarmStartFromTheSolutionTakesNoIteration) {
 TEST(LinearSolvers, NotConvergingWarnsOrStopsAsTheUserSays) {
   const Matrix A = poisson2D(40);
   const Vector b = rhs(A, 1);
-  for (const char* name : {"cg", "iccg"}) {
+  for (const char* name : {"cg", "iccg", "amg"}) {
     auto warn = makeSolver(name, "tolerance 1e-12; maxIter 3;");
     EXPECT_EQ(warn->onFailure(), LinearSolver::OnFailure::warn);  // the default
     Vector x;
@@ -271,6 +271,48 @@ TEST(LinearSolvers, SingularMatrixFailsCleanly) {
     EXPECT_FALSE(perf.converged) << name << " " << perf;
     EXPECT_EQ(perf.iterations, 300) << name;
     EXPECT_THROW(solver->check(perf, 7), FatalError) << name;
+  }
+}
+
+// amg's point: its iterations hardly grow with the problem, where cg's grow
+// with the grid's width.
+TEST(LinearSolvers, AmgIterationsHardlyGrowWithTheProblem) {
+  int amg[2], cg[2];
+  int k = 0;
+  for (int m : {40, 160}) {
+    const Matrix A = poisson2D(m);
+    const Vector b = rhs(A, 3);
+    Vector x1, x2;
+    const auto a = makeSolver("amg", "tolerance 1e-8;")->solve(A, b, x1);
+    const auto c = makeSolver("cg", "tolerance 1e-8; maxIter 5000;")->solve(A, b, x2);
+    ASSERT_TRUE(a.converged && c.converged) << m;
+    EXPECT_LT(relativeResidual(A, b, x1), 1e-8);
+    amg[k] = a.iterations;
+    cg[k] = c.iterations;
+    ++k;
+  }
+  EXPECT_LE(amg[1], 2 * amg[0]) << amg[0] << " -> " << amg[1];
+  EXPECT_GT(cg[1], 3 * cg[0]) << cg[0] << " -> " << cg[1];
+  EXPECT_LT(amg[1] * 5, cg[1]);
+}
+
+// setupEvery: the hierarchy of an earlier matrix preconditions the next ones
+// (the same size, new values or a new pattern), and a new size rebuilds it.
+// Every solve still reaches the tolerance.
+TEST(LinearSolvers, AmgKeepsItsHierarchyAsAsked) {
+  auto solver = makeSolver("amg", "tolerance 1e-9; setupEvery 3;");
+  const Matrix A = mpsLike(20, 1);
+  Matrix scaled = A;
+  scaled.diagonal() *= 1.3;
+  const Matrix other = mpsLike(20, 2), small = mpsLike(10, 1);
+  int k = 0;
+  for (const Matrix* M : std::vector<const Matrix*>{&A, &scaled, &other, &small, &A}) {
+    const Vector b = rhs(*M, 6);
+    Vector x;
+    const auto perf = solver->solve(*M, b, x);
+    EXPECT_TRUE(perf.converged) << "matrix " << k << " " << perf;
+    EXPECT_LT(relativeResidual(*M, b, x), 1e-9) << "matrix " << k;
+    ++k;
   }
 }
 

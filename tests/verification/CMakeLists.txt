@@ -49,6 +49,13 @@ foreach(method mps wcsph)
 endforeach()
 set_tests_properties(mpsHydrostatic2D PROPERTIES LABELS "verification")
 set_tests_properties(wcsphHydrostatic2D PROPERTIES LABELS "verification")
+# mps with the amg linear solver (hypre's BoomerAMG) in place of the
+# tutorials' cg: the same criteria.
+add_test(NAME mpsHydrostatic2D.amg COMMAND verifyHydrostatic mps -solver amg)
+add_test(NAME mpsDamBreak2D.aOver20.amg COMMAND verifyDamBreak mps 20 -solver amg)
+set_tests_properties(mpsHydrostatic2D.amg mpsDamBreak2D.aOver20.amg PROPERTIES
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
+  RUN_SERIAL TRUE TIMEOUT 1800 LABELS "verification")
 # The tutorial has Adami's boundary; its wall sensors with the dynamic one.
 add_test(NAME wcsphHydrostatic2D.dynamicBoundary COMMAND verifyHydrostatic wcsph -boundary dynamic)
 set_tests_properties(wcsphHydrostatic2D.dynamicBoundary PROPERTIES

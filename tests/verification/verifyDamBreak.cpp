@@ -97,9 +97,11 @@ double movingAverageNoise(const Curve& f, double window) {
 int main(int argc, char** argv) {
   const std::string usage =
       "usage: verifyDamBreak <mps|explicitMps|sph|wcsph> <resolution a/l0> [-endTime t] [-keep dir] [-tutorials dir]\n"
+      "                      [-solver cg|amg|...]\n"
       "  -endTime t  end the run at t s instead of the tutorial's endTime (T = 3 is t = 0.162 s)\n"
       "  -keep dir   copy the logs and postProcessing/ of the run into dir\n"
-      "  -tutorials dir  run the case from this copy of tutorials/ (to try other settings)\n";
+      "  -tutorials dir  run the case from this copy of tutorials/ (to try other settings)\n"
+      "  -solver name    the pressure equation's linear solver (mps)\n";
   if (argc < 3 || argc % 2 == 0) {
     std::cerr << usage;
     return 2;
@@ -110,7 +112,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int resolution = std::stoi(argv[2]);
-  std::string endTime, keep, tutorials = SPUME_SOURCE_DIR "/tutorials";
+  std::string endTime, keep, solver, tutorials = SPUME_SOURCE_DIR "/tutorials";
   for (int i = 3; i < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "-endTime") {
@@ -119,6 +121,8 @@ int main(int argc, char** argv) {
       keep = argv[i + 1];
     } else if (option == "-tutorials") {
       tutorials = argv[i + 1];
+    } else if (option == "-solver") {
+      solver = argv[i + 1];
     } else {
       std::cerr << "verifyDamBreak: unknown option '" << option << "'\n" << usage;
       return 2;
@@ -146,6 +150,8 @@ int main(int argc, char** argv) {
       Spume::setEntryInFile(c / "constant" / "physicalProperties", "maxVelocity", "2.5");
     }
     if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);
+    // mps: the pressure equation's linear solver.
+    if (!solver.empty()) Spume::setEntryInFile(c / "system" / "solution", "p/solver", solver);
     const double wall = verification::generateAndRun(c);
 
     const Curve exp = readColumns(SPUME_TEST_DATA_DIR "/martinMoyce1952_a2.25in.csv", ',', 0, 1);

@@ -16,7 +16,7 @@
 // 2% of rho g H (and, in brackets, relative to rho g (H - y), reported).
 // Exit status 0 when all hold.
 //
-// usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-keep]
+// usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-solver cg|amg|...] [-keep]
 #include <unistd.h>
 
 #include <cmath>
@@ -55,12 +55,13 @@ std::vector<std::vector<double>> readRows(const fs::path& file) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-keep]\n";
+    std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-solver cg|amg|...] "
+                 "[-keep]\n";
     return 2;
   }
   const std::string method = argv[1];
   const std::string tutorialMethod = method == "wcsph" ? "sph" : method;
-  std::string endTime, boundary;
+  std::string endTime, boundary, solver;
   bool keep = false;
   for (int i = 2; i < argc; ++i) {
     const std::string option = argv[i];
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
       endTime = argv[++i];
     else if (option == "-boundary" && i + 1 < argc)
       boundary = argv[++i];
+    else if (option == "-solver" && i + 1 < argc)
+      solver = argv[++i];
     else if (option == "-keep")
       keep = true;
     else {
@@ -87,6 +90,8 @@ int main(int argc, char** argv) {
     if (!endTime.empty()) Spume::setEntryInFile(c / "system" / "controlDict", "endTime", endTime);
     if (method != tutorialMethod) Spume::setEntryInFile(c / "system" / "controlDict", "solver", method);
     if (!boundary.empty()) Spume::setEntryInFile(c / "system" / "schemes", "boundary/type", boundary);
+    // mps: the pressure equation's linear solver.
+    if (!solver.empty()) Spume::setEntryInFile(c / "system" / "solution", "p/solver", solver);
 
     const double wall = verification::generateAndRun(c);
 

@@ -1,0 +1,212 @@
+#include "BoomerAmg.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "dictionary/Keyword.hpp"
+#include "registry/PluginLoader.hpp"
+
+SPUME_PLUGIN()
+
+namespace Spume {
+
+namespace {
+
+const Keyword<scalar> strongKw{"strongThreshold", 0.5, "-",
+                               "strength of connection: a coupling counts when |a_ij| >= theta max_k |a_ik| "
+                               "(0.5 was the fastest on the MPS dam breaks in 2D and 3D; 0.25 is hypre's default)",
+                               Range::closed(0, 1)};
+const Keyword<word> coarseningKw{
+    "coarsening", "HMIS", "HMIS | PMIS | Falgout: how the coarse grids are chosen", {"HMIS", "PMIS", "Falgout"}};
+const Keyword<word> interpolationKw{"interpolation",
+                                    "extended+i",
+                                    "extended+i | classical | direct: how coarse corrections reach the fine grid",
+                                    {"extended+i", "classical", "direct"}};
+const Keyword<word> smootherKw{"smoother",
+                               "symmetricGaussSeidel",
+                               "symmetricGaussSeidel | l1GaussSeidel | jacobi (all symmetric, as CG needs)",
+                               {"symmetricGaussSeidel", "l1GaussSeidel", "jacobi"}};
+const Keyword<label> aggressiveKw{"aggressiveLevels", 1, "-",
+                                  "levels coarsened aggressively (cheaper hierarchy, a few more iterations)",
+                                  Range::atLeast(0)};
+const Keyword<label> maxElementsKw{"maxElements", 4, "-", "largest number of entries kept per interpolation row",
+                                   Range::atLeast(0)};
+const Keyword<label> setupEveryKw{"setupEvery", 1, "solves", "rebuild the hierarchy every N solves (1: every step)",
+                                  Range::atLeast(1)};
+
+int code(const word& w) {
+  if (w == "HMIS") return 10;
+  if (w == "PMIS") return 8;
+  if (w == "Falgout") return 6;
+  if (w == "extended+i") return 6;
+  if (w == "classical") return 0;
+  if (w == "direct") return 3;
+  if (w == "symmetricGaussSeidel") return 6;
+  if (w == "l1GaussSeidel") return 8;
+  return 7;  // jacobi
+}
+
+// MPI as a single process, once; finalised at exit if this plugin started it.
+struct MpiSession {
+  bool started = false;
+  MpiSession() {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+      int provided = 0;
+      MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+      started = true;
+    }
+    HYPRE_Init();
+  }
+  ~MpiSession() {
+    HYPRE_Finalize();
+    int finalised = 0;
+    MPI_Finalized(&finalised);
+    if (started && !finalised) MPI_Finalize();
+  }
+};
+
+void ensureMpi() { static MpiSession session; }
+
+void hypreCheck(HYPRE_Int err, const std::string& what) {
+  if (err) {
+    char msg[256] = {0};
+    HYPRE_DescribeError(err, msg);
+    HYPRE_ClearAllErrors();
+    throw FatalError("amg: hypre failed in " + what + ": " + msg);
+  }
+}
+
+}  // namespace
+
+BoomerAmg::BoomerAmg(const Dictionary& dict)
+    : LinearSolver(dict, "amg"),
+      strongThreshold_(strongKw.read(dict)),
+      coarsening_(code(coarseningKw.read(dict))),
+      interpolation_(code(interpolationKw.read(dict))),
+      smoother_(code(smootherKw.read(dict))),
+      aggressiveLevels_(static_cast<int>(aggressiveKw.read(dict))),
+      maxElements_(static_cast<int>(maxElementsKw.read(dict))),
+      setupEvery_(static_cast<int>(setupEveryKw.read(dict))) {
+  ensureMpi();
+}
+
+BoomerAmg::~BoomerAmg() { freeHierarchy(); }
+
+std::vector<KeywordInfo> BoomerAmg::keywords() {
+  auto k = LinearSolver::keywords();
+  for (const auto& i : {strongKw.info(), coarseningKw.info(), interpolationKw.info(), smootherKw.info(),
+                        aggressiveKw.info(), maxElementsKw.info(), setupEveryKw.info()})
+    k.push_back(i);
+  return k;
+}
+
+void BoomerAmg::freeHierarchy() {
+  if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+  if (setupMatrix_) HYPRE_IJMatrixDestroy(setupMatrix_);
+  amg_ = nullptr;
+  setupMatrix_ = nullptr;
+}
+
+void BoomerAmg::configure(HYPRE_Solver amg) const {
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);  // one V-cycle per CG iteration
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(amg, coarsening_);
+  HYPRE_BoomerAMGSetInterpType(amg, interpolation_);
+  HYPRE_BoomerAMGSetRelaxType(amg, smoother_);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, strongThreshold_);
+  HYPRE_BoomerAMGSetAggNumLevels(amg, aggressiveLevels_);
+  HYPRE_BoomerAMGSetPMaxElmts(amg, maxElements_);
+}
+
+void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverPerformance& perf) {
+  const HYPRE_Int n = static_cast<HYPRE_Int>(A.rows());
+  // The IJ arrays, from the row-major matrix (compressed or not).
+  ncols_.resize(static_cast<std::size_t>(n));
+  rowIndex_.resize(static_cast<std::size_t>(n));
+  colIndex_.clear();
+  values_.clear();
+  colIndex_.reserve(static_cast<std::size_t>(A.nonZeros()));
+  values_.reserve(static_cast<std::size_t>(A.nonZeros()));
+  for (HYPRE_Int i = 0; i < n; ++i) {
+    rowIndex_[static_cast<std::size_t>(i)] = i;
+    HYPRE_Int count = 0;
+    for (Matrix::InnerIterator it(A, i); it; ++it, ++count) {
+      colIndex_.push_back(static_cast<HYPRE_Int>(it.col()));
+      values_.push_back(it.value());
+    }
+    ncols_[static_cast<std::size_t>(i)] = count;
+  }
+  HYPRE_IJMatrix ij = nullptr;
+  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij), "IJMatrixCreate");
+  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
+  HYPRE_IJMatrixSetRowSizes(ij, ncols_.data());
+  HYPRE_IJMatrixInitialize(ij);
+  hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
+             "IJMatrixSetValues");
+  hypreCheck(HYPRE_IJMatrixAssemble(ij), "IJMatrixAssemble");
+  HYPRE_ParCSRMatrix parA = nullptr;
+  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
+
+  const auto vector = [&](const Vector& v, HYPRE_IJVector& out) {
+    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &out), "IJVectorCreate");
+    HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(out);
+    HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v.data());
+    HYPRE_IJVectorAssemble(out);
+    HYPRE_ParVector par = nullptr;
+    HYPRE_IJVectorGetObject(out, reinterpret_cast<void**>(&par));
+    return par;
+  };
+  HYPRE_IJVector ijb = nullptr, ijx = nullptr;
+  HYPRE_ParVector parb = vector(b, ijb), parx = vector(x, ijx);
+
+  // A new hierarchy every setupEvery solves, or for a new size.
+  const bool rebuild = !amg_ || n != rows_ || solvesSinceSetup_ >= setupEvery_;
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
+  HYPRE_PCGSetTol(pcg, tolerance_);
+  HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
+  HYPRE_PCGSetMaxIter(pcg, maxIter_);
+  HYPRE_PCGSetTwoNorm(pcg, 1);
+  HYPRE_PCGSetPrintLevel(pcg, 0);
+  if (rebuild) {
+    freeHierarchy();
+    HYPRE_BoomerAMGCreate(&amg_);
+    configure(amg_);
+    hypreCheck(HYPRE_BoomerAMGSetup(amg_, parA, parb, parx), "BoomerAMGSetup");
+    setupMatrix_ = ij;
+    ij = nullptr;  // kept: the hierarchy refers to it
+    rows_ = n;
+    solvesSinceSetup_ = 0;
+  }
+  ++solvesSinceSetup_;
+  // The hierarchy is set up already: PCG's own setup must not redo it.
+  const auto noSetup = [](HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) -> HYPRE_Int { return 0; };
+  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(+noSetup), amg_);
+  HYPRE_ParCSRPCGSetup(pcg, parA, parb, parx);
+  const HYPRE_Int err = HYPRE_ParCSRPCGSolve(pcg, parA, parb, parx);
+  // Not converging within maxIter is an error code too: the caller judges it.
+  if (err && !HYPRE_CheckError(err, HYPRE_ERROR_CONV)) hypreCheck(err, "PCGSolve");
+  HYPRE_ClearAllErrors();
+  HYPRE_Int iterations = 0;
+  HYPRE_PCGGetNumIterations(pcg, &iterations);
+  HYPRE_ParCSRPCGDestroy(pcg);
+
+  HYPRE_IJVectorGetValues(ijx, n, rowIndex_.data(), x.data());
+  HYPRE_IJVectorDestroy(ijb);
+  HYPRE_IJVectorDestroy(ijx);
+  if (ij) HYPRE_IJMatrixDestroy(ij);
+  perf.iterations = static_cast<int>(iterations);
+  perf.finalResidual = (b - A * x).norm() / b.norm();
+  perf.converged = perf.finalResidual <= tolerance_;
+}
+
+SPUME_REGISTER(LinearSolver, BoomerAmg, "amg", "conjugate gradients preconditioned by hypre's BoomerAMG")
+
+}  // namespace Spume
