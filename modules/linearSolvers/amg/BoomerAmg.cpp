@@ -16,7 +16,7 @@ namespace {
 
 const Keyword<scalar> strongKw{"strongThreshold", 0.5, "-",
                                "strength of connection: a coupling counts when |a_ij| >= theta max_k |a_ik| "
-                               "(0.5 was the fastest on the MPS dam breaks in 2D and 3D; 0.25 is hypre's default)",
+                               "(0.5: the fastest on the 2D MPS dam break, no slower in 3D; hypre's default is 0.25)",
                                Range::closed(0, 1)};
 const Keyword<word> coarseningKw{
     "coarsening", "HMIS", "HMIS | PMIS | Falgout: how the coarse grids are chosen", {"HMIS", "PMIS", "Falgout"}};
