@@ -298,6 +298,13 @@ int Executor::interruptSignal() { return stopSignal; }
 
 std::vector<RunResult> Executor::run(const std::vector<RunRequest>& runs) {
   std::vector<RunResult> results(runs.size());
+  if (reportOnly_) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      results[i] = readResult(runs[i].dir);
+      results[i].reused = true;
+    }
+    return results;
+  }
   std::vector<std::size_t> queue;
   std::vector<std::string> keys(runs.size());
   std::vector<char> resume(runs.size(), 0);

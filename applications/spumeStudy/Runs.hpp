@@ -50,6 +50,9 @@ class Executor {
   // threads: in all (0: the machine's cores); parallel: runs at once.
   Executor(int threads, int parallel);
   std::vector<RunResult> run(const std::vector<RunRequest>& runs);
+  // Report only: run() returns what the run directories hold and starts
+  // nothing (a run never made is "pending").
+  void setReportOnly(bool on) { reportOnly_ = on; }
   int threadsPerRun() const { return threadsPerRun_; }
   int parallel() const { return parallel_; }
   // SIGINT/SIGTERM handlers are installed by the constructor.
@@ -58,6 +61,7 @@ class Executor {
 
  private:
   int threadsPerRun_, parallel_;
+  bool reportOnly_ = false;
   fs::path binDir_;
 };
 

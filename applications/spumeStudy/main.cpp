@@ -27,7 +27,8 @@ constexpr const char* usage =
     "\n"
     "  -case DIR     the case holding system/studyDict (default: .)\n"
     "  -list         print the variants and their settings, run nothing\n"
-    "  -report       write the tables and plots from the runs made so far, run nothing\n"
+    "  -report       write the tables and plots (the stability map's too) from the runs\n"
+    "                made so far, run nothing\n"
     "  -parallel N   variants at once (default: studyDict's parallel, else 1)\n"
     "  -threads N    threads in all, divided between the variants at once (default:\n"
     "                studyDict's threads, else the machine's cores)\n";
@@ -93,8 +94,9 @@ int main(int argc, char** argv) {
     Executor executor(threads > 0 ? threads : study.threads, parallel > 0 ? parallel : study.parallel);
     fs::create_directories(studyDir);
     std::vector<RunResult> results;
+    executor.setReportOnly(reportOnly);
     if (reportOnly) {
-      for (const auto& r : requests) results.push_back(readResult(r.dir));
+      results = executor.run(requests);
     } else if (runsVariants) {
       std::cout << "Study " << study.caseDir.string() << ": " << requests.size() << " variant(s), "
                 << executor.parallel() << " at a time with " << executor.threadsPerRun() << " thread(s) each\n";
@@ -111,7 +113,9 @@ int main(int argc, char** argv) {
                 << "\n";
       for (const auto& p : writePlots(study, rows, studyDir)) std::cout << "  " << p << "\n";
     }
-    if (study.stability && !reportOnly && !Executor::interrupted()) {
+    // With -report the sweep is replayed from the runs on disk: the same
+    // results lead bisection to the same runs, and one never made ends its line.
+    if (study.stability && !Executor::interrupted()) {
       runStability(study, executor, studyDir);
       std::cout << "Wrote " << (studyDir / "stability.csv").string() << ", " << (studyDir / "stability.md").string()
                 << "\n";

@@ -284,6 +284,16 @@ TEST(StudyRuns, VariantsRunAreTabledAndNotRunTwice) {
   EXPECT_EQ(second.out.find("] all/"), std::string::npos) << second.out;
   EXPECT_EQ(fs::last_write_time(c / "study" / "courant-0.1_clean" / "study.result"), stamp);
 
+  // -report rewrites the tables, the stability map's too, from the runs on disk.
+  const std::string stabilityTable = Spume::test::slurp(c / "study" / "stability.csv");
+  fs::remove(c / "study" / "stability.csv");
+  fs::remove(c / "study" / "results.csv");
+  const auto report = runStudy(c, "-report");
+  ASSERT_EQ(report.code, 0) << report.out << report.err;
+  EXPECT_EQ(Spume::test::slurp(c / "study" / "stability.csv"), stabilityTable);
+  EXPECT_EQ(readCsv(c / "study" / "results.csv").size(), 4u);
+  EXPECT_EQ(report.out.find("] courant"), std::string::npos) << report.out;
+
   // A new level runs only its own variants.
   Spume::test::setEntry(c / "system" / "studyDict", "        values", "(0.1 0.3)");
   const auto third = runStudy(c);
