@@ -144,7 +144,11 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
   HYPRE_IJMatrix ij = nullptr;
   hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij), "IJMatrixCreate");
   HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-  HYPRE_IJMatrixSetRowSizes(ij, ncols_.data());
+  // One process: every column is in the diagonal block. Sizing both blocks
+  // exactly lets hypre assemble without its row-by-row auxiliary matrix (a
+  // third of the copy's time, though the setup then takes part of it back).
+  offdCols_.assign(static_cast<std::size_t>(n), 0);
+  HYPRE_IJMatrixSetDiagOffdSizes(ij, ncols_.data(), offdCols_.data());
   HYPRE_IJMatrixInitialize(ij);
   hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
              "IJMatrixSetValues");

@@ -51,7 +51,7 @@ class BoomerAmg final : public LinearSolver {
   HYPRE_IJMatrix setupMatrix_ = nullptr;  // the matrix it was built from (hypre keeps pointers into it)
   HYPRE_Int rows_ = -1;
   int solvesSinceSetup_ = 0;
-  std::vector<HYPRE_Int> ncols_, rowIndex_, colIndex_;
+  std::vector<HYPRE_Int> ncols_, offdCols_, rowIndex_, colIndex_;
   std::vector<double> values_;
 };
 
