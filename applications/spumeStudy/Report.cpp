@@ -16,26 +16,7 @@ namespace Spume::study {
 
 namespace {
 
-const std::vector<std::string> costs{"particles", "steps",    "medianDt", "msPerStep",
-                                     "wallTime",  "maxRssMB", "threads",  "load"};
-
-std::string number(double v, int precision = 6) {
-  if (std::isnan(v)) return "";
-  std::ostringstream ss;
-  ss << std::setprecision(precision) << v;
-  return ss.str();
-}
-
-// Writes a file whole or not at all: the reader never sees half a table.
-void writeAtomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw FatalError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, file);
-}
+std::string number(double v, int precision = 6) { return formatNumber(v, precision); }
 
 // An axis label: the plot's own, or the cost column's words and unit.
 std::string label(const std::string& given, const std::string& column) {
@@ -121,7 +102,7 @@ void writeResults(const Study& s, const std::vector<Row>& rows, const fs::path& 
   csv << "variant";
   for (const auto& p : s.parameters) csv << "," << p.name;
   csv << ",status,bounded";
-  for (const auto& c : costs) csv << "," << c;
+  for (const auto& c : costColumns()) csv << "," << c.name;
   for (const auto& m : s.metrics) {
     csv << "," << m.name;
     if (m.shift > 0) csv << "," << m.name << "Shift";
@@ -150,7 +131,7 @@ void writeResults(const Study& s, const std::vector<Row>& rows, const fs::path& 
     }
     const std::string cause = q.cause.empty() ? r.unbounded : q.cause;
     csv << "," << q.status << "," << (r.bounded ? 1 : 0);
-    for (const auto& c : costs) csv << "," << number(q.cost(c), 8);
+    for (const auto& c : costColumns()) csv << "," << number(q.*c.value, 8);
     std::string status = q.status;
     if (q.status == "completed" && !s.bounds.empty() && !r.bounded) status = "unbounded";
     if (!cause.empty()) {

@@ -150,16 +150,11 @@ void readLog(const fs::path& dir, RunResult& r) {
 }
 
 void writeResult(const fs::path& dir, const RunResult& r, const std::string& name) {
-  const fs::path tmp = dir / (name + ".tmp");
-  {
-    std::ofstream out(tmp);
-    out << std::setprecision(10) << "status " << r.status << "\nwallTime " << r.wallTime << "\nsteps " << r.steps
-        << "\nmedianDt " << r.medianDt << "\nmsPerStep " << r.msPerStep << "\nparticles " << r.particles
-        << "\nmaxRssMB " << r.maxRssMB << "\nthreads " << r.threads << "\nload " << r.load << "\ncause " << r.cause
-        << "\n";
-    if (!out) throw FatalError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, dir / name);  // a result is whole or absent
+  std::ostringstream out;
+  out << std::setprecision(10) << "status " << r.status << "\n";
+  for (const auto& c : costColumns()) out << c.name << " " << r.*c.value << "\n";
+  out << "cause " << r.cause << "\n";
+  writeAtomically(dir / name, out.str());
 }
 
 fs::path executableDir() {
@@ -222,25 +217,35 @@ void prepare(const RunRequest& rq, const std::string& key) {
 
 }  // namespace
 
-double RunResult::cost(const std::string& c) const {
-  if (c == "wallTime") return wallTime;
-  if (c == "steps") return steps;
-  if (c == "medianDt") return medianDt;
-  if (c == "msPerStep") return msPerStep;
-  if (c == "particles") return particles;
-  if (c == "maxRssMB") return maxRssMB;
-  if (c == "threads") return threads;
-  if (c == "load") return load;
+const std::vector<CostColumn>& costColumns() {
+  static const std::vector<CostColumn> columns{
+      {"particles", &RunResult::particles}, {"steps", &RunResult::steps},       {"medianDt", &RunResult::medianDt},
+      {"msPerStep", &RunResult::msPerStep}, {"wallTime", &RunResult::wallTime}, {"maxRssMB", &RunResult::maxRssMB},
+      {"threads", &RunResult::threads},     {"load", &RunResult::load}};
+  return columns;
+}
+
+double RunResult::cost(const std::string& name) const {
+  for (const auto& c : costColumns())
+    if (name == c.name) return this->*c.value;
   return notAvailable;
 }
 
 std::string inputsKey(const Variant& v) {
-  std::ostringstream key;
-  key << "case " << v.baseCase.string() << "\n";
-  for (const auto& f : inputFiles(v.baseCase))
-    key << "file " << f.string() << " " << std::hex << fnv1a(readFile(v.baseCase / f)) << std::dec << "\n";
-  for (const auto& s : v.settings) key << "set " << s.path << " " << s.value << "\n";
-  return key.str();
+  // The base case's part, hashed once per case in a call of spumeStudy (its
+  // variants and sweep points share it; an STL may be megabytes).
+  static std::map<fs::path, std::string> caseKeys;
+  auto [it, fresh] = caseKeys.try_emplace(v.baseCase);
+  if (fresh) {
+    std::ostringstream key;
+    key << "case " << v.baseCase.string() << "\n";
+    for (const auto& f : inputFiles(v.baseCase))
+      key << "file " << f.string() << " " << std::hex << fnv1a(readFile(v.baseCase / f)) << std::dec << "\n";
+    it->second = key.str();
+  }
+  std::string key = it->second;
+  for (const auto& s : v.settings) key.append("set ").append(s.path).append(" ").append(s.value).append("\n");
+  return key;
 }
 
 RunResult readResult(const fs::path& dir, const std::string& name) {
@@ -250,27 +255,13 @@ RunResult readResult(const fs::path& dir, const std::string& name) {
   for (std::string line; std::getline(in, line);) {
     const auto sp = line.find(' ');
     const std::string k = line.substr(0, sp), v = sp == std::string::npos ? "" : line.substr(sp + 1);
-    const double x = std::strtod(v.c_str(), nullptr);
     if (k == "status")
       r.status = v;
     else if (k == "cause")
       r.cause = v;
-    else if (k == "wallTime")
-      r.wallTime = x;
-    else if (k == "steps")
-      r.steps = x;
-    else if (k == "medianDt")
-      r.medianDt = x;
-    else if (k == "msPerStep")
-      r.msPerStep = x;
-    else if (k == "particles")
-      r.particles = x;
-    else if (k == "maxRssMB")
-      r.maxRssMB = x;
-    else if (k == "threads")
-      r.threads = x;
-    else if (k == "load")
-      r.load = x;
+    else
+      for (const auto& c : costColumns())
+        if (k == c.name) r.*c.value = std::strtod(v.c_str(), nullptr);
   }
   return r;
 }

@@ -32,6 +32,13 @@ struct RunResult {
   double cost(const std::string& column) const;  // a cost column by name
 };
 
+// The cost figures of a run, by name, in the order of the tables.
+struct CostColumn {
+  const char* name;
+  double RunResult::*value;
+};
+const std::vector<CostColumn>& costColumns();
+
 struct RunRequest {
   Variant variant;
   fs::path dir;

@@ -20,21 +20,7 @@ std::string value(double v) {
   return buf;
 }
 
-std::string number(double v) {
-  if (std::isnan(v)) return "";
-  std::ostringstream ss;
-  ss << std::setprecision(6) << v;
-  return ss.str();
-}
-
-void apply(Variant& v, const Parameter& p, const Level& l) {
-  if (!v.name.empty()) v.name += '_';
-  v.name += safeName(l.name);
-  v.level[p.name] = l.name;
-  v.number[p.name] = l.number;
-  if (l.baseCase) v.baseCase = *l.baseCase;
-  v.settings.insert(v.settings.end(), l.settings.begin(), l.settings.end());
-}
+std::string number(double v) { return formatNumber(v); }
 
 // What an axis sets: "controlDict/maxCourant", or "physicalProperties/maxVelocity = 0.25 x".
 std::string axisText(const StabilityAxis& a) {
@@ -67,16 +53,6 @@ struct Line {
   bool done = false;
 };
 
-void write(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw FatalError("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, file);
-}
-
 }  // namespace
 
 std::string stabilityState(const Row& row) {
@@ -102,14 +78,14 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
     if (p.name == st.series)
       seriesParameter = &p;
     else
-      apply(common, p, p.levels.front());
+      addLevel(common, p, p.levels.front());
   }
   std::vector<Variant> bases;
   std::vector<std::string> seriesNames;
   if (seriesParameter) {
     for (const auto& l : seriesParameter->levels) {
       Variant v = common;
-      apply(v, *seriesParameter, l);
+      addLevel(v, *seriesParameter, l);
       bases.push_back(v);
       seriesNames.push_back(l.name);
     }
@@ -262,8 +238,8 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
          << cell(ay, pt.y) << " " << pt.state << " | " << number(pt.row.result.medianDt) << " | "
          << number(pt.row.result.steps) << " | "
          << (pt.row.result.cause.empty() ? pt.row.unbounded : pt.row.result.cause) << " |\n";
-  write(studyDir / "stability.csv", csv.str());
-  write(studyDir / "stability.md", md.str());
+  writeAtomically(studyDir / "stability.csv", csv.str());
+  writeAtomically(studyDir / "stability.md", md.str());
 
   // The maps: points by state; in 2D one map per series level, in 1D one map
   // with a row per level.
@@ -297,7 +273,7 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
         d << 0.5 * (line.lo + line.hi) << " " << (ay ? line.y : static_cast<double>(line.base)) << "\n";
     }
     d << "nan nan\n";
-    write(plots / ("stability_" + tag + ".dat"), d.str());
+    writeAtomically(plots / ("stability_" + tag + ".dat"), d.str());
     gp << "set terminal pngcairo size 900,600 font ',11' noenhanced\nset output 'stability_" << tag << ".png'\n"
        << "set xlabel '" << ax.name << "'\nset grid\nset key outside right top\n"
        << "set title '" << s.caseDir.filename().string() << ": stability"
@@ -327,7 +303,7 @@ std::vector<StabilityLine> runStability(const Study& s, Executor& executor, cons
          << styles[k] << " title '" << states[k] << "'";
     gp << ", \\\n     'stability_" << tag << ".dat' index 4 using 1:2 with " << (ay ? "linespoints" : "points")
        << " lw 2 dt 2 pt 3 ps 2 lc rgb '#444444' title 'boundary'\n";
-    write(plots / ("stability_" + tag + ".gp"), gp.str());
+    writeAtomically(plots / ("stability_" + tag + ".gp"), gp.str());
     std::string message;
     const fs::path cwd = fs::current_path();
     fs::current_path(plots);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
+#include "Runs.hpp"
 #include "core/error.hpp"
 #include "dictionary/Dictionary.hpp"
 
@@ -30,8 +33,6 @@ std::vector<Setting> settingsOf(const Dictionary& d, const std::set<std::string>
     if (!skip.count(e->keyword())) out.push_back(settingOf(*e));
   return out;
 }
-
-std::string numberName(const std::string& text) { return safeName(text); }
 
 double numberOf(const std::string& text) {
   char* end = nullptr;
@@ -141,8 +142,11 @@ Metric readMetric(const Dictionary& d, const std::string& name, const fs::path& 
   return m;
 }
 
-const std::vector<std::string> costColumns{"wallTime",  "steps",    "medianDt", "msPerStep",
-                                           "particles", "maxRssMB", "threads",  "load"};
+bool isCostColumn(const std::string& c) {
+  for (const auto& col : costColumns())
+    if (col.name == c) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -229,7 +233,7 @@ Study readStudy(const fs::path& caseDir) {
         }
         for (std::size_t i = 0; i < values.size(); ++i) {
           Level l;
-          l.name = given.empty() ? p.name + "-" + numberName(values[i]) : given[i];
+          l.name = given.empty() ? p.name + "-" + safeName(values[i]) : given[i];
           l.number = numberOf(values[i]);
           l.settings.push_back({path, values[i], where(entry)});
           p.levels.push_back(std::move(l));
@@ -262,18 +266,17 @@ Study readStudy(const fs::path& caseDir) {
     for (const auto& e : ms->entries()) {
       e->markUsed();
       if (!e->isDict()) throw FatalIOError("metric '" + e->keyword() + "' must be a dictionary", *e);
-      if (std::find(costColumns.begin(), costColumns.end(), e->keyword()) != costColumns.end() ||
-          names.count(e->keyword()))
+      if (isCostColumn(e->keyword()) || names.count(e->keyword()))
         throw FatalIOError("metric name '" + e->keyword() + "' is taken by a parameter or a cost column", *e);
       s.metrics.push_back(readMetric(e->dict(), e->keyword(), s.caseDir));
     }
   }
   const auto known = [&](const std::string& c) {
-    if (std::find(costColumns.begin(), costColumns.end(), c) != costColumns.end() || names.count(c)) return true;
+    if (isCostColumn(c) || names.count(c)) return true;
     return std::any_of(s.metrics.begin(), s.metrics.end(), [&](const Metric& m) { return m.name == c; });
   };
   std::string columnsText;
-  for (const auto& c : costColumns) columnsText += " " + c;
+  for (const auto& c : costColumns()) columnsText.append(" ").append(c.name);
   for (const auto& m : s.metrics) columnsText += " " + m.name;
   for (const auto& n : names) columnsText += " " + n;
 
@@ -379,6 +382,32 @@ Study readStudy(const fs::path& caseDir) {
   return s;
 }
 
+void addLevel(Variant& v, const Parameter& p, const Level& l) {
+  if (!v.name.empty()) v.name += '_';
+  v.name += safeName(l.name);
+  v.level[p.name] = l.name;
+  v.number[p.name] = l.number;
+  if (l.baseCase) v.baseCase = *l.baseCase;
+  v.settings.insert(v.settings.end(), l.settings.begin(), l.settings.end());
+}
+
+void writeAtomically(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw FatalError("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, file);
+}
+
+std::string formatNumber(double v, int precision) {
+  if (std::isnan(v)) return "";
+  std::ostringstream ss;
+  ss << std::setprecision(precision) << v;
+  return ss.str();
+}
+
 std::vector<Variant> variants(const Study& s) {
   std::vector<Variant> out(1);
   out[0].baseCase = s.baseCase;
@@ -388,12 +417,7 @@ std::vector<Variant> variants(const Study& s) {
     for (const auto& v : out) {
       for (const auto& l : p.levels) {
         Variant w = v;
-        if (!w.name.empty()) w.name += '_';
-        w.name += safeName(l.name);
-        w.level[p.name] = l.name;
-        w.number[p.name] = l.number;
-        if (l.baseCase) w.baseCase = *l.baseCase;
-        w.settings.insert(w.settings.end(), l.settings.begin(), l.settings.end());
+        addLevel(w, p, l);
         next.push_back(std::move(w));
       }
     }

@@ -112,6 +112,16 @@ Study readStudy(const fs::path& caseDir);
 // The product of the parameters' levels, in order (the last varies fastest).
 std::vector<Variant> variants(const Study& s);
 
+// Adds a parameter's level to a variant: its name, number, settings and case.
+void addLevel(Variant& v, const Parameter& p, const Level& l);
+
+// Writes a file whole or not at all (a temporary renamed): a reader, or the
+// next call after a crash, never sees half a table or result.
+void writeAtomically(const fs::path& file, const std::string& text);
+
+// A figure for a table: `precision` significant digits, empty for NaN.
+std::string formatNumber(double v, int precision = 6);
+
 // The file of a setting's path in a case, and the entry path inside it.
 // FatalError (with `where`) if it names no file of the case.
 std::pair<fs::path, std::string> resolveSetting(const fs::path& caseDir, const Setting& s);
