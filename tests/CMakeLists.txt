@@ -7,7 +7,7 @@ file(GLOB SPUME_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/te
 # where a unit takes milliseconds: labelled "run" so that `ctest -L unit`
 # stays quick. Whole files here; single tests of a unit file by the gtest
 # filter SPUME_RUN_TESTS_<file>.
-set(SPUME_RUN_TEST_FILES testBadInput testKeywordSweep testBodyForces testBoundaries testChannelFlows testMovingWalls testMpsDistanceWall testStlScenes testTutorials testDriver testMpsPlugins testSphPlugins testSphRuns testStability)
+set(SPUME_RUN_TEST_FILES testParallel testBadInput testKeywordSweep testBodyForces testBoundaries testChannelFlows testMovingWalls testMpsDistanceWall testStlScenes testTutorials testDriver testMpsPlugins testSphPlugins testSphRuns testStability)
 # End-to-end runs of minutes (not in CI): labelled "long".
 set(SPUME_LONG_TEST_FILES testNoLeaks)
 set(SPUME_RUN_TESTS_testRegions "Regions.SpumeGenReportsEachRegionAndUnknownTypes:Regions.SpumeGenRefusesABrokenStl")

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libsuitesparse-dev libvtk9-dev libboost-dev libboost-filesystem-dev libcgal-dev
-  libhypre-dev libopenmpi-dev
+  libhypre-dev libopenmpi-dev openmpi-bin libtrilinos-zoltan-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )

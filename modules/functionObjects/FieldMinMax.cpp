@@ -6,6 +6,7 @@
 
 #include "SensorSupport.hpp"
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -30,7 +31,7 @@ FieldMinMax::FieldMinMax(const std::string& name, const Dictionary& dict, Case& 
     }
     fields_.push_back({f, vectorField});
   }
-  out_.open(outputDir() / "fieldMinMax.dat");
+  openOutput(out_, "fieldMinMax.dat");
   out_ << std::setprecision(10) << "# fieldMinMax over the particles of types";
   for (const auto& t : typesKw.read(dict)) out_ << " " << t;
   out_ << "\n# nan: no such particle\n# Time";
@@ -46,22 +47,34 @@ void FieldMinMax::execute() {
   const auto& t = p.types();
   const std::size_t n = p.size();
   const scalar nan = std::numeric_limits<scalar>::quiet_NaN();
-  out_ << Time::timeName(case_.time().value());
-  for (const auto& f : fields_) {
-    bool any = false;
+  // Per field: the smallest value (vector fields: unused), the largest (the
+  // largest squared magnitude), and whether a particle was found; over the
+  // ranks of a parallel run.
+  const std::size_t nf = fields_.size();
+  std::vector<double> lo(nf, std::numeric_limits<scalar>::infinity()), hi(2 * nf, -lo[0]);
+  for (std::size_t k = 0; k < nf; ++k) {
+    const auto& f = fields_[k];
+    hi[nf + k] = 0;
     if (f.vector) {
       const auto& v = p.field<Vec3>(f.name);
-      scalar m2 = 0;
       for (std::size_t i = 0; i < n; ++i)
-        if (sensors::isType(types_, t[i])) m2 = std::max(m2, v[i].squaredNorm()), any = true;
-      out_ << ' ' << (any ? std::sqrt(m2) : nan);
+        if (sensors::isType(types_, t[i])) hi[k] = std::max(hi[k], v[i].squaredNorm()), hi[nf + k] = 1;
     } else {
       const auto& s = p.field<scalar>(f.name);
-      scalar lo = std::numeric_limits<scalar>::infinity(), hi = -lo;
       for (std::size_t i = 0; i < n; ++i)
-        if (sensors::isType(types_, t[i])) lo = std::min(lo, s[i]), hi = std::max(hi, s[i]), any = true;
-      out_ << ' ' << (any ? lo : nan) << ' ' << (any ? hi : nan);
+        if (sensors::isType(types_, t[i])) lo[k] = std::min(lo[k], s[i]), hi[k] = std::max(hi[k], s[i]), hi[nf + k] = 1;
     }
+  }
+  const Communicator& comm = Communicator::world();
+  comm.min(lo.data(), lo.size());
+  comm.max(hi.data(), hi.size());
+  out_ << Time::timeName(case_.time().value());
+  for (std::size_t k = 0; k < nf; ++k) {
+    const bool any = hi[nf + k] > 0;
+    if (fields_[k].vector)
+      out_ << ' ' << (any ? std::sqrt(hi[k]) : nan);
+    else
+      out_ << ' ' << (any ? lo[k] : nan) << ' ' << (any ? hi[k] : nan);
   }
   out_ << '\n';
   if (flush_.due()) out_.flush();

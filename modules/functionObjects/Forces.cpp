@@ -45,6 +45,7 @@ void writeVector(std::ostream& os, const Vec3& v) { os << ' ' << v[0] << ' ' << 
 
 Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), cofr_(cofrKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
+  serialOnly(dict, "forces");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -83,7 +84,7 @@ Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
   eta2_ = 0.0025 * kernel_->radius() * kernel_->radius();
   search_ = std::make_unique<NeighbourSearch>(dim, kernel_->radius());
 
-  out_ = std::make_unique<std::ofstream>(outputDir() / "forces.dat");
+  out_ = openOutput("forces.dat");
   std::ostream& os = *out_;
   os << std::setprecision(12);
   os << "# forces: on the particles of types (";

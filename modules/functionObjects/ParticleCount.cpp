@@ -1,6 +1,7 @@
 #include "ParticleCount.hpp"
 
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -18,7 +19,7 @@ ParticleCount::ParticleCount(const std::string& name, const Dictionary& dict, Ca
                        dict.lookupEntry("box"));
   min_ = box[0].cwiseMin(box[1]);
   max_ = box[0].cwiseMax(box[1]);
-  out_.open(outputDir() / "particleCount.dat");
+  openOutput(out_, "particleCount.dat");
   out_ << "# particleCount of type " << type_ << " in box (" << min_.transpose() << ") (" << max_.transpose()
        << ")\n# Time count\n";
 }
@@ -38,7 +39,8 @@ void ParticleCount::execute() {
     for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= min_[d] && x[i][d] <= max_[d];
     n += inside;
   }
-  count_ = n;
+  count_ = static_cast<std::size_t>(Communicator::world().sum(static_cast<std::int64_t>(n)));
+  n = count_;
   out_ << Time::timeName(case_.time().value()) << ' ' << n << '\n';
   if (flush_.due()) out_.flush();
 }

@@ -9,6 +9,7 @@
 #include "SensorSupport.hpp"
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -89,7 +90,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, Case& c)
     o.vector = std::holds_alternative<std::vector<Vec3>>(p.fields().at(f));
     o.s.assign(locations_.size(), nan);
     o.v.assign(locations_.size(), Vec3::Constant(nan));
-    o.out = std::make_unique<std::ofstream>(outputDir() / (f + ".dat"));
+    o.out = openOutput(f + ".dat");
     std::ostream& os = *o.out;
     os << std::setprecision(12);
     os << "# probes: " << f << " as the Shepard average of the particles of types (";
@@ -180,6 +181,16 @@ void Probes::sample() {
         else
           outputs_[f].s[k] += w * (*sf[f])[i];
       }
+    }
+  }
+  // The sums over the ranks of a parallel run.
+  if (const Communicator& comm = Communicator::world(); comm.parallel()) {
+    comm.sum(weightSum_.data(), weightSum_.size());
+    for (auto& o : outputs_) {
+      if (o.vector)
+        comm.sum(o.v.data()->data(), 3 * o.v.size());
+      else
+        comm.sum(o.s.data(), o.s.size());
     }
   }
   for (auto& o : outputs_) {

@@ -9,6 +9,7 @@
 #include "SensorSupport.hpp"
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -96,7 +97,7 @@ SurgeFront::SurgeFront(const std::string& name, const Dictionary& dict, Case& c)
     }
   }
 
-  out_.open(outputDir() / "surgeFront.dat");
+  openOutput(out_, "surgeFront.dat");
   out_ << std::setprecision(10);
   out_ << "# surgeFront: leading edge of the fluid on the floor (Martin & Moyce 1952)\n"
        << "# front = max (x - origin).direction + l0/2 over fluid particles less than " << bandHeight_
@@ -140,12 +141,16 @@ scalar SurgeFront::measure() {
     return (type[i] == fluid) & (nx * xs[3 * i] + ny * xs[3 * i + 1] + nz * xs[3 * i + 2] < top);
   });
   const label* low = low_.data();
+  // The particles near the floor, of every rank in a parallel run (a few
+  // layers along the floor): a front particle's neighbours may be another's.
+  lowX_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) lowX_[k] = x[static_cast<std::size_t>(low[k])];
+  if (const Communicator& comm = Communicator::world(); comm.parallel()) lowX_ = comm.allGather(lowX_);
   near_.clear();
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t i = static_cast<std::size_t>(low[k]);
-    const scalar h = floorNormal_.dot(x[i]) - floorLevel_;
+  for (std::size_t k = 0; k < lowX_.size(); ++k) {
+    const scalar h = floorNormal_.dot(lowX_[k]) - floorLevel_;
     if (h >= band + reach) continue;
-    near_.push_back({direction_.dot(x[i] - origin_), static_cast<label>(i), h < band});
+    near_.push_back({direction_.dot(lowX_[k] - origin_), static_cast<label>(k), h < band});
   }
 
   if (minNeighbours_ == 0) {
@@ -172,10 +177,10 @@ scalar SurgeFront::measure() {
     std::pop_heap(band_.begin(), band_.end(), behind);
     const Near& c = near_[static_cast<std::size_t>(band_.back())];
     band_.pop_back();
-    const Vec3& xc = x[c.i];
+    const Vec3& xc = lowX_[static_cast<std::size_t>(c.i)];
     label count = 0;
     for (std::size_t j = 0; j < near_.size() && count < minNeighbours_; ++j)
-      count += near_[j].i != c.i && (x[near_[j].i] - xc).squaredNorm() < reach2;
+      count += near_[j].i != c.i && (lowX_[static_cast<std::size_t>(near_[j].i)] - xc).squaredNorm() < reach2;
     if (count >= minNeighbours_) return c.s + 0.5 * l0_;
   }
   return nan;

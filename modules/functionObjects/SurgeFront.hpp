@@ -56,6 +56,7 @@ class SurgeFront final : public FunctionObject {
   std::vector<Near> near_;
   std::vector<label> band_;  // indices into near_ of those in the band
   std::vector<label> low_;   // measure(): the fluid particles below the band plus its reach
+  std::vector<Vec3> lowX_;   // their positions (of every rank); Near::i indexes them
   std::ofstream out_;
   FlushClock flush_;
   scalar front_;

@@ -55,6 +55,7 @@ const Keyword<scalar> writeIntervalKw{
 
 WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), radius_(radiusKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
+  serialOnly(dict, "wallPressure");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -152,7 +153,7 @@ WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case
   tPrev_ = rowStart_ = t0;
   pPrev_ = pNow_;
 
-  out_ = std::make_unique<std::ofstream>(outputDir() / "wallPressure.dat");
+  out_ = openOutput("wallPressure.dat");
   std::ostream& os = *out_;
   os << std::setprecision(12);
   os << "# wallPressure: the pressure on a sensor of area " << area_ << (dim == 2 ? " m^2 per m of depth" : " m^2")

@@ -38,6 +38,7 @@ scalar overlap(scalar a, scalar l0, scalar w) {
 
 WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), foot_(positionKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
+  serialOnly(dict, "waterGauge");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -65,7 +66,7 @@ WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
 
   fluidType_ = sensors::typeFlags(p, fluidTypesKw.read(dict), dict, "fluidTypes", "waterGauge");
 
-  out_ = std::make_unique<std::ofstream>(outputDir() / "waterGauge.dat");
+  out_ = openOutput("waterGauge.dat");
   std::ostream& os = *out_;
   os << std::setprecision(12);
   os << "# waterGauge: the depth above " << vectorText(foot_) << " along " << vectorText(up_) << ", from the fluid in "

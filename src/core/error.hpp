@@ -37,3 +37,17 @@ int reportFatal(const std::exception& e, const char* application);
 void warning(const std::string& message, const std::string& file = "", int line = 0);
 
 }  // namespace Spume
+
+namespace Spume {
+
+// An error that every rank of a parallel run found at the same point of the
+// run (a divergence agreed on by a reduction): each rank throws it, so the
+// ranks can still write the last good state together before they stop. Any
+// other error on one rank of a parallel run stops all ranks at once
+// (Communicator::abort), since the others may be waiting for it.
+class AgreedError : public FatalError {
+ public:
+  explicit AgreedError(const std::string& message) : FatalError(message) {}
+};
+
+}  // namespace Spume

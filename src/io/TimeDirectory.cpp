@@ -13,6 +13,8 @@
 #include <map>
 #include <set>
 
+#include "parallel/Communicator.hpp"
+
 namespace Spume {
 
 namespace {
@@ -72,7 +74,8 @@ std::string foreignReason(const fs::path& dir) {
   if (!fs::is_regular_file(dir / "state")) return "has no state file";
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (name != "state" && !(entry.is_regular_file() && entry.path().extension() == ".vtp"))
+    const auto ext = entry.path().extension();
+    if (name != "state" && !(entry.is_regular_file() && (ext == ".vtp" || ext == ".pvtp")))
       return "holds '" + name + "'";
   }
   return "";
@@ -136,68 +139,140 @@ std::string xmlAttribute(const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// A set's piece of rank r: "<set>_<r>.vtp".
+std::string pieceName(const std::string& set, int rank) { return set + "_" + std::to_string(rank) + ".vtp"; }
+
+// The .pvtp that ties a set's pieces together (VTK's PPolyData): the arrays
+// as the pieces hold them (VtpFile.hpp's types), then one Piece per rank.
+std::string pvtpText(const ParticleSet& particles, const std::vector<std::string>& names, const std::string& set,
+                     int pieces) {
+  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"";
+  x += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+  x += "\" header_type=\"UInt64\">\n  <PPolyData GhostLevel=\"0\">\n    <PPointData>\n";
+  for (const auto& name : names) {
+    const auto& field = particles.fields().at(name);
+    const char* type = std::holds_alternative<std::vector<label>>(field)      ? "Int32"
+                       : std::holds_alternative<std::vector<globalId>>(field) ? "Int64"
+                                                                              : "Float64";
+    const int components = std::holds_alternative<std::vector<Vec3>>(field) ? 3 : 1;
+    x += "      <PDataArray type=\"" + std::string(type) + "\" Name=\"" + xmlAttribute(name) +
+         "\" NumberOfComponents=\"" + std::to_string(components) + "\"/>\n";
+  }
+  x += "    </PPointData>\n    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" "
+       "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (int r = 0; r < pieces; ++r) x += "    <Piece Source=\"" + xmlAttribute(pieceName(set, r)) + "\"/>\n";
+  x += "  </PPolyData>\n</VTKFile>\n";
+  return x;
+}
+
+}  // namespace
+
 std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::string& timeName, scalar time,
                                             const ParticleSet& particles, const Dictionary& state,
-                                            const std::vector<std::string>& fields, VtkCompression compression) {
-  checkFileName(timeName, "time name");
+                                            const std::vector<std::string>& fields, VtkCompression compression,
+                                            const Communicator& comm) {
+  const bool pieces = comm.parallel();
+  // Checks every rank makes on its own particles, agreed on before any file
+  // is touched.
+  std::string problem;
   const auto& typeNames = particles.typeNames();
-  std::set<std::string> distinct;
-  for (const auto& name : typeNames) {
-    checkFileName(name, "particle type name");
-    if (!distinct.insert(name).second)
-      throw FatalError("writeTimeDirectory: particle type '" + name + "' listed twice");
-  }
-
-  const auto& types = particles.types();
-  const auto nTypes = static_cast<label>(typeNames.size());
-  std::vector<std::size_t> counts(typeNames.size(), 0);
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (types[i] < 0 || types[i] >= nTypes)
-      throw FatalError("writeTimeDirectory: particle " + std::to_string(i) + " (id " +
-                       std::to_string(particles.ids()[i]) + ") has type " + std::to_string(types[i]) + ", but " +
-                       std::to_string(nTypes) + " type names are defined");
-    ++counts[types[i]];
-  }
   std::vector<std::vector<std::size_t>> rows(typeNames.size());
-  for (std::size_t t = 0; t < rows.size(); ++t) rows[t].reserve(counts[t]);
-  for (std::size_t i = 0; i < particles.size(); ++i) rows[types[i]].push_back(i);
-
-  const auto names = writtenFields(particles, fields);
-  if (const std::string why = foreignReason(caseDir / timeName); !why.empty())
-    throw FatalError("'" + (caseDir / timeName).string() + "' " + why +
-                     ", so Spume did not write it: it is not replaced (its files would be lost). Move it away.");
-  const fs::path tmp = caseDir / ("." + timeName + ".tmp");
+  std::vector<std::string> names;
   try {
-    fs::create_directories(caseDir);
-    fs::remove_all(tmp);
-    fs::create_directory(tmp);
-
-    std::vector<std::string> sets;
-    for (std::size_t t = 0; t < rows.size(); ++t) {
-      if (rows[t].empty()) continue;
-      writeVtpFile(tmp / (typeNames[t] + ".vtp"), particles, rows[t], names, time, compression);
-      sets.push_back(typeNames[t]);
+    checkFileName(timeName, "time name");
+    std::set<std::string> distinct;
+    for (const auto& name : typeNames) {
+      checkFileName(name, "particle type name");
+      if (!distinct.insert(name).second)
+        throw FatalError("writeTimeDirectory: particle type '" + name + "' listed twice");
     }
-
-    Dictionary written(state);
-    written.add("dimensions", std::to_string(particles.dimension()));
-    written.add("typeNames", listText(typeNames));
-    written.add("sets", listText(sets));
-    writeTextFile(tmp / "state", written.toString());
-
-    replaceDirectory(tmp, caseDir / timeName, caseDir / ("." + timeName + ".old"));
-    return sets;
-  } catch (const fs::filesystem_error& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw FatalError(std::string("writeTimeDirectory: ") + e.what());
-  } catch (const FatalError&) {
-    // A half-written directory is harmless (hidden, ignored, replaced by the
-    // next write of this time) but should not outlive a failed run.
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
+    const auto& types = particles.types();
+    const auto nTypes = static_cast<label>(typeNames.size());
+    std::vector<std::size_t> counts(typeNames.size(), 0);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (types[i] < 0 || types[i] >= nTypes)
+        throw FatalError("writeTimeDirectory: particle " + std::to_string(i) + " (id " +
+                         std::to_string(particles.ids()[i]) + ") has type " + std::to_string(types[i]) + ", but " +
+                         std::to_string(nTypes) + " type names are defined");
+      ++counts[types[i]];
+    }
+    for (std::size_t t = 0; t < rows.size(); ++t) rows[t].reserve(counts[t]);
+    for (std::size_t i = 0; i < particles.size(); ++i) rows[types[i]].push_back(i);
+    names = writtenFields(particles, fields);
+    if (const std::string why = foreignReason(caseDir / timeName); !why.empty())
+      throw FatalError("'" + (caseDir / timeName).string() + "' " + why +
+                       ", so Spume did not write it: it is not replaced (its files would be lost). Move it away.");
+  } catch (const FatalError& e) {
+    problem = e.what();
   }
+  if (const std::string first = comm.firstMessage(problem); !first.empty()) {
+    if (pieces) throw AgreedError(first);
+    throw FatalError(first);
+  }
+  // A set is written when some rank has a particle of it (every rank then
+  // writes its piece, empty or not).
+  std::vector<double> total(rows.size());
+  for (std::size_t t = 0; t < rows.size(); ++t) total[t] = static_cast<double>(rows[t].size());
+  comm.sum(total.data(), total.size());
+
+  const fs::path tmp = caseDir / ("." + timeName + ".tmp");
+  std::vector<std::string> sets;
+  for (std::size_t t = 0; t < rows.size(); ++t)
+    if (total[t] > 0) sets.push_back(typeNames[t]);
+  // The first rank prepares the hidden directory, every rank writes its
+  // files into it, and the first rank puts it in place once all have: a
+  // directory with a time for a name is always complete.
+  const auto agree = [&](const std::string& mine) {
+    const std::string first = comm.firstMessage(mine);
+    if (first.empty()) return;
+    if (comm.master()) {
+      std::error_code ec;
+      fs::remove_all(tmp, ec);
+    }
+    if (pieces) throw AgreedError(first);
+    throw FatalError(first);
+  };
+  std::string failed;
+  if (comm.master()) {
+    try {
+      fs::create_directories(caseDir);
+      fs::remove_all(tmp);
+      fs::create_directory(tmp);
+    } catch (const fs::filesystem_error& e) {
+      failed = std::string("writeTimeDirectory: ") + e.what();
+    }
+  }
+  agree(failed);
+  try {
+    for (std::size_t t = 0; t < rows.size(); ++t) {
+      if (total[t] == 0) continue;
+      const std::string file = pieces ? pieceName(typeNames[t], comm.rank()) : typeNames[t] + ".vtp";
+      writeVtpFile(tmp / file, particles, rows[t], names, time, compression);
+    }
+  } catch (const std::exception& e) {
+    failed = e.what();
+  }
+  agree(failed);
+  if (comm.master()) {
+    try {
+      if (pieces)
+        for (const auto& set : sets) writeTextFile(tmp / (set + ".pvtp"), pvtpText(particles, names, set, comm.size()));
+      Dictionary written(state);
+      written.add("dimensions", std::to_string(particles.dimension()));
+      written.add("typeNames", listText(typeNames));
+      written.add("sets", listText(sets));
+      if (pieces) written.add("pieces", std::to_string(comm.size()));
+      writeTextFile(tmp / "state", written.toString());
+      replaceDirectory(tmp, caseDir / timeName, caseDir / ("." + timeName + ".old"));
+    } catch (const std::exception& e) {
+      failed = e.what();
+      if (failed.rfind("writeTimeDirectory", 0) != 0) failed = "writeTimeDirectory: " + failed;
+    }
+  }
+  agree(failed);
+  return sets;
 }
 
 ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
@@ -223,12 +298,24 @@ ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
   std::map<std::string, std::size_t> layout;
   fs::path firstFile;
   std::size_t total = 0;
+  // A parallel run's directory holds each set in pieces, one per rank.
+  int pieces = 0;
+  if (state.found("pieces")) {
+    pieces = state.get<label>("pieces");
+    if (pieces < 1)
+      throw FatalIOError("pieces must be at least 1, got " + std::to_string(pieces), stateFile.string(),
+                         state.lookupEntry("pieces").line());
+  }
+  std::vector<std::pair<std::string, fs::path>> files;
   for (const auto& set : sets) {
+    if (pieces == 0) files.emplace_back(set, dir / (set + ".vtp"));
+    for (int r = 0; r < pieces; ++r) files.emplace_back(set, dir / pieceName(set, r));
+  }
+  for (const auto& [set, file] : files) {
     const auto type = particles.findType(set);
     if (type < 0)
       throw FatalIOError("set '" + set + "' is not one of the typeNames", stateFile.string(),
                          state.lookupEntry("sets").line());
-    const fs::path file = dir / (set + ".vtp");
     const std::string where = quoted(file);
     VtpData data = readVtpFile(file);
 
@@ -281,7 +368,8 @@ ParticleSet readTimeDirectory(const fs::path& dir, Dictionary* stateOut) {
   // residual): it is named where it is read.
   if (const auto bad = particles.firstNonFinite()) {
     const std::size_t i = bad->index;
-    throw FatalError("cannot read " + quoted(dir / (typeNames[particles.types()[i]] + ".vtp")) + ": " +
+    const std::string set = typeNames[particles.types()[i]];
+    throw FatalError("cannot read " + quoted(dir / (set + (pieces ? ".pvtp" : ".vtp"))) + ": " +
                      (bad->field == "position" ? std::string("the position") : "field '" + bad->field + "'") +
                      " of particle " + std::to_string(particles.ids()[i]) + " is not finite");
   }
@@ -357,11 +445,13 @@ void writePvdIndex(const fs::path& caseDir) {
   // keeps the number it got when it first appeared.
   std::map<std::string, std::size_t> parts;
   for (const auto& time : listTimeDirectories(caseDir)) {
-    const auto sets = Dictionary::fromFile(caseDir / time.name / "state").get<std::vector<word>>("sets");
+    const Dictionary state = Dictionary::fromFile(caseDir / time.name / "state");
+    const auto sets = state.get<std::vector<word>>("sets");
+    const std::string extension = state.found("pieces") ? ".pvtp" : ".vtp";
     for (const auto& set : sets) {
       const auto part = parts.emplace(set, parts.size()).first->second;
       xml += "    <DataSet timestep=\"" + xmlAttribute(time.name) + "\" group=\"\" part=\"" + std::to_string(part) +
-             "\" file=\"" + xmlAttribute(time.name + "/" + set + ".vtp") + "\"/>\n";
+             "\" file=\"" + xmlAttribute(time.name + "/" + set + extension) + "\"/>\n";
     }
   }
   xml += "  </Collection>\n</VTKFile>\n";

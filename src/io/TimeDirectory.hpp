@@ -5,12 +5,19 @@
 // directory is an exact restart point, a TimeValue field data array) and
 // "state", a dictionary of the non-particle state (time, step, deltaT, ...).
 // A directory is written as ".<timeName>.tmp" and renamed when complete.
+//
+// A parallel run (Communicator::parallel) writes each set in pieces, one per
+// rank ("fluid_0.vtp", "fluid_1.vtp", ...), tied together by "fluid.pvtp"
+// (VTK's PPolyData, which ParaView opens as one data set), and the state
+// says how many ("pieces N"). readTimeDirectory reads either layout whole,
+// so a parallel run restarts on any number of ranks, or serially.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "dictionary/Dictionary.hpp"
 #include "io/VtpFile.hpp"
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 
 namespace Spume {
@@ -22,14 +29,17 @@ namespace Spume {
 // one that Spume did not write (foreignTimeDirectories) is a FatalError.
 // Returns the names of the sets written (type names with at least one
 // particle), in type order. The state file is
-// `state` with `dimensions`, `typeNames` and `sets` added. Compression is
+// `state` with `dimensions`, `typeNames` and `sets` added. Collective in a
+// parallel run: every rank writes its particles, and an error on any rank
+// is an AgreedError on all of them. Compression is
 // lossless: at 1 M particles lz4 makes the files 30% smaller for up to twice
 // the CPU time of an uncompressed write, zlib 47% smaller at 15 to 30 times
 // the time (benchVtkWrite), so the default is none.
 std::vector<std::string> writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& timeName,
                                             scalar time, const ParticleSet& particles, const Dictionary& state,
                                             const std::vector<std::string>& fields = {},
-                                            VtkCompression compression = VtkCompression::none);
+                                            VtkCompression compression = VtkCompression::none,
+                                            const Communicator& comm = Communicator::world());
 
 // Read every set of a time directory back into one ParticleSet (types in the
 // order the state lists them, particles in the order they were written), and

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace fs = std::filesystem;
 
@@ -46,7 +47,10 @@ const Dictionary& Case::optionalDict(const std::string& relPath) const {
   return *dicts_.emplace(relPath, std::move(d)).first->second;
 }
 
-std::ostream& Case::log() const { return std::cout; }
+std::ostream& Case::log() const {
+  static std::ostream quiet(nullptr);  // discards
+  return Communicator::world().master() ? std::cout : quiet;
+}
 
 void Case::reportUnused() const {
   for (const auto& [path, d] : dicts_) d->reportUnused();

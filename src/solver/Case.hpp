@@ -14,6 +14,7 @@
 namespace Spume {
 
 class ParticleSolver;
+class Decomposition;
 
 class Case {
  public:
@@ -51,6 +52,12 @@ class Case {
   const ParticleSolver* solver() const { return solver_; }
   void setSolver(const ParticleSolver* s) { solver_ = s; }
 
+  // The domain decomposition of a parallel run (spumeRun -parallel; null in
+  // a serial one): the particles are this rank's (Decomposition.hpp).
+  Decomposition* decomposition() const { return decomposition_; }
+  void setDecomposition(Decomposition* d) { decomposition_ = d; }
+
+  // The run's log: standard output, on the first rank of a parallel run only.
   std::ostream& log() const;
   // Warn about every key of every dictionary read that nothing looked up.
   void reportUnused() const;
@@ -64,6 +71,7 @@ class Case {
   ParticleSet particles_;
   scalar l0_ = 0;
   const ParticleSolver* solver_ = nullptr;
+  Decomposition* decomposition_ = nullptr;
 };
 
 }  // namespace Spume

@@ -13,7 +13,24 @@
 
 namespace Spume {
 
-CaseLock::CaseLock(const std::filesystem::path& caseDir, const std::string& application) {
+CaseLock::CaseLock(const std::filesystem::path& caseDir, const std::string& application, const Communicator& comm) {
+  // The first rank of a parallel run holds the lock for all; the others
+  // learn whether it got it.
+  std::string problem;
+  if (comm.master()) {
+    try {
+      take(caseDir, application);
+    } catch (const FatalError& e) {
+      problem = e.what();
+    }
+  }
+  if (const std::string first = comm.firstMessage(problem); !first.empty()) {
+    if (comm.parallel()) throw AgreedError(first);
+    throw FatalError(first);
+  }
+}
+
+void CaseLock::take(const std::filesystem::path& caseDir, const std::string& application) {
   const std::filesystem::path file = caseDir / ".spume.lock";
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   // A case on a read-only or foreign file system cannot be locked; the run's

@@ -7,17 +7,21 @@
 #include <filesystem>
 #include <string>
 
+#include "parallel/Communicator.hpp"
+
 namespace Spume {
 
 class CaseLock {
  public:
   // FatalError naming the process that holds the lock.
-  CaseLock(const std::filesystem::path& caseDir, const std::string& application);
+  CaseLock(const std::filesystem::path& caseDir, const std::string& application,
+           const Communicator& comm = Communicator::world());
   ~CaseLock();
   CaseLock(const CaseLock&) = delete;
   CaseLock& operator=(const CaseLock&) = delete;
 
  private:
+  void take(const std::filesystem::path& caseDir, const std::string& application);
   int fd_ = -1;
 };
 

@@ -2,7 +2,11 @@
 // Function objects: measurements run after every step (execute) and at write
 // times (write), chosen by `type` in controlDict's `functions` dictionary.
 // Output goes to <case>/postProcessing/<name>/<startTime>/ as OpenFOAM does.
+// In a parallel run every rank executes each function object on its own
+// particles, the object reduces what they found (Communicator::world()) and
+// the first rank writes: openOutput opens the file there and nowhere else.
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -29,6 +33,13 @@ class FunctionObject {
  protected:
   // postProcessing/<name>/<startTime>/, created on first use.
   std::filesystem::path outputDir() const;
+  // outputDir()/file, opened for writing on the first rank; elsewhere a
+  // closed stream that discards what is written to it.
+  void openOutput(std::ofstream& out, const std::string& file) const;
+  std::unique_ptr<std::ofstream> openOutput(const std::string& file) const;
+  // For a function object that has no parallel version yet: an error on
+  // every rank of a parallel run, naming its dictionary.
+  void serialOnly(const Dictionary& dict, const std::string& type) const;
   std::string name_;
   Case& case_;
   std::string startTimeName_;

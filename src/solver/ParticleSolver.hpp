@@ -68,6 +68,12 @@ class ParticleSolver {
   // displacement too.
   virtual void particlesMoved() {}
 
+  // True when the solver runs on a decomposed case (spumeRun -parallel): it
+  // then works on the rank's particles and the ghosts of Case::decomposition,
+  // and agrees with the other ranks on what the driver asks of it
+  // (stableDeltaT and courantNumber are reduced by the driver).
+  virtual bool runsInParallel() const { return false; }
+
   // Printed at the end of the run: where the time went, solver statistics.
   virtual void report(std::ostream&) const {}
 

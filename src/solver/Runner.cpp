@@ -14,6 +14,7 @@
 
 #include "dictionary/Keyword.hpp"
 #include "io/TimeDirectory.hpp"
+#include "parallel/Decomposition.hpp"
 #include "registry/PluginLoader.hpp"
 #include "solver/Progress.hpp"
 
@@ -87,7 +88,19 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir), lock_(case_.path(), "s
   case_.setSolver(solver_.get());
   readInitialState();
   checkForeignDirectories();
+  if (const Communicator& comm = Communicator::world(); comm.parallel()) {
+    if (!solver_->runsInParallel())
+      throw AgreedError("solver " + solverKw.read(cd) +
+                        " does not run in parallel (spumeRun -parallel): run it without -parallel");
+    decomposition_ = std::make_unique<Decomposition>(comm, case_.dimension(), case_.domain());
+    decomposition_->distribute(case_.particles());
+    case_.setDecomposition(decomposition_.get());
+  }
   boundaries_ = BoundaryCondition::list(case_);
+  if (decomposition_ && !boundaries_.empty())
+    throw AgreedError(
+        "constant/boundaries: inflow, outflow and moving walls do not run in parallel yet "
+        "(spumeRun -parallel): run the case without -parallel");
   for (auto& b : boundaries_) b->initialise(case_.particles());
   solver_->initialise();
   if (const Dictionary* fns = case_.controlDict().findDict("functions")) {
@@ -189,7 +202,7 @@ void Runner::write() {
   solver_->writeState(state.addDict("solver"));
   const std::string name = time.timeName();
   writeTimeDirectory(case_.path(), name, time.value(), case_.particles(), state, solver_->writeFields(), compression_);
-  writePvdIndex(case_.path());
+  if (Communicator::world().master()) writePvdIndex(case_.path());
   for (auto& f : functions_) f->write();
   if (written_.empty() || written_.back() != name) written_.push_back(name);
   purge();
@@ -199,6 +212,11 @@ void Runner::write() {
 void Runner::purge() {
   const int keep = case_.time().purgeWrite();
   if (keep <= 0) return;
+  if (!Communicator::world().master()) {
+    // The first rank removes the directories; the names are the same.
+    while (written_.size() > static_cast<std::size_t>(keep)) written_.erase(written_.begin());
+    return;
+  }
   bool removed = false;
   while (written_.size() > static_cast<std::size_t>(keep)) {
     removeTimeDirectory(case_.path(), written_.front());
@@ -221,6 +239,7 @@ void Runner::applyDomain() {
   }
   std::vector<label> keep;
   keep.reserve(p.size());
+  std::string outside;
   for (std::size_t i = 0; i < p.size(); ++i) {
     bool inside = true;
     for (int d = 0; d < dim; ++d) inside = inside && (D.periodic[d] || (x[i][d] >= D.min[d] && x[i][d] <= D.max[d]));
@@ -228,17 +247,24 @@ void Runner::applyDomain() {
       keep.push_back(static_cast<label>(i));
       continue;
     }
-    if (!D.removeOutside) {
+    if (!D.removeOutside && outside.empty()) {
       std::ostringstream msg;
       msg << "particle " << p.ids()[i] << " (" << p.typeNames()[p.types()[i]] << ") at (" << x[i].x() << ' ' << x[i].y()
           << ' ' << x[i].z() << ") left the domain box (" << D.min.transpose() << ") (" << D.max.transpose()
           << ") at step " << case_.time().timeIndex()
           << " (set domain { outside remove; } in system/controlDict to remove such particles)";
-      throw FatalError(msg.str());
+      outside = msg.str();
     }
   }
+  const Communicator& comm = Communicator::world();
+  if (const std::string first = comm.firstMessage(outside); !first.empty()) {
+    if (comm.parallel()) throw AgreedError(first);
+    throw FatalError(first);
+  }
+  const std::int64_t removed = comm.sum(static_cast<std::int64_t>(p.size() - keep.size()));
+  if (removed == 0) return;
+  case_.log() << "Removed " << removed << " particles that left the domain\n";
   if (keep.size() == p.size()) return;
-  case_.log() << "Removed " << p.size() - keep.size() << " particles that left the domain\n";
   p.reorder(keep);
   solver_->renumbered(keep);
 }
@@ -271,6 +297,21 @@ void Runner::applyBoundaries() {
 void Runner::checkState() const {
   const ParticleSet& p = case_.particles();
   const auto bad = p.firstNonFinite();
+  const Communicator& comm = Communicator::world();
+  if (comm.parallel()) {
+    std::string mine;
+    if (bad) {
+      const Vec3& x = p.positions()[bad->index];
+      std::ostringstream msg;
+      msg << "the solution diverged at step " << case_.time().timeIndex() << ", time " << case_.time().value()
+          << ": field '" << bad->field << "' of particle " << p.ids()[bad->index] << " ("
+          << p.typeNames()[p.types()[bad->index]] << ", at (" << x.x() << ' ' << x.y() << ' ' << x.z() << "), rank "
+          << comm.rank() << ") is not finite";
+      mine = msg.str();
+    }
+    if (const std::string first = comm.firstMessage(mine); !first.empty()) throw AgreedError(first);
+    return;
+  }
   if (!bad) return;
   const Vec3& x = p.positions()[bad->index];
   std::ostringstream msg;
@@ -286,7 +327,12 @@ RunSummary Runner::run(std::int64_t maxSteps) {
   RunSummary summary;
   Progress progress(time.value(), time.endTime());
   auto& log = case_.log();
-  log << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\nStarting time loop\n\n";
+  const Communicator& comm = Communicator::world();
+  if (comm.parallel())
+    log << "Ranks: " << comm.size() << " x " << omp_get_max_threads() << " threads (" << comm.description()
+        << "; OpenMP)\n\nStarting time loop\n\n";
+  else
+    log << "Threads: " << omp_get_max_threads() << " (OpenMP)\n\nStarting time loop\n\n";
   const auto t0 = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   // Function objects see the initial state too (a fresh start only: a
@@ -319,7 +365,11 @@ RunSummary Runner::run(std::int64_t maxSteps) {
   auto writeChecked = [&] {
     try {
       checkState();
+    } catch (const AgreedError&) {
+      restoreLastGood();
+      throw;
     } catch (const FatalError&) {
+      if (comm.parallel()) throw;  // one rank's: the ranks cannot write together
       restoreLastGood();
       throw;
     }
@@ -329,14 +379,18 @@ RunSummary Runner::run(std::int64_t maxSteps) {
   // before the first step, even if the run then stops on an error.
   case_.reportUnused();
   while (time.running()) {
-    if (stopSignal) {
-      log << "\nSignal " << stopSignal.load() << " received: writing the current state and stopping\n";
+    // A signal reaches the ranks at different moments: they stop together
+    // at the first step that one of them has seen it by.
+    const int signal =
+        comm.parallel() ? static_cast<int>(comm.max(static_cast<double>(stopSignal.load()))) : stopSignal.load();
+    if (signal) {
+      log << "\nSignal " << signal << " received: writing the current state and stopping\n";
       writeChecked();
       summary.interrupted = true;
-      summary.signal = stopSignal.load();
+      summary.signal = signal;
       break;
     }
-    const scalar stable = solver_->stableDeltaT();
+    const scalar stable = comm.min(solver_->stableDeltaT());
     const scalar floor = std::max(minDeltaT_, minDeltaTRatio_ * largestDeltaT_);
     if (time.adjustTimeStep() && !(stable >= floor)) {
       // A collapsing stable step means the velocities are blowing up; a NaN
@@ -350,11 +404,16 @@ RunSummary Runner::run(std::int64_t maxSteps) {
         msg << "minDeltaTRatio " << minDeltaTRatio_ << " times the run's largest step " << largestDeltaT_ << " s";
       else
         msg << "minDeltaT = " << minDeltaT_ << " s";
-      msg << " (Courant number " << solver_->courantNumber() << ")";
+      msg << " (Courant number " << comm.max(solver_->courantNumber()) << ")";
       try {
         checkState();
+        if (comm.parallel()) throw AgreedError(msg.str());
         throw FatalError(msg.str());
+      } catch (const AgreedError&) {
+        restoreLastGood();
+        throw;
       } catch (const FatalError&) {
+        if (comm.parallel()) throw;
         restoreLastGood();
         throw;
       }
@@ -381,14 +440,20 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.
       if (checked) checkState();
+    } catch (const AgreedError&) {
+      restoreLastGood();
+      throw;
     } catch (const FatalError&) {
+      // An error of one rank of a parallel run: the others may wait in a
+      // collective, so there is no writing together (spumeRun aborts).
+      if (comm.parallel()) throw;
       restoreLastGood();
       throw;
     }
     for (auto& f : functions_) f->execute();
     ++summary.steps;
     summary.interactions += static_cast<double>(solver_->interactions());
-    log << "deltaT = " << time.deltaT() << "  Courant Number max: " << solver_->courantNumber() << "\n";
+    log << "deltaT = " << time.deltaT() << "  Courant Number max: " << comm.max(solver_->courantNumber()) << "\n";
     if (time.writeTime()) write();
     log << "ExecutionTime = " << std::fixed << std::setprecision(2) << seconds() << " s\n\n" << std::defaultfloat;
     if (checked) {
@@ -407,6 +472,7 @@ RunSummary Runner::run(std::int64_t maxSteps) {
   progress.clear();
   for (auto& f : functions_) f->end();
   summary.wallSeconds = seconds();
+  summary.interactions = comm.sum(summary.interactions);
   case_.reportUnused();
   log << "End\n\n"
       << "Steps: " << summary.steps << "\nWall time: " << summary.wallSeconds << " s\n";
@@ -417,6 +483,7 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       log << "Particle interactions per second: " << summary.interactions / summary.wallSeconds << "\n";
   }
   solver_->report(log);
+  if (decomposition_) decomposition_->report(log, summary.wallSeconds);
   return summary;
 }
 

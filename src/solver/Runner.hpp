@@ -4,6 +4,10 @@
 // step, checks the state, writes when due, and stops cleanly on SIGINT or
 // SIGTERM (writing the current state) or on divergence (writing the last good
 // state, then a fatal error naming the step, the particle and the quantity).
+// In a parallel run (spumeRun -parallel) every rank runs this loop on its
+// own particles (Decomposition.hpp); the time step, the checks and the stop
+// are agreed on by reductions, so the ranks stop together, and an error only
+// one rank meets stops them all (spumeRun aborts).
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -16,6 +20,8 @@
 #include "solver/ParticleSolver.hpp"
 
 namespace Spume {
+
+class Decomposition;
 
 struct RunSummary {
   std::int64_t steps = 0;
@@ -51,6 +57,7 @@ class Runner {
   void applyBoundaries();
   Case case_;
   CaseLock lock_;  // after case_: the case's directory is checked first
+  std::unique_ptr<Decomposition> decomposition_;  // a parallel run's (null: serial)
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries_;  // constant/boundaries

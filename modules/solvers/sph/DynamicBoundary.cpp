@@ -14,6 +14,7 @@ class DynamicBoundary final : public SphBoundary {
   bool evolvesDensity() const override { return true; }
   // Walls at rest with their own (zero) velocity in the viscous terms.
   bool viscousVelocityIsVelocity() const override { return true; }
+  bool updatesEachParticleAlone() const override { return true; }
   void update(const SphContext& c, std::vector<scalar>& rho, std::vector<scalar>& p,
               std::vector<Vec3>&) const override {
     const std::size_t np = rho.size();

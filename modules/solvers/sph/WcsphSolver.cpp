@@ -48,6 +48,14 @@ const Keyword<word> pairPrecisionKw{
 const Keyword<bool> fusedKw{"fusedPairLoop", true, "-",
                             "one pass over the pairs for pressure, viscosity and diffusion (no: one each)"};
 
+// The drift, in kernel radii, that the halo allows between decompositions:
+// the ghosts reach (1 + skin + margin) radii, and the particles migrate when
+// some particle has moved half of it.
+constexpr scalar haloMarginFraction = 0.3;
+// The weight of a boundary particle in the balance of the ranks: its row
+// holds its fluid neighbours only, most of them none.
+constexpr double boundaryWeight = 0.2;
+
 }  // namespace
 
 WcsphSolver::WcsphSolver(Case& c)
@@ -151,6 +159,17 @@ void WcsphSolver::initialise() {
     periodic_ = true;
   }
 
+  dd_ = c_.decomposition();
+  if (dd_) {
+    if (!boundary_->updatesEachParticleAlone())
+      throw AgreedError(
+          "wcsph: the boundary model of system/schemes does not run in parallel yet "
+          "(spumeRun -parallel): use boundary { type dynamic; } or run without -parallel");
+    dd_->setWidths((1 + skin_) * kernel_->radius(), haloMarginFraction * kernel_->radius());
+    std::vector<double> weights(p.typeNames().size(), boundaryWeight);
+    weights[static_cast<std::size_t>(ctx_.fluid)] = 1;
+    dd_->setTypeWeights(weights);
+  }
   p.addField<Vec3>("U", Vec3::Zero());
   auto& pr = p.addField<scalar>("p", 0);
   const bool restart = p.hasField("rho");
@@ -173,9 +192,10 @@ void WcsphSolver::initialise() {
   // one particle of twice the mass, silently.
   checkCoincidentParticles(p, ctx_.dim, ctx_.l0, ctx_.fluid, "wcsph", c_.time().value());
   const LatticeSums s = latticeSums(*kernel_);
-  c_.log() << "wcsph: " << p.size() << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0
-           << " l0, c0 = " << ctx_.c0 << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours
-           << " lattice neighbours, sum V W = " << s.volumeSum << ", neighbour skin " << skin_ << " radii, "
+  c_.log() << "wcsph: " << (dd_ ? dd_->comm().sum(static_cast<std::int64_t>(p.size())) : std::int64_t(p.size()))
+           << " particles, l0 = " << ctx_.l0 << ", h = " << ctx_.h / ctx_.l0 << " l0, c0 = " << ctx_.c0
+           << " m/s, B = " << ctx_.B << " Pa, " << s.neighbours << " lattice neighbours, sum V W = " << s.volumeSum
+           << ", neighbour skin " << skin_ << " radii, "
            << (fused_ ? "one pass over the pairs (" + fusedName_ + pairTermNames_ + ")"
                       : "a pass over the pairs per model (the first with pressure" + pairTermNames_ + ")")
            << (!detail::simdPairs() ? ", pairs one at a time"
@@ -225,11 +245,42 @@ void WcsphSolver::reorderParticles() {
   pairsValid_ = false;
 }
 
-void WcsphSolver::renumbered(const std::vector<label>&) { pairsValid_ = false; }
+void WcsphSolver::renumbered(const std::vector<label>&) {
+  pairsValid_ = false;
+  if (dd_) dd_->invalidate();
+}
+
+std::size_t WcsphSolver::ownedCount() const { return dd_ ? dd_->owned() : c_.particles().size(); }
+
+void WcsphSolver::refreshGhosts() {
+  if (!dd_ || ghostsFresh_) return;
+  PhaseTimer::Scope scope(timer_, "halo");
+  dd_->refreshGhosts(c_.particles());
+  ghostsFresh_ = true;
+  pairsCurrent_ = false;  // the ghosts have moved
+}
 
 void WcsphSolver::updateNeighbours() {
   interactions_ = 0;
-  if (reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0) {
+  const bool reorder = reorderInterval_ > 0 && steps_ > 0 && steps_ % reorderInterval_ == 0;
+  if (dd_) {
+    // The particles hold no ghosts between steps. When some particle may
+    // leave the halo's reach within this step (2 |u|max dt: the step's two
+    // evaluations), they go to the ranks that now own them, sorted by cell
+    // there, and the halo is built anew; the ghosts then join the owned
+    // particles for the step.
+    ParticleSet& p = c_.particles();
+    PhaseTimer::Scope scope(timer_, "halo");
+    if (reorder || dd_->rebuildDue(p, 2 * umax_ * c_.time().deltaT())) {
+      dd_->migrate(p);
+      reorderParticles();
+      dd_->buildHalo(p);
+      pairsValid_ = false;
+    }
+    dd_->appendGhosts(p);
+    ghostsFresh_ = true;
+    pairsCurrent_ = false;
+  } else if (reorder) {
     PhaseTimer::Scope scope(timer_, "neighbours");
     reorderParticles();
   }
@@ -257,7 +308,7 @@ std::string exact(double v) {
 // time step).
 void WcsphSolver::writeState(Dictionary& d) const {
   d.add("steps", std::to_string(steps_));
-  d.add("maxAcceleration", exact(maxAcceleration_));
+  d.add("maxAcceleration", exact(dd_ ? dd_->comm().max(maxAcceleration_) : maxAcceleration_));
   integration_->writeState(d);
 }
 
@@ -295,10 +346,12 @@ scalar WcsphSolver::maxDisplacement() const {
   const auto& x = c_.particles().positions();
   const std::size_t np = x.size();
   const bool all = boundaryMoves_;
+  // Ghosts move with their owners.
+  const std::size_t ghosts = ownedCount();
   scalar d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
   for (std::size_t i = 0; i < np; ++i)
-    if (all || moves_[i]) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
+    if (all || moves_[i] || i >= ghosts) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
   return std::sqrt(d2);
 }
 
@@ -417,9 +470,11 @@ void WcsphSolver::buildPairs() {
   moves_.resize(np);
   evolves_.resize(np);
   const bool boundaryDensity = boundary_->evolvesDensity();
+  // Ghosts (from ownedCount() on) are another rank's to move.
+  const std::size_t owned = ownedCount();
   for (std::size_t i = 0; i < np; ++i) {
-    moves_[i] = type[i] == fluid;
-    evolves_[i] = moves_[i] || boundaryDensity;
+    moves_[i] = type[i] == fluid && i < owned;
+    evolves_[i] = i < owned && (moves_[i] || boundaryDensity);
   }
   pairsValid_ = true;
   tightValid_ = false;  // its slots were the old blocks'
@@ -440,6 +495,11 @@ void WcsphSolver::postSolve() {
   const std::size_t np = p.size();
   const bool boundaryDensity = boundary_->evolvesDensity();
   const auto& x = p.positions();
+  // The ghosts take their owners' final values (for the boundary model's
+  // update below), and count in the pair list's check, not in the limits.
+  ghostsFresh_ = false;
+  refreshGhosts();
+  const std::size_t owned = ownedCount();
   const bool check = pairsValid_ && !pairsCurrent_ && xBuilt_.size() == np;
   scalar largest = 0, u2 = 0, d2 = 0;
 #pragma omp parallel reduction(max : largest, u2, d2)
@@ -448,6 +508,10 @@ void WcsphSolver::postSolve() {
       const bool fluid = type[i] == ctx_.fluid;
       if (fluid || boundaryDensity) pr[i] = ctx_.pressure(rho[i]);
       if (!fluid) continue;
+      if (i >= owned) {
+        if (check) d2 = std::max(d2, moved2(x[i], xBuilt_[i]));
+        continue;
+      }
       // NaN counts as over any limit.
       const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
       largest = std::max(largest, std::isfinite(e) ? e : std::numeric_limits<scalar>::infinity());
@@ -457,6 +521,11 @@ void WcsphSolver::postSolve() {
   });
   ensurePairs(d2);
   boundary_->update(ctx_, p.field<scalar>("rho"), pr, Uv_);
+  if (dd_) {
+    dd_->removeGhosts(p);
+    largest = dd_->comm().max(largest);
+    u2 = dd_->comm().max(u2);
+  }
   checkDensity(largest);
   umax_ = std::sqrt(u2);
   ++steps_;
@@ -514,6 +583,8 @@ void WcsphSolver::bindContext() {
 }
 
 void WcsphSolver::computeRates() {
+  refreshGhosts();
+  ghostsFresh_ = false;  // the integrator moves the owned particles next
   ParticleSet& p = c_.particles();
   const std::size_t np = p.size();
   const auto& U = p.field<Vec3>("U");
@@ -551,6 +622,12 @@ void WcsphSolver::computeRates() {
         if (checkTight) d2t = std::max(d2t, moved2(x[i], xTight_[i]));
       }
     });
+  }
+  if (dd_) {
+    // The fluid's extent is the whole fluid's (density diffusion's
+    // hydrostatic reference).
+    top = dd_->comm().max(top);
+    bottom = dd_->comm().min(bottom);
   }
   ensurePairs(d2);
   bindContext();
@@ -623,7 +700,7 @@ scalar WcsphSolver::maxFluidSpeed() const {
 #pragma omp parallel for schedule(static) reduction(max : u2)
   for (std::size_t i = 0; i < np; ++i)
     if (type[i] == ctx_.fluid) u2 = std::max(u2, U[i].squaredNorm());
-  return std::sqrt(u2);
+  return std::sqrt(dd_ ? dd_->comm().max(u2) : u2);
 }
 
 // largest: the largest |rho/rho0 - 1| over the fluid (postSolve's pass);
@@ -635,24 +712,30 @@ void WcsphSolver::checkDensity(scalar largest) {
   const std::size_t np = p.size();
   scalar worst = largest;
   std::size_t at = 0;
+  bool found = false;
   for (std::size_t i = 0; i < np && largest > 0.01; ++i) {
     if (type[i] != ctx_.fluid) continue;
     const scalar e = std::abs(rho[i] / ctx_.rho0 - 1);
     if (e == largest || !std::isfinite(e)) {
       worst = e;
       at = i;
+      found = true;
       break;
     }
   }
   const scalar t = c_.time().value();
+  // In parallel `largest` is the whole run's; the rank holding the particle names it.
   if (!(worst <= maxDensityVariation_)) {
-    const Vec3& x = p.positions()[at];
     std::ostringstream msg;
-    msg << "wcsph: at time " << t << " the density of fluid particle " << p.ids()[at] << " at (" << x.x() << ' '
-        << x.y() << ' ' << x.z() << ") is " << 100 * worst << "% off rho0, over maxDensityVariation "
-        << 100 * maxDensityVariation_ << "%: the sound speed c0 = " << ctx_.c0
-        << " m/s is too low for this flow (raise soundSpeed or maxVelocity), or the time step too large";
-    throw FatalError(msg.str());
+    if (found) {
+      const Vec3& x = p.positions()[at];
+      msg << "wcsph: at time " << t << " the density of fluid particle " << p.ids()[at] << " at (" << x.x() << ' '
+          << x.y() << ' ' << x.z() << ") is " << 100 * worst << "% off rho0, over maxDensityVariation "
+          << 100 * maxDensityVariation_ << "%: the sound speed c0 = " << ctx_.c0
+          << " m/s is too low for this flow (raise soundSpeed or maxVelocity), or the time step too large";
+    }
+    if (!dd_) throw FatalError(msg.str());
+    throw AgreedError(dd_->comm().firstMessage(msg.str()));
   }
   if (worst > 0.01 && !densityWarned_) {
     densityWarned_ = true;

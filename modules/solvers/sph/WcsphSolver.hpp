@@ -51,6 +51,14 @@
 // otherwise, or with fusedPairLoop no, a pass each. The rows go in fixed
 // blocks to whichever thread is free and their sums are added in block order
 // (SphBlocks.hpp): a run repeats bit for bit at any thread count.
+//
+// In parallel (spumeRun -parallel) each rank steps its own particles with
+// the ghosts of its neighbours appended (Decomposition.hpp): the ghosts are
+// in the lists as any particle, the integrator leaves them alone (moves_ and
+// evolves_ are false for them) and the rates of the owned particles are
+// those of a serial run up to the order of their sums. The halo reaches
+// (1 + skin) radii plus the decomposition's margin of haloMarginFraction
+// radii; the ghost values are refreshed before each evaluation of the rates.
 #include <memory>
 
 #include "SphBlocks.hpp"
@@ -60,6 +68,7 @@
 #include "core/PhaseTimer.hpp"
 #include "models/BodyForce.hpp"
 #include "numerics/Kernel.hpp"
+#include "parallel/Decomposition.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/ParticleSolver.hpp"
 
@@ -85,6 +94,7 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   std::size_t interactions() const override { return interactions_; }
   void renumbered(const std::vector<label>& perm) override;
   void particlesMoved() override { boundaryMoves_ = true; }
+  bool runsInParallel() const override { return true; }
   void report(std::ostream& os) const override;
   std::vector<std::string> writeFields() const override;
   void writeState(Dictionary& d) const override;
@@ -121,6 +131,14 @@ class WcsphSolver final : public ParticleSolver, public SphStepper {
   void reorderParticles();
 
   Case& c_;
+  // A parallel run's decomposition (null: serial). The step works on the
+  // owned particles and the ghosts appended after them (updateNeighbours),
+  // the ghosts' values refreshed before each evaluation of the rates and
+  // at the end of the step, when they are removed again (postSolve).
+  Decomposition* dd_ = nullptr;
+  bool ghostsFresh_ = false;  // appended or refreshed since the integrator last moved particles
+  std::size_t ownedCount() const;
+  void refreshGhosts();
   SphContext ctx_;
   std::unique_ptr<Kernel> kernel_;
   std::unique_ptr<SphBoundary> boundary_;

@@ -1,0 +1,301 @@
+// spumeRun -parallel end to end (mpirun, 2 to 4 ranks on this 2-core
+// machine: --oversubscribe): a decomposed wcsph dam break against the serial
+// run (positions after 200 steps, the surge front to T = 3), a restart on
+// another number of ranks, spumeReconstruct, a case in which every particle
+// migrates (each particle owned once at every step), the output ParaView
+// reads (the .pvtp of each set, the .pvd), and the errors: a solver or a
+// function object without a parallel version, a diverging run, a killed rank.
+#include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "CaseRun.hpp"
+#include "io/TimeDirectory.hpp"
+
+using namespace Spume;
+using namespace Spume::test;
+
+namespace {
+
+// Root may run mpirun (CI runs as root); ranks beyond the cores allowed.
+const std::string mpiEnv =
+    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+    "OMP_NUM_THREADS=1";
+
+RunResult serial(const std::string& args, const fs::path& c) {
+  RunOptions o = RunOptions::limited(300);
+  o.mergeStderr = true;
+  return runInCase(bin + "spumeRun " + args, c, o);
+}
+
+RunResult parallel(int ranks, const std::string& args, const fs::path& c, const std::string& env = "") {
+  RunOptions o = RunOptions::limited(300);
+  o.mergeStderr = true;
+  o.env = mpiEnv + " " + env;
+  return runInCase("mpirun -np " + std::to_string(ranks) + " --oversubscribe " + bin + "spumeRun -parallel " + args, c,
+                   o);
+}
+
+fs::path generated(const std::string& source, const std::string& name) {
+  const fs::path c = copyCase(source, name, "spumeParallel");
+  RunOptions o;
+  o.mergeStderr = true;
+  const auto gen = runInCase(bin + "spumeGen", c, o);
+  EXPECT_EQ(gen.code, 0) << gen.out;
+  return c;
+}
+
+// The largest distance between the positions of the same particle (by id)
+// in two sets, which must hold the same particles, each once.
+scalar largestSeparation(const ParticleSet& a, const ParticleSet& b) {
+  EXPECT_EQ(a.size(), b.size());
+  std::map<globalId, std::size_t> at;
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_TRUE(at.emplace(b.ids()[i], i).second) << "id twice";
+  scalar d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto found = at.find(a.ids()[i]);
+    if (found == at.end()) {
+      ADD_FAILURE() << "particle " << a.ids()[i] << " missing";
+      return std::numeric_limits<scalar>::infinity();
+    }
+    d = std::max(d, (a.positions()[i] - b.positions()[found->second]).norm());
+  }
+  return d;
+}
+
+// Rows "t front Z T" of a surgeFront.dat.
+std::vector<std::array<double, 2>> frontRows(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::array<double, 2>> rows;  // (T, Z)
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    double t, front, Z, T;
+    if (is >> t >> front >> Z >> T && std::isfinite(Z)) rows.push_back({T, Z});
+  }
+  return rows;
+}
+
+double interpolate(const std::vector<std::array<double, 2>>& rows, double T) {
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (rows[k][0] >= T) {
+      const double s = (T - rows[k - 1][0]) / (rows[k][0] - rows[k - 1][0]);
+      return rows[k - 1][1] + s * (rows[k][1] - rows[k - 1][1]);
+    }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+const scalar tankLength = 0.3429;  // tests/cases/parallelDamBreak2D
+
+}  // namespace
+
+// 200 steps on 2 and on 4 ranks end where the serial run does, to 1e-9 of
+// the tank's length (the sums of a rank's particles come in another order:
+// rounding, which the single-precision AVX-512 pair terms make 1e-7 of a
+// rate); the directories are in pieces that VTK's parallel reader joins.
+TEST(Parallel, DamBreakAgreesWithTheSerialRunOnTwoAndFourRanks) {
+  const fs::path s = generated("parallelDamBreak2D", "serial");
+  const auto rs = serial("-steps 200", s);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto times = listTimeDirectories(s);
+  const ParticleSet reference = readTimeDirectory(s / times.back().name);
+  for (const int ranks : {2, 4}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path c = generated("parallelDamBreak2D", "ranks" + std::to_string(ranks));
+    const auto r = parallel(ranks, "-steps 200", c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("Ranks: " + std::to_string(ranks) + " x 1 threads"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Decomposition: " + std::to_string(ranks) + " ranks"), std::string::npos) << r.out;
+    const auto written = listTimeDirectories(c).back();
+    // The same steps, up to the rounding of the time step's reduction.
+    ASSERT_NEAR(written.time, times.back().time, 1e-9 * times.back().time) << written.name;
+    Dictionary state;
+    const ParticleSet p = readTimeDirectory(c / written.name, &state);
+    EXPECT_EQ(state.get<label>("pieces"), ranks);
+    const scalar d = largestSeparation(reference, p);
+    std::cout << ranks << " ranks: largest separation from the serial run " << d / tankLength << " tank lengths\n";
+    EXPECT_LT(d, 1e-9 * tankLength);
+    // ParaView's view: the .pvtp of each set holds all its particles.
+    for (const std::string set : {"fluid", "wall"}) {
+      for (int k = 0; k < ranks; ++k)
+        EXPECT_TRUE(fs::is_regular_file(c / written.name / (set + "_" + std::to_string(k) + ".vtp")));
+      vtkNew<vtkXMLPPolyDataReader> reader;
+      reader->SetFileName((c / written.name / (set + ".pvtp")).c_str());
+      reader->Update();
+      const label type = p.findType(set);
+      const auto count = std::count(p.types().begin(), p.types().end(), type);
+      EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), count) << set;
+      EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray("p"), nullptr);
+    }
+    const std::string pvd = slurp(c / (c.filename().string() + ".pvd"));
+    EXPECT_NE(pvd.find("file=\"" + written.name + "/fluid.pvtp\""), std::string::npos) << pvd;
+    EXPECT_NE(pvd.find("file=\"0/fluid.vtp\""), std::string::npos) << pvd;
+  }
+}
+
+// The surge front to T = 3 (t = 0.162 s) on 2 ranks within 0.5 % of the
+// serial run's, at every T.
+TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {
+  const fs::path s = generated("parallelDamBreak2D", "frontSerial");
+  const fs::path c = generated("parallelDamBreak2D", "frontParallel");
+  for (const auto& dir : {s, c}) setEntry(dir / "system" / "controlDict", "endTime", "0.165");
+  const auto rs = serial("", s);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto r = parallel(2, "", c);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto a = frontRows(s / "postProcessing" / "front" / "0" / "surgeFront.dat");
+  const auto b = frontRows(c / "postProcessing" / "front" / "0" / "surgeFront.dat");
+  ASSERT_GT(a.size(), 100u);
+  ASSERT_GT(b.size(), 100u);
+  EXPECT_GT(a.back()[0], 3.0);
+  double worst = 0;
+  for (const auto& row : a) {
+    if (row[0] > 3.0 || row[0] < b.front()[0]) continue;
+    worst = std::max(worst, std::abs(interpolate(b, row[0]) / row[1] - 1));
+  }
+  std::cout << "largest relative difference of the front to T = 3: " << worst << "\n";
+  EXPECT_LT(worst, 0.005);
+  EXPECT_GT(worst, 0.0) << "identical fronts: was the parallel run parallel?";
+}
+
+// 100 steps on 2 ranks, 100 more on 3 from the pieces, against 200 serial
+// steps; spumeReconstruct then joins the pieces into one file per set.
+TEST(Parallel, RestartsOnAnotherNumberOfRanksAndReconstructs) {
+  const fs::path s = generated("parallelDamBreak2D", "restartSerial");
+  const auto rs = serial("-steps 200", s);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto serialEnd = listTimeDirectories(s).back();
+  const fs::path c = generated("parallelDamBreak2D", "restartParallel");
+  const auto r2 = parallel(2, "-steps 100", c);
+  ASSERT_EQ(r2.code, 0) << r2.out;
+  const auto r3 = parallel(3, "-steps 100", c);
+  ASSERT_EQ(r3.code, 0) << r3.out;
+  EXPECT_NE(r3.out.find("Starting from time"), std::string::npos);
+  const std::string last = listTimeDirectories(c).back().name;
+  ASSERT_NEAR(listTimeDirectories(c).back().time, serialEnd.time, 1e-9 * serialEnd.time) << r3.out;
+  Dictionary state;
+  const ParticleSet p = readTimeDirectory(c / last, &state);
+  EXPECT_EQ(state.get<label>("pieces"), 3);
+  const scalar d = largestSeparation(readTimeDirectory(s / serialEnd.name), p);
+  std::cout << "2 then 3 ranks: largest separation from the serial run " << d / tankLength << " tank lengths\n";
+  EXPECT_LT(d, 1e-9 * tankLength);
+
+  RunOptions o;
+  o.mergeStderr = true;
+  const auto rec = runInCase(bin + "spumeReconstruct", c, o);
+  ASSERT_EQ(rec.code, 0) << rec.out;
+  EXPECT_NE(rec.out.find("Reconstructed " + last + "/"), std::string::npos) << rec.out;
+  EXPECT_TRUE(fs::is_regular_file(c / last / "fluid.vtp"));
+  EXPECT_FALSE(fs::exists(c / last / "fluid_0.vtp"));
+  EXPECT_FALSE(fs::exists(c / last / "fluid.pvtp"));
+  Dictionary joinedState;
+  const ParticleSet joined = readTimeDirectory(c / last, &joinedState);
+  EXPECT_FALSE(joinedState.found("pieces"));
+  EXPECT_EQ(largestSeparation(p, joined), 0.0);
+  const auto& id = joined.ids();
+  const label fluid = joined.findType("fluid");
+  for (std::size_t i = 1; i < joined.size(); ++i)
+    if (joined.types()[i] == fluid && joined.types()[i - 1] == fluid) ASSERT_LT(id[i - 1], id[i]) << "not in id order";
+  // A serial run continues from the reconstructed directory.
+  const auto more = serial("-steps 10", c);
+  EXPECT_EQ(more.code, 0) << more.out;
+}
+
+// Every particle crosses the subdomain boundaries (a uniform translation
+// over 1.25 box lengths); each is owned by exactly one rank at every step
+// (SPUME_CHECK_DECOMPOSITION), and all end where the exact translation puts
+// them.
+TEST(Parallel, EveryParticleMigratesAndNoneIsLostOrDuplicated) {
+  for (const int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path c = generated("parallelTranslation2D", "translation" + std::to_string(ranks));
+    const ParticleSet start = readTimeDirectory(c / "0");
+    const auto r = parallel(ranks, "", c, "SPUME_CHECK_DECOMPOSITION=1");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const ParticleSet end = readTimeDirectory(c / "0.25");
+    ASSERT_EQ(end.size(), start.size());
+    // Expected: x + u t, folded into the periodic box [0, 0.02) x [0, 0.01).
+    ParticleSet expected = start;
+    for (auto& x : expected.positions()) {
+      x.x() = std::fmod(x.x() + 0.1 * 0.25, 0.02);
+    }
+    EXPECT_LT(largestSeparation(expected, end), 1e-9);
+    // The halo was rebuilt as the particles went.
+    const auto at = r.out.find("halo builds");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const auto from = r.out.rfind(';', at);
+    EXPECT_GE(std::stol(r.out.substr(from + 1)), 5);
+  }
+}
+
+TEST(Parallel, ASolverOrFunctionObjectWithoutAParallelVersionIsRefused) {
+  const fs::path m = copyCase("stabilityMps2D", "mps", "spumeParallel");
+  RunOptions o;
+  o.mergeStderr = true;
+  ASSERT_EQ(runInCase(bin + "spumeGen", m, o).code, 0);
+  const auto r = parallel(2, "", m);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("does not run in parallel"), std::string::npos) << r.out;
+  // Said once, by the first rank.
+  EXPECT_EQ(r.out.find("does not run in parallel"), r.out.rfind("does not run in parallel")) << r.out;
+
+  const fs::path c = generated("parallelDamBreak2D", "forces");
+  // (merged into the controlDict's functions)
+  std::ofstream(c / "system" / "controlDict", std::ios::app)
+      << "functions { load { type forces; box ((0.3 -1 -1) (2 1 1)); CofR (0 0 0); } }\n";
+  const auto f = parallel(2, "", c);
+  EXPECT_EQ(f.code, 1) << f.out;
+  EXPECT_NE(f.out.find("type forces does not run in parallel yet"), std::string::npos) << f.out;
+  EXPECT_FALSE(fs::exists(c / "postProcessing" / "load"));
+}
+
+// A run that diverges (the sound speed far too low) stops on every rank with
+// one message, and the last good state is on disk.
+TEST(Parallel, ADivergingRunStopsEveryRankWithOneMessage) {
+  const fs::path c = generated("parallelDamBreak2D", "diverging");
+  setEntry(c / "constant" / "physicalProperties", "maxVelocity", "0.05");
+  const auto r = parallel(2, "", c);
+  EXPECT_EQ(r.code, 1) << r.out;
+  const std::string what = "over maxDensityVariation";
+  ASSERT_NE(r.out.find(what), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
+  const auto times = listTimeDirectories(c);
+  ASSERT_FALSE(times.empty());
+  EXPECT_NO_THROW(readTimeDirectory(c / times.back().name));
+}
+
+// A rank killed mid-run stops the others (mpirun ends the job: no hang), and
+// the last complete time directory reads back.
+TEST(Parallel, AKilledRankStopsTheRunAndLeavesTheWrittenTimesReadable) {
+  const fs::path c = generated("parallelDamBreak2D", "killed");
+  const std::string run = "mpirun -np 2 --oversubscribe " + bin + "spumeRun -parallel -case " + c.string();
+  {
+    std::ofstream script(c / "kill.sh");
+    script << "cd " << c.string() << "\n"
+           << mpiEnv << " SPUME_PLUGIN_PATH=" << pluginDir << " " << run << " > log.out 2>&1 &\n"
+           << "m=$!\n"
+           << "for i in $(seq 600); do [ -d 0.03 ] && break; sleep 0.1; done\n"
+           << "pkill -9 -n -f 'spumeRun -parallel -case " << c.string() << "'\n"
+           << "wait $m\necho $? > code\n";
+  }
+  const int status = std::system(("timeout -k 5 120 sh " + (c / "kill.sh").string()).c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 124) << "the run hung";
+  const std::string code = slurp(c / "code");
+  ASSERT_FALSE(code.empty()) << slurp(c / "log.out");
+  EXPECT_NE(std::stoi(code), 0) << slurp(c / "log.out");
+  const auto times = listTimeDirectories(c);
+  ASSERT_GE(times.size(), 2u);
+  for (const auto& t : times) EXPECT_NO_THROW(readTimeDirectory(c / t.name)) << t.name;
+}
