@@ -10,7 +10,11 @@
 #                     and 250 k particles; 2D:105 is the size of the 27,254-particle
 #                     DualSPHysics comparison, 3D:10 the tutorial's 25,616)
 #     --build DIR     build tree with bin/ and lib/spume (default: <repo>/build)
-#     --threads N     OMP_NUM_THREADS (default 2)
+#     --threads N     OMP_NUM_THREADS (default 2), per rank with --ranks
+#     --ranks N       run on N MPI ranks (mpirun -np N spumeRun -parallel, more
+#                     ranks than cores allowed); the halo column is the
+#                     first rank's ms per step exchanging ghosts and
+#                     rebuilding the halo (default: 1, a serial run)
 #     --steps N       time steps per case (default 200)
 #     --timeout S     give up on a case after S seconds (default 300)
 #     --scheme NAME   timeIntegration type (default: the tutorial's, symplectic,
@@ -66,11 +70,13 @@ against=""
 scheme=""
 precision=""
 keep=0
+ranks=1
 cases=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$(cd "$2" && pwd)"; shift ;;
     --threads) threads="$2"; shift ;;
+    --ranks) ranks="$2"; shift ;;
     --steps) steps="$2"; shift ;;
     --timeout) timeoutSeconds="$2"; shift ;;
     --repeat) repeat="$2"; shift ;;
@@ -91,6 +97,12 @@ done
 [ -z "$against" ] || [ -x "$against/bin/spumeRun" ] || { echo "benchmarkSph: no $against/bin/spumeRun (--against)" >&2; exit 1; }
 
 export OMP_NUM_THREADS="$threads"
+launch=("$build/bin/spumeRun")
+if [ "$ranks" -gt 1 ]; then
+  command -v mpirun > /dev/null || { echo "benchmarkSph: --ranks needs mpirun (openmpi-bin)" >&2; exit 1; }
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  launch=(mpirun -np "$ranks" --oversubscribe -x OMP_NUM_THREADS -x SPUME_PLUGIN_PATH "$build/bin/spumeRun" -parallel)
+fi
 pluginPath="${SPUME_PLUGIN_PATH:-}"
 export SPUME_PLUGIN_PATH="$build/lib/spume${pluginPath:+:$pluginPath}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
@@ -98,9 +110,9 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat${against:+ (each run paired with one of --against)}, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
-fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s\n"
-printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search
+echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $ranks rank(s) x $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat${against:+ (each run paired with one of --against)}, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s %7s\n"
+printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search halo
 # The table's line of a run from its log ($1), with the case's variables.
 summary() {
   awk -v dim="$dim" -v res="$res" -v n="$n" -v nf="$nFluid" -v dt="$dt" -v fmt="$fmt" '
@@ -114,7 +126,7 @@ summary() {
       pairsPerStep = pairs / steps
       printf fmt, dim, res, n, nf, steps, dt, sprintf("%.2f", ms), sprintf("%.0f", ms * 1e6 / n),
         sprintf("%.3g", pairsPerStep / (ms * 1e-3)), sprintf("%.1f", pairsPerStep / n),
-        sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"])
+        sprintf("%.2f", phase["forces"]), sprintf("%.2f", phase["neighbours"]), sprintf("%.2f", phase["halo"])
     }' "$1"
 }
 
@@ -145,7 +157,7 @@ for spec in "${cases[@]}"; do
   for ((run = 1; run <= repeat; ++run)); do
     rm -rf "$c"/[0-9]*[1-9]* "$c"/*.pvd
     status=0
-    timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" > "$c/log.spumeRun" 2>&1 || status=$?
+    timeout "$timeoutSeconds" "${launch[@]}" -case "$c" > "$c/log.spumeRun" 2>&1 || status=$?
     if [ $status -ne 0 ]; then break; fi
     line=$(summary "$c/log.spumeRun")
     ms=$(echo "$line" | awk '{ print $7 }')

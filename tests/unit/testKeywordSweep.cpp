@@ -183,7 +183,9 @@ std::map<std::string, std::vector<std::string>> registeredModels() {
       family = line.substr(0, line.find(' '));
       continue;
     }
-    if (family == "caseDictionary" || family == "sphFusedRates") continue;
+    // The communicator is spumeRun -parallel's, no case names it
+    // (tests/unit/testParallel.cpp runs it).
+    if (family == "caseDictionary" || family == "sphFusedRates" || family == "communicator") continue;
     std::stringstream ss(line);
     std::string name;
     ss >> name;
