@@ -110,7 +110,7 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkSph.XXXXXX")"
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $ranks rank(s) x $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat${against:+ (each run paired with one of --against)}, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "wcsph dam break${scheme:+ ($scheme)}${precision:+ (pairPrecision $precision)}, $ranks rank(s) x $threads threads (OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset}), fastest of $repeat${against:+ (each run paired with one of --against)}, $(uptime | sed 's/.*load/load/'), $(nproc --all) cores"
 fmt="%-3s %6s %9s %8s %5s %9s %8s %11s %10s %7s %7s %7s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps dt ms/step ns/part-step interact/s pairs/p forces search halo
 # The table's line of a run from its log ($1), with the case's variables.

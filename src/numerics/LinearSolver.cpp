@@ -67,6 +67,26 @@ SolverPerformance LinearSolver::solve(const Matrix& A, const Vector& b, Vector& 
   return perf;
 }
 
+SolverPerformance LinearSolver::solveDistributed(const DistributedMatrix& A, const Vector& b, Vector& x) {
+  SolverPerformance perf;
+  perf.solver = type_;
+  perf.field = field_;
+  if (A.rows() != b.size() || A.columns.size() != A.values.size() ||
+      static_cast<std::size_t>(A.offsets.back()) != A.columns.size())
+    throw FatalError(type_ + " solving for " + (field_.empty() ? "x" : field_) +
+                     ": a distributed matrix whose rows, columns and right-hand side disagree");
+  if (x.size() != b.size()) x = Vector::Zero(b.size());
+  solveDistributedSystem(A, b, x, perf);
+  if (!std::isfinite(perf.finalResidual)) perf.converged = false;
+  return perf;
+}
+
+void LinearSolver::solveDistributedSystem(const DistributedMatrix&, const Vector&, Vector&, SolverPerformance&) {
+  throw FatalError("linear solver " + type_ +
+                   " does not solve a system distributed over the ranks of a parallel run (spumeRun -parallel): "
+                   "choose solver amg in system/solution");
+}
+
 void LinearSolver::check(const SolverPerformance& perf, std::int64_t step) const {
   if (perf.converged) return;
   std::ostringstream msg;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "registry/RunTimeSelectionTable.hpp"
 
@@ -58,6 +59,23 @@ class LinearSolver {
   // right-hand side that is not finite are a FatalError.
   SolverPerformance solve(const Matrix& A, const Vector& b, Vector& x);
 
+  // A system distributed over the ranks of a parallel run: this rank holds
+  // the rows [first, first + rows()) of `global` rows, in CSR form with the
+  // columns as global row numbers (a neighbour on another rank is a column
+  // of that rank's rows), and b and x of its rows.
+  struct DistributedMatrix {
+    std::int64_t first = 0, global = 0;
+    std::vector<std::int64_t> offsets{0}, columns;
+    std::vector<scalar> values;
+    std::int64_t rows() const { return static_cast<std::int64_t>(offsets.size()) - 1; }
+  };
+  // True when the solver solves distributed systems (amg: hypre over MPI).
+  virtual bool solvesDistributed() const { return false; }
+  // Collective: solve the distributed system A x = b, x the initial guess;
+  // the residuals are the whole system's. FatalError when the solver cannot
+  // (solvesDistributed false).
+  SolverPerformance solveDistributed(const DistributedMatrix& A, const Vector& b, Vector& x);
+
   // Report a solve that did not converge, naming the field, the step, the
   // residual and the iteration count: a warning or a FatalError as the user's
   // onFailure says. A residual that is not finite is always fatal: there is
@@ -74,6 +92,9 @@ class LinearSolver {
   // Called with A square, sizes checked, |b| > 0 and x sized; fills the
   // iterations, the final residual and converged.
   virtual void solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverPerformance& perf) = 0;
+  // As solveSystem, for solveDistributed (x sized, sizes checked); fills the
+  // residuals too.
+  virtual void solveDistributedSystem(const DistributedMatrix&, const Vector&, Vector&, SolverPerformance&);
 
   scalar tolerance_;
   int maxIter_;

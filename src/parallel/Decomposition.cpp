@@ -306,6 +306,26 @@ void Decomposition::refreshGhosts(ParticleSet& p) {
   refreshSeconds_ += since(t0);
 }
 
+void Decomposition::refreshArray(char* data, std::size_t size, std::size_t bytes) {
+  const auto t0 = Clock::now();
+  if (size != owned_ + ghosts_)
+    throw FatalError("Decomposition::refresh: an array of " + std::to_string(size) + " values, expected " +
+                     std::to_string(owned_ + ghosts_));
+  const std::vector<Column> c{{data, bytes}};
+  const std::size_t ranks = static_cast<std::size_t>(comm_.size());
+  for (std::size_t r = 0; r < ranks; ++r) pack(c, sendList_[r], send_[r]);
+  comm_.exchange(send_, recv_);
+  std::size_t at = owned_;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (recv_[r].size() != recvCount_[r] * bytes)
+      throw FatalError("Decomposition::refresh: rank " + std::to_string(r) + " sent " +
+                       std::to_string(recv_[r].size()) + " bytes, expected " + std::to_string(recvCount_[r] * bytes));
+    unpack(c, recv_[r], at);
+    at += recvCount_[r];
+  }
+  refreshSeconds_ += since(t0);
+}
+
 void Decomposition::removeGhosts(ParticleSet& p) const {
   if (p.size() == owned_ + ghosts_) p.resize(owned_);
 }

@@ -26,6 +26,7 @@
 // 1, other particles `boundaryWeight`) exceeds imbalanceTolerance times the
 // mean.
 #include <ostream>
+#include <type_traits>
 #include <vector>
 
 #include "parallel/Communicator.hpp"
@@ -70,6 +71,14 @@ class Decomposition {
   void appendGhosts(ParticleSet& p);
   void refreshGhosts(ParticleSet& p);
   void removeGhosts(ParticleSet& p) const;
+  // Collective: the ghosts' entries of an array of the solver's own, sized
+  // owned() + ghosts(), set to their owners' values.
+  template <class T>
+  void refresh(std::vector<T>& v) {
+    // (Eigen's fixed-size vectors are plain arrays, copyable byte by byte.)
+    static_assert(std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec3>);
+    refreshArray(reinterpret_cast<char*>(v.data()), v.size(), sizeof(T));
+  }
   std::size_t owned() const { return owned_; }
   std::size_t ghosts() const { return ghosts_; }
   bool hasGhosts(const ParticleSet& p) const { return ghosts_ > 0 && p.size() == owned_ + ghosts_; }
@@ -79,6 +88,7 @@ class Decomposition {
   void report(std::ostream& os, double runSeconds) const;
 
  private:
+  void refreshArray(char* data, std::size_t size, std::size_t bytes);
   void partition(const ParticleSet& p);
   void moveToOwners(ParticleSet& p);
   double imbalance(const ParticleSet& p) const;

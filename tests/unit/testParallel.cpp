@@ -169,6 +169,90 @@ TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {
   EXPECT_GT(worst, 0.0) << "identical fronts: was the parallel run parallel?";
 }
 
+// mps: the pressure equation one system over the ranks (hypre). 200 steps
+// on 2 and 3 ranks end where the serial run does to the linear solver's
+// tolerance (the ranks' AMG hierarchies differ, and so do the iterates):
+// within five times the distance the serial run moves when its tolerance
+// is tightened from 1e-6 to 1e-8 (two runs, each that close to the
+// exact solution, differ by up to twice as much, and the difference grows
+// over the steps); at 1e-8 on both sides they come together; and the surge front to T = 3 within 0.5 %.
+TEST(Parallel, MpsDamBreakAgreesWithTheSerialRun) {
+  const fs::path s = generated("parallelMpsDamBreak2D", "mpsSerial");
+  for (const auto& dir : {s}) setEntry(dir / "system" / "controlDict", "endTime", "0.165");
+  const auto rs = serial("", s);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto a = frontRows(s / "postProcessing" / "front" / "0" / "surgeFront.dat");
+  const fs::path s200 = generated("parallelMpsDamBreak2D", "mpsSerial200");
+  ASSERT_EQ(serial("-steps 200", s200).code, 0);
+  const auto end = listTimeDirectories(s200).back();
+  const ParticleSet reference = readTimeDirectory(s200 / end.name);
+  // The scale of "the linear solver's tolerance": how far the serial run
+  // moves when its tolerance goes from 1e-6 to 1e-8.
+  const fs::path tight = generated("parallelMpsDamBreak2D", "mpsSerialTight");
+  setEntry(tight / "system" / "solution", "    tolerance", "1e-8");
+  ASSERT_EQ(serial("-steps 200", tight).code, 0);
+  const scalar byTolerance =
+      largestSeparation(reference, readTimeDirectory(tight / listTimeDirectories(tight).back().name));
+  std::cout << "mps: the serial run at tolerance 1e-8 against 1e-6, after 200 steps: " << byTolerance / tankLength
+            << " tank lengths\n";
+  for (const int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path c = generated("parallelMpsDamBreak2D", "mps" + std::to_string(ranks));
+    const auto r = parallel(ranks, "-steps 200", c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto written = listTimeDirectories(c).back();
+    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
+    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
+    std::cout << "mps, " << ranks << " ranks: largest separation from the serial run after 200 steps " << d / tankLength
+              << " tank lengths\n";
+    EXPECT_LT(d, 5 * byTolerance);
+    if (ranks != 2) continue;
+    // The same equation: at tolerance 1e-8 on both sides the runs come
+    // together (to a tenth of the 1e-6 runs' distance or closer).
+    const fs::path t2 = generated("parallelMpsDamBreak2D", "mpsTight2");
+    setEntry(t2 / "system" / "solution", "    tolerance", "1e-8");
+    ASSERT_EQ(parallel(2, "-steps 200", t2).code, 0);
+    const scalar dTight = largestSeparation(readTimeDirectory(tight / listTimeDirectories(tight).back().name),
+                                            readTimeDirectory(t2 / listTimeDirectories(t2).back().name));
+    std::cout << "mps, 2 ranks, both at tolerance 1e-8: " << dTight / tankLength << " tank lengths\n";
+    EXPECT_LT(dTight, 0.1 * d);
+    const fs::path f = generated("parallelMpsDamBreak2D", "mpsFront");
+    setEntry(f / "system" / "controlDict", "endTime", "0.165");
+    const auto rf = parallel(2, "", f);
+    ASSERT_EQ(rf.code, 0) << rf.out;
+    const auto b = frontRows(f / "postProcessing" / "front" / "0" / "surgeFront.dat");
+    ASSERT_GT(b.size(), 50u);
+    double worst = 0;
+    for (const auto& row : a) {
+      if (row[0] > 3.0 || row[0] < b.front()[0]) continue;
+      worst = std::max(worst, std::abs(interpolate(b, row[0]) / row[1] - 1));
+    }
+    std::cout << "mps: largest relative difference of the front to T = 3: " << worst << "\n";
+    EXPECT_LT(worst, 0.005);
+  }
+}
+
+// explicitMps: every operator local, so 300 steps on 2 and 3 ranks end
+// where the serial run does up to rounding.
+TEST(Parallel, ExplicitMpsAgreesWithTheSerialRun) {
+  const fs::path s = generated("stabilityExplicitMps2D", "explicitSerial");
+  ASSERT_EQ(serial("-steps 300", s).code, 0);
+  const auto end = listTimeDirectories(s).back();
+  const ParticleSet reference = readTimeDirectory(s / end.name);
+  for (const int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path c = generated("stabilityExplicitMps2D", "explicit" + std::to_string(ranks));
+    const auto r = parallel(ranks, "-steps 300", c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto written = listTimeDirectories(c).back();
+    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
+    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
+    std::cout << "explicitMps, " << ranks << " ranks: largest separation from the serial run after 300 steps "
+              << d / tankLength << " tank lengths\n";
+    EXPECT_LT(d, 1e-9 * tankLength);
+  }
+}
+
 // 100 steps on 2 ranks, 100 more on 3 from the pieces, against 200 serial
 // steps; spumeReconstruct then joins the pieces into one file per set.
 TEST(Parallel, RestartsOnAnotherNumberOfRanksAndReconstructs) {
@@ -240,15 +324,16 @@ TEST(Parallel, EveryParticleMigratesAndNoneIsLostOrDuplicated) {
 }
 
 TEST(Parallel, ASolverOrFunctionObjectWithoutAParallelVersionIsRefused) {
-  const fs::path m = copyCase("stabilityMps2D", "mps", "spumeParallel");
-  RunOptions o;
-  o.mergeStderr = true;
-  ASSERT_EQ(runInCase(bin + "spumeGen", m, o).code, 0);
+  // mps with a linear solver of one process (cg)
+  const fs::path m = generated("parallelMpsDamBreak2D", "mpsCg");
+  setEntry(m / "system" / "solution", "    solver", "cg");
   const auto r = parallel(2, "", m);
   EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_NE(r.out.find("does not run in parallel"), std::string::npos) << r.out;
+  const std::string what = "linear solver cg of system/solution does not solve a pressure equation spread";
+  EXPECT_NE(r.out.find(what), std::string::npos) << r.out;
   // Said once, by the first rank.
-  EXPECT_EQ(r.out.find("does not run in parallel"), r.out.rfind("does not run in parallel")) << r.out;
+  EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
+  EXPECT_FALSE(fs::exists(m / "0.01"));
 
   const fs::path c = generated("parallelDamBreak2D", "forces");
   // (merged into the controlDict's functions)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 #include "registry/PluginLoader.hpp"
 
 SPUME_PLUGIN()
@@ -142,7 +143,7 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
     ncols_[static_cast<std::size_t>(i)] = count;
   }
   HYPRE_IJMatrix ij = nullptr;
-  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &ij), "IJMatrixCreate");
+  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij), "IJMatrixCreate");
   HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
   // One process: every column is in the diagonal block. Sizing both blocks
   // exactly lets hypre assemble without its row-by-row auxiliary matrix (a
@@ -157,7 +158,7 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
   HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
 
   const auto vector = [&](const Vector& v, HYPRE_IJVector& out) {
-    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, n - 1, &out), "IJVectorCreate");
+    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &out), "IJVectorCreate");
     HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
     HYPRE_IJVectorInitialize(out);
     HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v.data());
@@ -170,9 +171,9 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
   HYPRE_ParVector parb = vector(b, ijb), parx = vector(x, ijx);
 
   // A new hierarchy every setupEvery solves, or for a new size.
-  const bool rebuild = !amg_ || n != rows_ || solvesSinceSetup_ >= setupEvery_;
+  const bool rebuild = !amg_ || distributed_ || n != rows_ || solvesSinceSetup_ >= setupEvery_;
   HYPRE_Solver pcg = nullptr;
-  HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
+  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg);
   HYPRE_PCGSetTol(pcg, tolerance_);
   HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
   HYPRE_PCGSetMaxIter(pcg, maxIter_);
@@ -186,6 +187,7 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
     setupMatrix_ = ij;
     ij = nullptr;  // kept: the hierarchy refers to it
     rows_ = n;
+    distributed_ = false;
     solvesSinceSetup_ = 0;
   }
   ++solvesSinceSetup_;
@@ -209,6 +211,118 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
   perf.iterations = static_cast<int>(iterations);
   perf.finalResidual = (b - A * x).norm() / b.norm();
   perf.converged = perf.finalResidual <= tolerance_;
+}
+
+// The rows of this rank in hypre's IJ form with global columns, the
+// diagonal block (this rank's columns) and the off-diagonal one sized; the
+// same PCG with a BoomerAMG V-cycle as the serial solve, over all ranks.
+void BoomerAmg::solveDistributedSystem(const DistributedMatrix& A, const Vector& b, Vector& x,
+                                       SolverPerformance& perf) {
+  const HYPRE_Int n = static_cast<HYPRE_Int>(A.rows());
+  const HYPRE_BigInt lo = static_cast<HYPRE_BigInt>(A.first), hi = lo + n - 1;
+  ncols_.resize(static_cast<std::size_t>(n));
+  offdCols_.assign(static_cast<std::size_t>(n), 0);
+  diagCols_.assign(static_cast<std::size_t>(n), 0);
+  rowIndex_.resize(static_cast<std::size_t>(n));
+  colIndex_.resize(A.columns.size());
+  values_.assign(A.values.begin(), A.values.end());
+  for (HYPRE_Int i = 0; i < n; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    rowIndex_[r] = lo + i;
+    ncols_[r] = static_cast<HYPRE_Int>(A.offsets[r + 1] - A.offsets[r]);
+    for (auto k = A.offsets[r]; k < A.offsets[r + 1]; ++k) {
+      const auto c = static_cast<HYPRE_BigInt>(A.columns[static_cast<std::size_t>(k)]);
+      colIndex_[static_cast<std::size_t>(k)] = c;
+      ++(c >= lo && c <= hi ? diagCols_[r] : offdCols_[r]);
+    }
+  }
+  HYPRE_IJMatrix ij = nullptr;
+  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi, lo, hi, &ij), "IJMatrixCreate");
+  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
+  HYPRE_IJMatrixSetDiagOffdSizes(ij, diagCols_.data(), offdCols_.data());
+  HYPRE_IJMatrixInitialize(ij);
+  hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
+             "IJMatrixSetValues");
+  hypreCheck(HYPRE_IJMatrixAssemble(ij), "IJMatrixAssemble");
+  HYPRE_ParCSRMatrix parA = nullptr;
+  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
+  const auto vector = [&](const Vector& v, HYPRE_IJVector& out) {
+    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi, &out), "IJVectorCreate");
+    HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
+    HYPRE_IJVectorInitialize(out);
+    HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v.data());
+    HYPRE_IJVectorAssemble(out);
+    HYPRE_ParVector par = nullptr;
+    HYPRE_IJVectorGetObject(out, reinterpret_cast<void**>(&par));
+    return par;
+  };
+  HYPRE_IJVector ijb = nullptr, ijx = nullptr, ijr = nullptr;
+  HYPRE_ParVector parb = vector(b, ijb), parx = vector(x, ijx), parr = vector(b, ijr);
+  // |b - A x| / |b| over all ranks, with hypre's product.
+  const auto residual = [&](double bb) {
+    HYPRE_ParVectorCopy(parb, parr);
+    HYPRE_ParCSRMatrixMatvec(-1.0, parA, parx, 1.0, parr);
+    double rr = 0;
+    HYPRE_ParVectorInnerProd(parr, parr, &rr);
+    return std::sqrt(rr / bb);
+  };
+  double bb = 0;
+  HYPRE_ParVectorInnerProd(parb, parb, &bb);
+  const auto finish = [&] {
+    HYPRE_IJVectorDestroy(ijb);
+    HYPRE_IJVectorDestroy(ijx);
+    HYPRE_IJVectorDestroy(ijr);
+    if (ij) HYPRE_IJMatrixDestroy(ij);
+  };
+  if (!std::isfinite(bb)) {
+    finish();
+    throw AgreedError("amg solving for " + field() + ": the right-hand side is not finite (NaN or Inf)");
+  }
+  if (bb == 0) {
+    x.setZero();
+    perf.converged = true;
+    finish();
+    return;
+  }
+  perf.initialResidual = residual(bb);
+  // A new hierarchy every setupEvery solves, or when some rank's rows changed.
+  const bool changed = !amg_ || !distributed_ || n != rows_ || lo != first_;
+  const bool rebuild = Communicator::world().any(changed) || solvesSinceSetup_ >= setupEvery_;
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
+  HYPRE_PCGSetTol(pcg, tolerance_);
+  HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
+  HYPRE_PCGSetMaxIter(pcg, maxIter_);
+  HYPRE_PCGSetTwoNorm(pcg, 1);
+  HYPRE_PCGSetPrintLevel(pcg, 0);
+  if (rebuild) {
+    freeHierarchy();
+    HYPRE_BoomerAMGCreate(&amg_);
+    configure(amg_);
+    hypreCheck(HYPRE_BoomerAMGSetup(amg_, parA, parb, parx), "BoomerAMGSetup");
+    setupMatrix_ = ij;
+    ij = nullptr;
+    rows_ = n;
+    first_ = lo;
+    distributed_ = true;
+    solvesSinceSetup_ = 0;
+  }
+  ++solvesSinceSetup_;
+  const auto noSetup = [](HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) -> HYPRE_Int { return 0; };
+  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(+noSetup), amg_);
+  HYPRE_ParCSRPCGSetup(pcg, parA, parb, parx);
+  const HYPRE_Int err = HYPRE_ParCSRPCGSolve(pcg, parA, parb, parx);
+  if (err && !HYPRE_CheckError(err, HYPRE_ERROR_CONV)) hypreCheck(err, "PCGSolve");
+  HYPRE_ClearAllErrors();
+  HYPRE_Int iterations = 0;
+  HYPRE_PCGGetNumIterations(pcg, &iterations);
+  HYPRE_ParCSRPCGDestroy(pcg);
+  HYPRE_IJVectorGetValues(ijx, n, rowIndex_.data(), x.data());
+  perf.iterations = static_cast<int>(iterations);
+  perf.finalResidual = residual(bb);
+  perf.converged = perf.finalResidual <= tolerance_;
+  finish();
 }
 
 SPUME_REGISTER(LinearSolver, BoomerAmg, "amg", "conjugate gradients preconditioned by hypre's BoomerAMG")

@@ -40,7 +40,12 @@ class BoomerAmg final : public LinearSolver {
 
  protected:
   void solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverPerformance& perf) override;
+  void solveDistributedSystem(const DistributedMatrix& A, const Vector& b, Vector& x, SolverPerformance& perf) override;
 
+ public:
+  bool solvesDistributed() const override { return true; }
+
+ private:
  private:
   void freeHierarchy();
   void configure(HYPRE_Solver amg) const;
@@ -50,8 +55,11 @@ class BoomerAmg final : public LinearSolver {
   HYPRE_Solver amg_ = nullptr;            // the hierarchy kept between solves
   HYPRE_IJMatrix setupMatrix_ = nullptr;  // the matrix it was built from (hypre keeps pointers into it)
   HYPRE_Int rows_ = -1;
+  HYPRE_BigInt first_ = 0;    // this rank's first row (distributed solves)
+  bool distributed_ = false;  // the hierarchy is of a distributed system
   int solvesSinceSetup_ = 0;
-  std::vector<HYPRE_Int> ncols_, offdCols_, rowIndex_, colIndex_;
+  std::vector<HYPRE_Int> ncols_, offdCols_, diagCols_;
+  std::vector<HYPRE_BigInt> rowIndex_, colIndex_;
   std::vector<double> values_;
 };
 

@@ -60,6 +60,9 @@ void ExplicitMpsSolver::pressureStep() {
     pr[i] = v > 0 ? v : 0;
     fs[i] = type[i] != ctx_.dummy && surfaceFlag_[i];
   }
+  // A ghost near the halo's edge lacks some of its neighbours: its pressure
+  // is its owner's.
+  if (dd_) dd_->refresh(pr);
 }
 
 SPUME_REGISTER(ParticleSolver, ExplicitMpsSolver, "explicitMps",

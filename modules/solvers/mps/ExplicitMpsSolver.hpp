@@ -19,6 +19,7 @@ class ExplicitMpsSolver : public MpsBase {
   static std::vector<KeywordInfo> keywords();
   void checkDeltaT() const override;
   void pressureStep() override;
+  bool runsInParallel() const override { return true; }
   // A wall particle's pressure is its own equation-of-state pressure, as a
   // dynamic SPH boundary's is, not one solved with the fluid's: a sensor
   // extrapolates the fluid's pressure instead.

@@ -13,6 +13,10 @@
 namespace Spume {
 
 namespace {
+// The drift, in l0, that the halo allows between decompositions.
+constexpr scalar haloMargin = 2;
+// A boundary particle's weight in the balance of the ranks.
+constexpr double boundaryWeight = 0.3;
 
 std::unique_ptr<Kernel> kernelWithRadius(const Dictionary& kernelDict, scalar re, int dim, scalar l0) {
   Dictionary d = kernelDict;
@@ -119,6 +123,13 @@ void MpsBase::initialise() {
   ctx_.lambdaL = sL.lambda;
   ctx_.neighbours0 = sN.neighbours;
   wall_->assignTypes(p, ctx_);
+  dd_ = c.decomposition();
+  if (dd_) {
+    dd_->setWidths(maxRadius(c) * l0_, haloMargin * l0_);
+    std::vector<double> weights(p.typeNames().size(), boundaryWeight);
+    weights[static_cast<std::size_t>(ctx_.fluid)] = 1;
+    dd_->setTypeWeights(weights);
+  }
   p.addField<Vec3>("U", Vec3::Zero());
   p.addField<scalar>("p", 0);
   p.addField<scalar>("n", 0);
@@ -146,13 +157,16 @@ void MpsBase::checkDeltaT() const {
   const auto& type = p.types();
   std::size_t fastest = p.size();
   scalar umax = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < owned(); ++i)
     if (type[i] == ctx_.fluid && U[i].norm() > umax) {
       umax = U[i].norm();
       fastest = i;
     }
   const scalar dt = time.deltaT();
-  if (umax * dt <= l0_) return;
+  // In parallel the fastest particle of all ranks; its rank names it.
+  const scalar fastestOfAll = dd_ ? dd_->comm().max(umax) : umax;
+  if (fastestOfAll * dt <= l0_) return;
+  if (dd_ && umax < fastestOfAll) throw AgreedError(dd_->comm().firstMessage(""));
   const Vec3& x = p.positions()[fastest];
   std::ostringstream msg;
   msg << "MPS: deltaT " << dt << " exceeds the Courant limit at step " << time.timeIndex() << ", time " << time.value()
@@ -160,7 +174,12 @@ void MpsBase::checkDeltaT() const {
       << umax << " m/s, u dt / l0 = " << umax * dt / l0_
       << " > 1 (Tokura eq. 2). Use adjustTimeStep yes with maxCourant <= 1, or deltaT <= "
       << time.maxCourant() * l0_ / umax;
+  if (dd_) throw AgreedError(dd_->comm().firstMessage(msg.str()));
   throw FatalError(msg.str());
+}
+
+void MpsBase::renumbered(const std::vector<label>&) {
+  if (dd_) dd_->invalidate();
 }
 
 void MpsBase::searchAndWeigh() {
@@ -200,8 +219,23 @@ void MpsBase::updateNeighbours() {
   interactions_ = 0;
   ctx_.dt = case_.time().deltaT();
   ctx_.time = case_.time().value();
+  if (dd_) {
+    // The particles hold no ghosts between steps. When some particle may
+    // leave the halo's reach within this step (the prediction and the
+    // correction, each about |u|max dt), they migrate and the halo is built
+    // anew; the ghosts then join for the step. (No reordering: a migration
+    // appends the particles that arrive.)
+    ParticleSet& p = case_.particles();
+    PhaseTimer::Scope scope(timer_, "halo");
+    const scalar reserve = 2 * dd_->comm().max(maxFluidSpeed()) * ctx_.dt;
+    if (dd_->rebuildDue(p, reserve)) {
+      dd_->migrate(p);
+      dd_->buildHalo(p);
+    }
+    dd_->appendGhosts(p);
+  }
   searchAndWeigh();
-  if (case_.time().timeIndex() % reorderInterval_ == 1) {
+  if (!dd_ && case_.time().timeIndex() % reorderInterval_ == 1) {
     // Sort the particles by cell, keeping the types grouped as the reader
     // gives them (so a restart sees the same order), for cache locality and
     // the neighbour search's fast path; then search again in the new order.
@@ -246,9 +280,15 @@ void MpsBase::explicitStep() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) Ustar_[i] = type[i] == fluid ? Vec3(U[i] + dt * (accel_[i] + g_)) : U[i];
   if (collisionCoeff_ > 0) collide();
+  const std::size_t mine = owned();
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < np; ++i)
+  for (std::size_t i = 0; i < mine; ++i)
     if (type[i] == fluid) x[i] += dt * Ustar_[i];
+  if (dd_) {
+    PhaseTimer::Scope halo(timer_, "halo");
+    dd_->refresh(Ustar_);
+    dd_->refresh(x);
+  }
   ctx_.U = &Ustar_;
 }
 
@@ -292,7 +332,7 @@ void MpsBase::correct() {
   wall_->addPressureGradient(ctx_, pr, gradP_);
   const scalar dt = ctx_.dt;
   const label fluid = ctx_.fluid;
-  const std::size_t np = p.size();
+  const std::size_t np = owned();  // ghosts are their owners' to move
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < np; ++i) {
     if (type[i] != fluid) continue;
@@ -303,14 +343,16 @@ void MpsBase::correct() {
   wall_->constrain(ctx_, x, U);
 }
 
-void MpsBase::postSolve() {}
+void MpsBase::postSolve() {
+  if (dd_) dd_->removeGhosts(case_.particles());
+}
 
 scalar MpsBase::maxFluidSpeed() const {
   const auto& p = case_.particles();
   const auto& U = p.field<Vec3>("U");
   const auto& type = p.types();
   scalar umax = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < owned(); ++i)
     if (type[i] == ctx_.fluid) umax = std::max(umax, U[i].norm());
   return umax;
 }

@@ -18,6 +18,12 @@
 //   forces      { name { type ...; } ... } further accelerations (optional)
 //   collision   { coefficient 0.2; distance 0.85; }   optional, l0 units
 // constant/physicalProperties: rho, nu, g.
+//
+// In parallel (spumeRun -parallel) every rank runs the step on its own
+// particles with the ghosts of Decomposition.hpp; the halo reaches the
+// largest radius plus haloMargin l0, and the particles migrate when one may
+// have drifted half the margin. The operators read the ghosts as any
+// neighbour; only the owned particles move.
 #include <memory>
 
 #include "MpsContext.hpp"
@@ -25,6 +31,7 @@
 #include "core/PhaseTimer.hpp"
 #include "models/BodyForce.hpp"
 #include "numerics/Kernel.hpp"
+#include "parallel/Decomposition.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solver/ParticleSolver.hpp"
 
@@ -48,6 +55,7 @@ class MpsBase : public ParticleSolver {
   bool solvesWallPressure() const override { return wall_->solvesWallPressure(); }
   void report(std::ostream& os) const override { timer_.print(os, steps_); }
   std::vector<std::string> writeFields() const override { return {"U", "p", "n", "freeSurface"}; }
+  void renumbered(const std::vector<label>&) override;
 
  protected:
   // Neighbours and weights at the present positions; fills n.
@@ -55,6 +63,14 @@ class MpsBase : public ParticleSolver {
   // Sound speed or other limits of a derived solver (dt <= C l0 / c).
   virtual scalar extraDeltaTLimit() const { return std::numeric_limits<scalar>::max(); }
   scalar maxFluidSpeed() const;
+  // A parallel run's decomposition (null: serial). A step works on the
+  // owned particles, [0, owned()), and the ghosts appended after them by
+  // updateNeighbours and removed by postSolve; each phase refreshes the
+  // ghost values the next one reads (positions and U* after the
+  // prediction, the free-surface flags and rows for the pressure equation,
+  // the pressure before the correction).
+  Decomposition* dd_ = nullptr;
+  std::size_t owned() const { return dd_ ? dd_->owned() : case_.particles().size(); }
 
   int dim_;
   scalar l0_, rho_, nu_;

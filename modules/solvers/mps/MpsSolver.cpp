@@ -98,6 +98,67 @@ void MpsSolver::assemble() {
   if (alpha_ == 0) findClosedClusters();
 }
 
+void MpsSolver::initialise() {
+  MpsBase::initialise();
+  if (dd_ && !linearSolver_->solvesDistributed())
+    throw AgreedError("mps: linear solver " + linearSolver_->type() +
+                      " of system/solution does not solve a pressure equation spread over the ranks of a parallel "
+                      "run (spumeRun -parallel): choose solver amg (hypre's BoomerAMG)");
+}
+
+void MpsSolver::assembleDistributed() {
+  const ParticleSet& p = case_.particles();
+  const auto& type = p.types();
+  const std::size_t np = type.size(), mine = owned();
+  const label dummy = ctx_.dummy;
+  row_.assign(np, -1);
+  label nRows = 0;
+  for (std::size_t i = 0; i < mine; ++i)
+    if (type[i] != dummy && !surfaceFlag_[i]) row_[i] = nRows++;
+  // This rank's rows follow those of the ranks before it.
+  const Communicator& comm = dd_->comm();
+  const std::vector<std::int64_t> counts = comm.allGather(std::vector<std::int64_t>{nRows});
+  std::int64_t first = 0, total = 0;
+  for (int r = 0; r < comm.size(); ++r) {
+    if (r < comm.rank()) first += counts[static_cast<std::size_t>(r)];
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  globalRow_.assign(np, -1);
+  for (std::size_t i = 0; i < mine; ++i)
+    if (row_[i] >= 0) globalRow_[i] = first + row_[i];
+  dd_->refresh(globalRow_);
+  laplacian_->coefficients(ctx_, lapCoeff_);
+  // The rows as assemble() makes them (the same diagonal regularisation),
+  // with global columns; a neighbour without an unknown (free surface) is
+  // p = 0 there.
+  auto& M = distributed_;
+  M.first = first;
+  M.global = total;
+  M.offsets.assign(1, 0);
+  M.columns.clear();
+  M.values.clear();
+  const scalar dt2 = ctx_.dt * ctx_.dt;
+  for (std::size_t i = 0; i < mine; ++i) {
+    if (row_[i] < 0) continue;
+    scalar diag = 0;
+    for (std::size_t k = list_.begin(i); k < list_.end(i); ++k) {
+      const scalar a = lapCoeff_[k];
+      const auto j = static_cast<std::size_t>(list_.j[k]);
+      if (a == 0 || type[j] == dummy) continue;
+      diag += a;
+      if (globalRow_[j] < 0) continue;
+      M.columns.push_back(globalRow_[j]);
+      M.values.push_back(-a);
+    }
+    M.columns.push_back(first + row_[i]);
+    M.values.push_back(diag * (1 + 1e-9) + rho_ * alpha_ / dt2 + (diag == 0 ? 1.0 : 0.0));
+    M.offsets.push_back(static_cast<std::int64_t>(M.columns.size()));
+  }
+  b_.resize(nRows);
+  source_->rhs(ctx_, row_, b_);
+  wall_->addToPressureEquation(ctx_, row_, b_);
+}
+
 void MpsSolver::findClosedClusters() {
   // Union-find over the matrix graph: components are the clusters of unknowns.
   const label n = static_cast<label>(A_.rows());
@@ -161,12 +222,20 @@ void MpsSolver::shiftClosedClusters() {
 void MpsSolver::pressureStep() {
   // Number density and neighbours at the predicted positions.
   searchAndWeigh();
+  ParticleSet& p = case_.particles();
   {
     PhaseTimer::Scope scope(timer_, "assembly");
     surface_->detect(ctx_, surfaceFlag_);
-    assemble();
+    if (dd_) {
+      // The ghosts' number density and free-surface flags are their owners'
+      // (a ghost near the halo's edge lacks some neighbours).
+      dd_->refresh(p.field<scalar>("n"));
+      dd_->refresh(surfaceFlag_);
+      assembleDistributed();
+    } else {
+      assemble();
+    }
   }
-  ParticleSet& p = case_.particles();
   auto& pr = p.field<scalar>("p");
   // Warm start from the last pressure.
   x_.resize(b_.size());
@@ -175,11 +244,18 @@ void MpsSolver::pressureStep() {
   SolverPerformance perf;
   {
     PhaseTimer::Scope scope(timer_, "linearSolve");
-    perf = linearSolver_->solve(A_, b_, x_);
+    perf = dd_ ? linearSolver_->solveDistributed(distributed_, b_, x_) : linearSolver_->solve(A_, b_, x_);
   }
   case_.log() << perf << "\n";
-  linearSolver_->check(perf, case_.time().timeIndex());
-  shiftClosedClusters();
+  try {
+    linearSolver_->check(perf, case_.time().timeIndex());
+  } catch (const FatalError& e) {
+    if (dd_) throw AgreedError(e.what());  // the residuals are all ranks'
+    throw;
+  }
+  // Closed clusters are found serially only: in parallel such a cluster
+  // keeps the regularisation's constant (no free surface anchors it).
+  if (!dd_) shiftClosedClusters();
   auto& fs = p.field<label>("freeSurface");
   const std::size_t np = p.size();
   const auto& type = p.types();
@@ -189,6 +265,7 @@ void MpsSolver::pressureStep() {
     const scalar v = row_[i] >= 0 ? x_[row_[i]] : 0;
     pr[i] = clamp_ && v < 0 ? 0 : v;
   }
+  if (dd_) dd_->refresh(pr);
 }
 
 SPUME_REGISTER(ParticleSolver, MpsSolver, "mps", "semi-implicit MPS (Koshizuka & Oka 1996), dt <= C l0/u_max")

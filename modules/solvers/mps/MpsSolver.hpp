@@ -56,13 +56,21 @@ class MpsSolver : public MpsBase {
  public:
   explicit MpsSolver(Case& c);
   static std::vector<KeywordInfo> keywords();
+  void initialise() override;
   void pressureStep() override;
+  bool runsInParallel() const override { return true; }
 
   // The last PPE (for tests): matrix and right-hand side over the unknowns.
   const LinearSolver::Matrix& matrix() const { return A_; }
 
  private:
   void assemble();
+  // In parallel: this rank's rows of the one pressure equation of all
+  // ranks, numbered after the rows of the ranks before it (globalRow_: each
+  // particle's row, ghosts' from their owners; -1: no unknown).
+  void assembleDistributed();
+  LinearSolver::DistributedMatrix distributed_;
+  std::vector<std::int64_t> globalRow_;
   // The closed clusters (no free-surface coupling, some fluid): their mean
   // taken out of b_ (before the solve), their least pressure set to 0 (after).
   void findClosedClusters();
