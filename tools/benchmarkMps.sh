@@ -9,7 +9,11 @@
 #                     250 k particles; 3D:10 is the tutorial, 25,616 particles)
 #     --slow          also 2D:1100 (about 2.5 M particles, minutes and ~3 GB)
 #     --build DIR     build tree with bin/ and lib/spume (default: <repo>/build)
-#     --threads N     OMP_NUM_THREADS (default 2)
+#     --threads N     OMP_NUM_THREADS (default 2), per rank with --ranks
+#     --ranks N       run on N MPI ranks (mpirun -np N spumeRun -parallel; the
+#                     pressure equation needs --solver amg); peakMB is then
+#                     the largest rank's, and "rest" includes the ghosts'
+#                     exchange and the halo's builds (default 1: serial)
 #     --steps N       time steps per case (default 20)
 #     --tolerance T   pressure solver tolerance (default: the tutorial's)
 #     --solver S      pressure solver, e.g. cg or iccg (default: the tutorial's)
@@ -38,6 +42,7 @@ steps=20
 tolerance=""
 solver=""
 timeoutSeconds=300
+ranks=1
 keep=0
 cases=()
 slow=0
@@ -46,6 +51,7 @@ while [ $# -gt 0 ]; do
     --slow) slow=1 ;;
     --build) build="$(cd "$2" && pwd)"; shift ;;
     --threads) threads="$2"; shift ;;
+    --ranks) ranks="$2"; shift ;;
     --steps) steps="$2"; shift ;;
     --tolerance) tolerance="$2"; shift ;;
     --solver) solver="$2"; shift ;;
@@ -64,13 +70,20 @@ for app in spumeGen spumeRun spumeDictionary; do
 done
 
 export OMP_NUM_THREADS="$threads" OMP_WAIT_POLICY=PASSIVE
+launch=("$build/bin/spumeRun")
+if [ "$ranks" -gt 1 ]; then
+  command -v mpirun > /dev/null || { echo "benchmarkMps: --ranks needs mpirun (openmpi-bin)" >&2; exit 1; }
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  launch=(mpirun -np "$ranks" --oversubscribe -x OMP_NUM_THREADS -x OMP_WAIT_POLICY -x SPUME_PLUGIN_PATH
+          "$build/bin/spumeRun" -parallel)
+fi
 export SPUME_PLUGIN_PATH="$build/lib/spume${SPUME_PLUGIN_PATH:+:$SPUME_PLUGIN_PATH}"
 work="$(mktemp -d "${TMPDIR:-/tmp}/spumeBenchmarkMps.XXXXXX")"
 [ $keep -eq 1 ] && echo "cases in $work" || trap 'rm -rf "$work"' EXIT
 dict() { "$build/bin/spumeDictionary" "$@" > /dev/null; }
 . "$repo/tools/lib/damBreakCase.sh"
 
-echo "MPS dam break, $threads threads, $(uptime | sed 's/.*load/load/'), $(nproc) cores"
+echo "MPS dam break, $ranks rank(s) x $threads threads, $(uptime | sed 's/.*load/load/'), $(nproc --all) cores"
 fmt="%-3s %6s %9s %8s %5s %8s %10s %9s %9s %7s %7s %10s %7s\n"
 printf "$fmt" dim a/l0 particles fluid steps ms/step neighbours assembly linSolve rest iters pairs/s peakMB
 for spec in "${cases[@]}"; do
@@ -91,7 +104,7 @@ for spec in "${cases[@]}"; do
   [ -z "$tolerance" ] || dict -entry p/tolerance -set "$tolerance" "$c/system/solution"
   [ -z "$solver" ] || dict -entry p/solver -set "$solver" "$c/system/solution"
   status=0
-  /usr/bin/time -f "%M" -o "$c/rss" timeout "$timeoutSeconds" "$build/bin/spumeRun" -case "$c" \
+  /usr/bin/time -f "%M" -o "$c/rss" timeout "$timeoutSeconds" "${launch[@]}" -case "$c" \
     > "$c/log.spumeRun" 2>&1 || status=$?
   if [ $status -eq 124 ]; then
     printf "%-3s %6s %9s %8s  skipped: more than %s s for %s steps (--timeout)\n" \
