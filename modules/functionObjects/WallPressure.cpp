@@ -13,6 +13,7 @@
 #include "core/selectIndices.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
+#include "parallel/Communicator.hpp"
 #include "solver/ParticleSolver.hpp"
 
 namespace Spume {
@@ -55,7 +56,6 @@ const Keyword<scalar> writeIntervalKw{
 
 WallPressure::WallPressure(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), radius_(radiusKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
-  serialOnly(dict, "wallPressure");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -200,24 +200,43 @@ void WallPressure::gather() {
     return (px >= lo[0]) & (px <= hi[0]) & (py >= lo[1]) & (py <= hi[1]) & (pz >= lz) & (pz <= hz);
   });
   inBox_.resize(n);
-  searchX_.resize(n + points_.size());
-  needsRow_.assign(n + points_.size(), 0);
-  for (std::size_t c = 0; c < n; ++c) searchX_[c] = x[static_cast<std::size_t>(inBox_[c])];
+  // Their values, of every rank in a parallel run (the sensor's few
+  // particles): each rank then computes the same reading.
+  const auto& type = p.types();
+  const auto& pr = p.field<scalar>("p");
+  const std::vector<scalar>* rho = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
+  boxX_.resize(n);
+  boxType_.resize(n);
+  boxP_.resize(n);
+  boxRho_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto i = static_cast<std::size_t>(inBox_[c]);
+    boxX_[c] = x[i];
+    boxType_[c] = type[i];
+    boxP_[c] = pr[i];
+    boxRho_[c] = rho ? (*rho)[i] : rho_;
+  }
+  if (const Communicator& comm = Communicator::world(); comm.parallel()) {
+    boxX_ = comm.allGather(boxX_);
+    boxType_ = comm.allGather(boxType_);
+    boxP_ = comm.allGather(boxP_);
+    boxRho_ = comm.allGather(boxRho_);
+  }
+  const std::size_t all = boxX_.size();
+  searchX_.resize(all + points_.size());
+  needsRow_.assign(all + points_.size(), 0);
+  for (std::size_t c = 0; c < all; ++c) searchX_[c] = boxX_[c];
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    searchX_[n + k] = points_[k];
-    needsRow_[n + k] = 1;
+    searchX_[all + k] = points_[k];
+    needsRow_[all + k] = 1;
   }
   if (!search_) search_ = std::make_unique<NeighbourSearch>(dim, reach);
   search_->build(searchX_, list_, needsRow_);
 }
 
 void WallPressure::sample() {
-  const ParticleSet& p = case_.particles();
-  const auto& type = p.types();
-  const auto& pr = p.field<scalar>("p");
-  const std::vector<scalar>* rho = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
   gather();
-  const std::size_t n = inBox_.size();
+  const std::size_t n = boxX_.size();
   used_.assign(n, 0);
 
   const scalar invR = 1 / radius_;
@@ -232,22 +251,21 @@ void WallPressure::sample() {
     for (std::size_t m = list_.begin(a); m < list_.end(a); ++m) {
       const std::size_t c = static_cast<std::size_t>(list_.j[m]);
       if (c >= n) continue;  // another sample point
-      const std::size_t i = static_cast<std::size_t>(inBox_[c]);
       const scalar r = list_.dist[m];
-      if (fromWall_ && isType(wallType_, type[i]) && r * r <= best) {
+      if (fromWall_ && isType(wallType_, boxType_[c]) && r * r <= best) {
         best = r * r;
         nearest = c;
       }
-      if (r >= radius_ || !isType(fluidType_, type[i])) continue;
+      if (r >= radius_ || !isType(fluidType_, boxType_[c])) continue;
       const scalar s = r * invR, w = 1 - s;
-      e.add(w * w * w * w * (1 + 4 * s), pr[i], rho ? (*rho)[i] : rho_, g_, -list_.rij[m]);
+      e.add(w * w * w * w * (1 + 4 * s), boxP_[c], boxRho_[c], g_, -list_.rij[m]);
       if (!fromWall_) used_[c] = 1;
     }
     if (!e.wet()) continue;  // dry: reads 0
     ++wet;
     if (fromWall_) {
       if (nearest == n) continue;
-      sum += pr[static_cast<std::size_t>(inBox_[nearest])];
+      sum += boxP_[nearest];
       used_[nearest] = 1;
     } else {
       sum += e.pressure();

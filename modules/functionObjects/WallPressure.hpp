@@ -86,6 +86,10 @@ class WallPressure final : public FunctionObject {
   scalar tPrev_ = 0, pPrev_ = 0, rowStart_ = 0, integral_ = 0;
 
   std::vector<label> inBox_;
+  // The particles near the sensor (of all ranks): positions, types, p, rho.
+  std::vector<Vec3> boxX_;
+  std::vector<label> boxType_;
+  std::vector<scalar> boxP_, boxRho_;
   std::vector<Vec3> searchX_;
   std::vector<unsigned char> needsRow_;
   std::unique_ptr<NeighbourSearch> search_;

@@ -9,6 +9,7 @@
 #include "SensorSupport.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -38,7 +39,6 @@ scalar overlap(scalar a, scalar l0, scalar w) {
 
 WaterGauge::WaterGauge(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), foot_(positionKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
-  serialOnly(dict, "waterGauge");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -106,6 +106,11 @@ void WaterGauge::sample() {
     volume += share * l0;
     ++count;
     top = std::max(top, h + l0 / 2);
+  }
+  if (const Communicator& comm = Communicator::world(); comm.parallel()) {
+    volume = comm.sum(volume);
+    count = static_cast<label>(comm.sum(static_cast<std::int64_t>(count)));
+    top = comm.max(top);
   }
   depth_ = volume / (dim == 3 ? width_ * width_ : width_);
   top_ = top;

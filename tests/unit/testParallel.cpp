@@ -323,6 +323,70 @@ TEST(Parallel, EveryParticleMigratesAndNoneIsLostOrDuplicated) {
   }
 }
 
+namespace {
+// The numbers of a function object's .dat file, row by row (comments and
+// the parentheses of vectors left out).
+std::vector<std::vector<double>> table(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::replace(line.begin(), line.end(), '(', ' ');
+    std::replace(line.begin(), line.end(), ')', ' ');
+    std::istringstream is(line);
+    std::vector<double> row;
+    for (std::string w; is >> w;) row.push_back(w == "nan" ? std::nan("") : std::stod(w));
+    rows.push_back(row);
+  }
+  return rows;
+}
+}  // namespace
+
+// What the function objects write on 2 ranks is what they write serially
+// (each rank's share reduced, or the few particles near a sensor gathered):
+// every row, to 1e-6 of each column's largest magnitude.
+TEST(Parallel, FunctionObjectsWriteWhatASerialRunWrites) {
+  const std::string functions =
+      "functions {\n"
+      "  count { type particleCount; particleType fluid; box ((0 0 -1) (0.1 0.05 1)); }\n"
+      "  sensor { type wallPressure; centre (0 0.01 0); normal (1 0 0); width 0.01; }\n"
+      "  gauge { type waterGauge; position (0.03 0 0); width 2; }\n"
+      "  probe { type probes; fields (p U); probeLocations ((0.03 0.03 0) (0.05 0.06 0)); }\n"
+      "}\n";
+  std::vector<fs::path> cases;
+  for (const std::string name : {"functionsSerial", "functionsParallel"}) {
+    const fs::path c = generated("parallelDamBreak2D", name);
+    std::ofstream(c / "system" / "controlDict", std::ios::app) << functions;
+    cases.push_back(c);
+  }
+  const auto rs = serial("-steps 200", cases[0]);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto rp = parallel(2, "-steps 200", cases[1]);
+  ASSERT_EQ(rp.code, 0) << rp.out;
+  for (const std::string file :
+       {"count/0/particleCount.dat", "sensor/0/wallPressure.dat", "gauge/0/waterGauge.dat", "probe/0/p.dat",
+        "probe/0/U.dat", "front/0/surgeFront.dat", "extremes/0/fieldMinMax.dat"}) {
+    SCOPED_TRACE(file);
+    const auto a = table(cases[0] / "postProcessing" / file), b = table(cases[1] / "postProcessing" / file);
+    ASSERT_GT(a.size(), 10u);
+    ASSERT_EQ(a.size(), b.size());
+    std::vector<double> scale(a[0].size(), 0);
+    for (const auto& row : a)
+      for (std::size_t k = 0; k < row.size() && k < scale.size(); ++k)
+        if (std::isfinite(row[k])) scale[k] = std::max(scale[k], std::abs(row[k]));
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      ASSERT_EQ(a[r].size(), b[r].size()) << "row " << r;
+      for (std::size_t k = 1; k < a[r].size(); ++k) {
+        if (std::isnan(a[r][k])) {
+          EXPECT_TRUE(std::isnan(b[r][k])) << "row " << r << " column " << k;
+          continue;
+        }
+        EXPECT_NEAR(a[r][k], b[r][k], 1e-6 * scale[k] + 1e-300) << "row " << r << " column " << k;
+      }
+    }
+  }
+}
+
 TEST(Parallel, ASolverOrFunctionObjectWithoutAParallelVersionIsRefused) {
   // mps with a linear solver of one process (cg)
   const fs::path m = generated("parallelMpsDamBreak2D", "mpsCg");
