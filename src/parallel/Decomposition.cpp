@@ -335,12 +335,13 @@ void Decomposition::report(std::ostream& os, double runSeconds) const {
   const double owned = comm_.sum(static_cast<double>(owned_));
   const double build = comm_.max(buildSeconds_), refresh = comm_.max(refreshSeconds_);
   const double bytes = comm_.sum(refreshBytes_);
+  const double migrated = comm_.sum(static_cast<double>(migrated_));
   os << "Decomposition: " << comm_.size() << " ranks, " << partitioner_->description() << "; " << builds_
-     << " halo builds, " << repartitions_ << " partitions, " << std::setprecision(3) << ghosts << " ghosts on average ("
-     << (owned > 0 ? 100 * ghosts / owned : 0) << "% of the particles); halo exchange " << refresh << " s ("
-     << (runSeconds > 0 ? 100 * refresh / runSeconds : 0) << "%, " << (refreshes_ ? bytes / refreshes_ / 1e6 : 0)
-     << " MB each), builds and migration " << build << " s (" << (runSeconds > 0 ? 100 * build / runSeconds : 0)
-     << "%), slowest rank\n"
+     << " halo builds, " << repartitions_ << " partitions, " << migrated << " migrations, " << std::setprecision(3)
+     << ghosts << " ghosts on average (" << (owned > 0 ? 100 * ghosts / owned : 0)
+     << "% of the particles); halo exchange " << refresh << " s (" << (runSeconds > 0 ? 100 * refresh / runSeconds : 0)
+     << "%, " << (refreshes_ ? bytes / refreshes_ / 1e6 : 0) << " MB each), builds and migration " << build << " s ("
+     << (runSeconds > 0 ? 100 * build / runSeconds : 0) << "%), slowest rank\n"
      << std::setprecision(6);
 }
 

@@ -22,9 +22,9 @@
 // sent to the ranks near the opposite face, at its own position; the
 // solver's search and pair terms take the minimum image as in a serial run.
 //
-// Load balance: migrate repartitions when the largest rank's weight (fluid
-// 1, other particles `boundaryWeight`) exceeds imbalanceTolerance times the
-// mean.
+// Load balance: migrate repartitions when the largest rank's weight (by
+// particle type, setTypeWeights: the solver's estimate of a particle's cost)
+// exceeds imbalanceTolerance (1.1) times the mean.
 #include <ostream>
 #include <type_traits>
 #include <vector>

@@ -360,17 +360,20 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       log << "The last good state could not be written: " << e.what() << "\n";
     }
   };
+  // After an error: the last good state written, when every rank has the
+  // error (an AgreedError) or the run is serial. An error of one rank of a
+  // parallel run is not: the others may be waiting in a collective, so it
+  // goes straight to spumeRun, which stops every rank.
+  auto recover = [&](const FatalError& e) {
+    if (!comm.parallel() || dynamic_cast<const AgreedError*>(&e)) restoreLastGood();
+  };
   // The present state, which may be an unchecked one (checkInterval): the
   // last good one instead if it is not finite.
   auto writeChecked = [&] {
     try {
       checkState();
-    } catch (const AgreedError&) {
-      restoreLastGood();
-      throw;
-    } catch (const FatalError&) {
-      if (comm.parallel()) throw;  // one rank's: the ranks cannot write together
-      restoreLastGood();
+    } catch (const FatalError& e) {
+      recover(e);
       throw;
     }
     write();
@@ -409,12 +412,8 @@ RunSummary Runner::run(std::int64_t maxSteps) {
         checkState();
         if (comm.parallel()) throw AgreedError(msg.str());
         throw FatalError(msg.str());
-      } catch (const AgreedError&) {
-        restoreLastGood();
-        throw;
-      } catch (const FatalError&) {
-        if (comm.parallel()) throw;
-        restoreLastGood();
+      } catch (const FatalError& e) {
+        recover(e);
         throw;
       }
     }
@@ -440,14 +439,8 @@ RunSummary Runner::run(std::int64_t maxSteps) {
       // Every checkInterval steps and before every write: a NaN is never
       // written, and the snapshot below is always a checked state.
       if (checked) checkState();
-    } catch (const AgreedError&) {
-      restoreLastGood();
-      throw;
-    } catch (const FatalError&) {
-      // An error of one rank of a parallel run: the others may wait in a
-      // collective, so there is no writing together (spumeRun aborts).
-      if (comm.parallel()) throw;
-      restoreLastGood();
+    } catch (const FatalError& e) {
+      recover(e);
       throw;
     }
     for (auto& f : functions_) f->execute();

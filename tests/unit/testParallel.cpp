@@ -100,17 +100,17 @@ const scalar tankLength = 0.3429;  // tests/cases/parallelDamBreak2D
 
 }  // namespace
 
-// 200 steps on 2 and on 4 ranks end where the serial run does, to 1e-9 of
+// 200 steps on 1, 2 and 4 ranks end where the serial run does, to 1e-9 of
 // the tank's length (the sums of a rank's particles come in another order:
 // rounding, which the single-precision AVX-512 pair terms make 1e-7 of a
 // rate); the directories are in pieces that VTK's parallel reader joins.
-TEST(Parallel, DamBreakAgreesWithTheSerialRunOnTwoAndFourRanks) {
+TEST(Parallel, DamBreakAgreesWithTheSerialRunOnOneTwoAndFourRanks) {
   const fs::path s = generated("parallelDamBreak2D", "serial");
   const auto rs = serial("-steps 200", s);
   ASSERT_EQ(rs.code, 0) << rs.out;
   const auto times = listTimeDirectories(s);
   const ParticleSet reference = readTimeDirectory(s / times.back().name);
-  for (const int ranks : {2, 4}) {
+  for (const int ranks : {1, 2, 4}) {
     SCOPED_TRACE(std::to_string(ranks) + " ranks");
     const fs::path c = generated("parallelDamBreak2D", "ranks" + std::to_string(ranks));
     const auto r = parallel(ranks, "-steps 200", c);
@@ -171,7 +171,8 @@ TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {
 
 // mps: the pressure equation one system over the ranks (hypre). 200 steps
 // on 2 and 3 ranks end where the serial run does to the linear solver's
-// tolerance (the ranks' AMG hierarchies differ, and so do the iterates):
+// tolerance (the ranks' AMG hierarchies differ, and so do the iterates),
+// also across a restart from 2 ranks on 3:
 // within five times the distance the serial run moves when its tolerance
 // is tightened from 1e-6 to 1e-8 (two runs, each that close to the
 // exact solution, differ by up to twice as much, and the difference grows
@@ -206,6 +207,18 @@ TEST(Parallel, MpsDamBreakAgreesWithTheSerialRun) {
     std::cout << "mps, " << ranks << " ranks: largest separation from the serial run after 200 steps " << d / tankLength
               << " tank lengths\n";
     EXPECT_LT(d, 5 * byTolerance);
+    if (ranks == 3) {
+      // A restart on another number of ranks: 100 steps on 2, 100 on 3.
+      const fs::path rr = generated("parallelMpsDamBreak2D", "mpsRestart");
+      ASSERT_EQ(parallel(2, "-steps 100", rr).code, 0);
+      ASSERT_EQ(parallel(3, "-steps 100", rr).code, 0);
+      const auto last = listTimeDirectories(rr).back();
+      ASSERT_NEAR(last.time, end.time, 1e-9 * end.time) << last.name;
+      const scalar dr = largestSeparation(reference, readTimeDirectory(rr / last.name));
+      std::cout << "mps, 2 then 3 ranks: largest separation from the serial run " << dr / tankLength
+                << " tank lengths\n";
+      EXPECT_LT(dr, 5 * byTolerance);
+    }
     if (ranks != 2) continue;
     // The same equation: at tolerance 1e-8 on both sides the runs come
     // together (to a tenth of the 1e-6 runs' distance or closer).
@@ -320,6 +333,10 @@ TEST(Parallel, EveryParticleMigratesAndNoneIsLostOrDuplicated) {
     ASSERT_NE(at, std::string::npos) << r.out;
     const auto from = r.out.rfind(';', at);
     EXPECT_GE(std::stol(r.out.substr(from + 1)), 5);
+    // Every particle changed ranks at least once.
+    const auto m = r.out.find(" migrations", at);
+    ASSERT_NE(m, std::string::npos) << r.out;
+    EXPECT_GE(std::stod(r.out.substr(r.out.rfind(", ", m) + 2)), static_cast<double>(start.size()));
   }
 }
 
