@@ -18,7 +18,9 @@ static void usage() {
                "  -steps N  stops after N steps, writing the state reached (a trial run).\n"
                "  -parallel runs on the MPI ranks it was started on (mpirun -np N spumeRun\n"
                "            -parallel), the case decomposed into one region per rank;\n"
-               "            each time directory holds a piece per rank and a .pvtp per set.\n";
+               "            each time directory holds a piece per rank and a .pvtp per set.\n"
+               "  SIGINT, SIGTERM (and SIGUSR1, which mpirun forwards to the ranks) write the\n"
+               "  present state and stop the run.\n";
 }
 
 int main(int argc, char** argv) {
@@ -64,6 +66,9 @@ int main(int argc, char** argv) {
   if (comm.master()) std::cout << "spumeRun (Spume " << SPUME_VERSION << ")\nCase: " << caseDir << "\n\n";
   std::signal(SIGINT, Spume::Runner::requestStop);
   std::signal(SIGTERM, Spume::Runner::requestStop);
+  // mpirun forwards SIGUSR1 to every rank (SIGINT and SIGTERM it answers by
+  // killing them): `kill -USR1 <mpirun's pid>` stops a parallel run cleanly.
+  std::signal(SIGUSR1, Spume::Runner::requestStop);
   int code = 0;
   try {
     Spume::Runner runner(caseDir);

@@ -465,3 +465,35 @@ TEST(Parallel, AKilledRankStopsTheRunAndLeavesTheWrittenTimesReadable) {
   ASSERT_GE(times.size(), 2u);
   for (const auto& t : times) EXPECT_NO_THROW(readTimeDirectory(c / t.name)) << t.name;
 }
+
+// SIGUSR1 to mpirun (which forwards it to every rank) stops the run as
+// SIGINT stops a serial one: every rank at the same step, the present state
+// written, exit 128 + 10.
+TEST(Parallel, SigUsr1ToMpirunWritesThePresentStateAndStops) {
+  const fs::path c = generated("parallelDamBreak2D", "usr1");
+  setEntry(c / "system" / "controlDict", "endTime", "5");
+  const std::string run = "mpirun -np 2 --oversubscribe " + bin + "spumeRun -parallel -case " + c.string();
+  {
+    std::ofstream script(c / "usr1.sh");
+    script << "cd " << c.string() << "\n"
+           << mpiEnv << " SPUME_PLUGIN_PATH=" << pluginDir << " " << run << " > log.out 2>&1 &\n"
+           << "m=$!\n"
+           << "for i in $(seq 600); do [ -d 0.03 ] && break; sleep 0.1; done\n"
+           << "kill -USR1 $m\n"
+           << "wait $m\necho $? > code\n";
+  }
+  const int status = std::system(("timeout -k 5 120 sh " + (c / "usr1.sh").string()).c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 124) << "the run hung";
+  const std::string code = slurp(c / "code");
+  ASSERT_FALSE(code.empty()) << slurp(c / "log.out");
+  EXPECT_EQ(std::stoi(code), 128 + 10) << slurp(c / "log.out");
+  const std::string out = slurp(c / "log.out");
+  EXPECT_NE(out.find("Signal 10 received: writing the current state and stopping"), std::string::npos) << out;
+  const auto last = listTimeDirectories(c).back();
+  EXPECT_GT(last.time, 0.03);
+  EXPECT_LT(last.time, 5.0);
+  Dictionary state;
+  EXPECT_NO_THROW(readTimeDirectory(c / last.name, &state));
+  EXPECT_EQ(state.get<label>("pieces"), 2);
+}
