@@ -169,6 +169,37 @@ TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {
   EXPECT_GT(worst, 0.0) << "identical fronts: was the parallel run parallel?";
 }
 
+// The adami boundary (its wall values extrapolated from the fluid, then
+// the ghosts' from their owners, where the ranks' cuts cross the tank's
+// walls): 200 steps of the dam break on 2 and 3 ranks against serial; and
+// plane Poiseuille flow (adami plates, periodic along x).
+TEST(Parallel, AdamiWallsAgreeWithTheSerialRun) {
+  for (const std::string source : {"parallelDamBreak2D", "poiseuilleSph2D"}) {
+    SCOPED_TRACE(source);
+    const bool damBreak = source == "parallelDamBreak2D";
+    const scalar length = damBreak ? tankLength : 0.02;  // the tank; the plates' gap and period
+    std::vector<fs::path> cases;
+    for (const std::string name : {"Serial", "2", "3"}) {
+      cases.push_back(generated(source, "adami" + name));
+      if (damBreak) setEntry(cases.back() / "system" / "schemes", "boundary", "{ type adami; }");
+    }
+    ASSERT_EQ(serial("-steps 200", cases[0]).code, 0);
+    const auto end = listTimeDirectories(cases[0]).back();
+    const ParticleSet reference = readTimeDirectory(cases[0] / end.name);
+    for (const int ranks : {2, 3}) {
+      SCOPED_TRACE(std::to_string(ranks) + " ranks");
+      const fs::path c = cases[static_cast<std::size_t>(ranks - 1)];
+      const auto r = parallel(ranks, "-steps 200", c);
+      ASSERT_EQ(r.code, 0) << r.out;
+      const auto written = listTimeDirectories(c).back();
+      ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
+      const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
+      std::cout << source << " (adami), " << ranks << " ranks: largest separation " << d / length << "\n";
+      EXPECT_LT(d, 1e-9 * length);
+    }
+  }
+}
+
 // mps: the pressure equation one system over the ranks (hypre). 200 steps
 // on 2 and 3 ranks end where the serial run does to the linear solver's
 // tolerance (the ranks' AMG hierarchies differ, and so do the iterates),

@@ -36,10 +36,10 @@ class SphBoundary {
   // the full pair list besides the half list.
   virtual bool readsRows() const { return false; }
   // True when update() sets a particle from its own values alone: it then
-  // gives a ghost of a parallel run the value its owner computes. A model
-  // whose update reads the neighbours (Adami's extrapolation) would give a
-  // ghost near the halo's edge the value of a part of them, so it does not
-  // run in parallel yet.
+  // gives a ghost of a parallel run the value its owner computes. When it
+  // reads the neighbours (Adami's extrapolation), a ghost near the halo's
+  // edge would get the value of a part of them: the solver then gives the
+  // ghosts their owners' rho, p and Uv after each update (an exchange).
   virtual bool updatesEachParticleAlone() const { return false; }
   // Set rho, p and (unless viscousVelocityIsVelocity) the viscous velocity
   // Uv of every boundary particle from the present state (fluid p already

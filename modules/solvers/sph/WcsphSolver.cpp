@@ -161,10 +161,6 @@ void WcsphSolver::initialise() {
 
   dd_ = c_.decomposition();
   if (dd_) {
-    if (!boundary_->updatesEachParticleAlone())
-      throw AgreedError(
-          "wcsph: the boundary model of system/schemes does not run in parallel yet "
-          "(spumeRun -parallel): use boundary { type dynamic; } or run without -parallel");
     dd_->setWidths((1 + skin_) * kernel_->radius(), haloMarginFraction * kernel_->radius());
     std::vector<double> weights(p.typeNames().size(), boundaryWeight);
     weights[static_cast<std::size_t>(ctx_.fluid)] = 1;
@@ -636,6 +632,14 @@ void WcsphSolver::computeRates() {
   ctx_.fluidTop = top;
   ctx_.fluidBottom = bottom;
   boundary_->update(ctx_, p.field<scalar>("rho"), p.field<scalar>("p"), Uv_);
+  if (dd_ && !boundary_->updatesEachParticleAlone()) {
+    // A ghost wall near the halo's edge lacks some of its fluid neighbours:
+    // its values are its owner's.
+    PhaseTimer::Scope halo(timer_, "halo");
+    dd_->refresh(p.field<scalar>("rho"));
+    dd_->refresh(p.field<scalar>("p"));
+    if (!Uv_.empty()) dd_->refresh(Uv_);
+  }
   preparePairTerms();
   const PressureContinuityTerm own;
   scalar a2 = 0;
