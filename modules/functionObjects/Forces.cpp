@@ -11,6 +11,7 @@
 #include "WallExtrapolation.hpp"
 #include "dictionary/Keyword.hpp"
 #include "models/PhysicalProperties.hpp"
+#include "parallel/Communicator.hpp"
 
 namespace Spume {
 
@@ -45,7 +46,6 @@ void writeVector(std::ostream& os, const Vec3& v) { os << ' ' << v[0] << ' ' << 
 
 Forces::Forces(const std::string& name, const Dictionary& dict, Case& c)
     : FunctionObject(name, dict, c), cofr_(cofrKw.read(dict)), rows_(c.time().value(), writeIntervalKw.read(dict)) {
-  serialOnly(dict, "forces");
   const ParticleSet& p = c.particles();
   const int dim = p.dimension();
   const scalar l0 = c.particleSpacing();
@@ -123,8 +123,10 @@ void Forces::compute() {
   const std::vector<scalar>* rhoField = p.hasField("rho") ? &p.field<scalar>("rho") : nullptr;
   const std::vector<Vec3>* U = p.hasField("U") ? &p.field<Vec3>("U") : nullptr;
   const scalar R = kernel_->radius();
+  const Communicator& comm = Communicator::world();
 
-  // The set, and the fluid within R of the set's bounding box.
+  // The set, and the fluid within R of the set's bounding box (of every
+  // rank's set in a parallel run).
   Vec3 lo = Vec3::Constant(std::numeric_limits<scalar>::infinity()), hi = -lo;
   auto inSet = [&](std::size_t i) {
     if (!isType(setType_, type[i])) return false;
@@ -138,11 +140,22 @@ void Forces::compute() {
     lo = lo.cwiseMin(x[i]);
     hi = hi.cwiseMax(x[i]);
   }
+  if (comm.parallel()) {
+    comm.min(lo.data(), 3);
+    comm.max(hi.data(), 3);
+  }
   fp_ = fv_ = mp_ = mv_ = Vec3::Zero();
   if (!(lo[0] <= hi[0])) return;  // an empty set
   lo.array() -= R;
   hi.array() += R;
-  local_.clear();
+  // The candidates' values: a parallel run gathers every rank's to every
+  // rank (the set and the fluid beside it), which then all compute the same
+  // sums, neighbours on other ranks included.
+  cx_.clear();
+  cType_.clear();
+  cP_.clear();
+  cRho_.clear();
+  cU_.clear();
   isSet_.clear();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool s = inSet(i);
@@ -152,50 +165,56 @@ void Forces::compute() {
       for (int d = 0; d < dim; ++d) inside = inside && x[i][d] >= lo[d] && x[i][d] <= hi[d];
       if (!inside) continue;
     }
-    local_.push_back(static_cast<label>(i));
+    cx_.push_back(x[i]);
+    cType_.push_back(type[i]);
+    cP_.push_back(pr[i]);
+    cRho_.push_back(rhoField ? (*rhoField)[i] : rho_);
+    cU_.push_back(U ? (*U)[i] : Vec3::Zero());
     isSet_.push_back(s ? 1 : 0);
   }
-  xLocal_.resize(local_.size());
-  for (std::size_t k = 0; k < local_.size(); ++k) xLocal_[k] = x[static_cast<std::size_t>(local_[k])];
-  search_->build(xLocal_, list_, isSet_);
+  if (comm.parallel()) {
+    cx_ = comm.allGather(cx_);
+    cType_ = comm.allGather(cType_);
+    cP_ = comm.allGather(cP_);
+    cRho_ = comm.allGather(cRho_);
+    cU_ = comm.allGather(cU_);
+    isSet_ = comm.allGather(isSet_);
+  }
+  search_->build(cx_, list_, isSet_);
 
   const scalar l0 = case_.particleSpacing();
   const scalar V = dim == 2 ? l0 * l0 : l0 * l0 * l0;
-  for (std::size_t a = 0; a < local_.size(); ++a) {
-    if (!isSet_[a] || list_.begin(a) == list_.end(a)) continue;
-    const std::size_t s = static_cast<std::size_t>(local_[a]);
+  for (std::size_t s = 0; s < cx_.size(); ++s) {
+    if (!isSet_[s] || list_.begin(s) == list_.end(s)) continue;
     // The set particle's pressure (solved, or the fluid's extrapolated) and
     // its no-slip velocity, mirrored about its own: 2 U_s - the fluid's
     // Shepard average around s (Adami et al. 2012, eq. 22-23).
     WallExtrapolation e;
     Vec3 uf = Vec3::Zero();
-    for (std::size_t k = list_.begin(a); k < list_.end(a); ++k) {
-      const std::size_t f = static_cast<std::size_t>(local_[static_cast<std::size_t>(list_.j[k])]);
-      if (!isType(fluidType_, type[f])) continue;
+    for (std::size_t k = list_.begin(s); k < list_.end(s); ++k) {
+      const std::size_t f = static_cast<std::size_t>(list_.j[k]);
+      if (!isType(fluidType_, cType_[f])) continue;
       const scalar w = kernel_->w(list_.dist[k]);
-      e.add(w, pr[f], rhoField ? (*rhoField)[f] : rho_, g_, -list_.rij[k]);
-      if (U) uf += w * (*U)[f];
+      e.add(w, cP_[f], cRho_[f], g_, -list_.rij[k]);
+      uf += w * cU_[f];
     }
     if (!e.wet()) continue;
-    const scalar ps = isType(solvedType_, type[s]) ? pr[s] : e.pressure();
-    const Vec3 us = U ? Vec3(2 * (*U)[s] - uf / e.wSum) : Vec3::Zero();
+    const scalar ps = isType(solvedType_, cType_[s]) ? cP_[s] : e.pressure();
+    const Vec3 us = U ? Vec3(2 * cU_[s] - uf / e.wSum) : Vec3::Zero();
     Vec3 fpS = Vec3::Zero(), fvS = Vec3::Zero();
-    for (std::size_t k = list_.begin(a); k < list_.end(a); ++k) {
-      const std::size_t f = static_cast<std::size_t>(local_[static_cast<std::size_t>(list_.j[k])]);
-      if (!isType(fluidType_, type[f])) continue;
+    for (std::size_t k = list_.begin(s); k < list_.end(s); ++k) {
+      const std::size_t f = static_cast<std::size_t>(list_.j[k]);
+      if (!isType(fluidType_, cType_[f])) continue;
       const scalar r = list_.dist[k];
       if (!(r > 0)) continue;
       const Vec3 xsf = -list_.rij[k];  // x_s - x_f
       const Vec3 gradW = kernel_->dwdr(r) / r * xsf;
-      fpS -= V * V * (pr[f] + ps) * gradW;
-      if (nu_ > 0 && U) {
-        const scalar rhoF = rhoField ? (*rhoField)[f] : rho_;
-        fvS += V * V * 2 * rhoF * nu_ * xsf.dot(gradW) / (r * r + eta2_) * (us - (*U)[f]);
-      }
+      fpS -= V * V * (cP_[f] + ps) * gradW;
+      if (nu_ > 0 && U) fvS += V * V * 2 * cRho_[f] * nu_ * xsf.dot(gradW) / (r * r + eta2_) * (us - cU_[f]);
     }
     fp_ += fpS;
     fv_ += fvS;
-    const Vec3 arm = x[s] - cofr_;
+    const Vec3 arm = cx_[s] - cofr_;
     mp_ += arm.cross(fpS);
     mv_ += arm.cross(fvS);
   }

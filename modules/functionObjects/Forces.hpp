@@ -79,8 +79,11 @@ class Forces final : public FunctionObject {
   Vec3 fp_ = Vec3::Zero(), fv_ = Vec3::Zero(), mp_ = Vec3::Zero(), mv_ = Vec3::Zero();
 
   // compute(): the particles near the set, their search.
-  std::vector<label> local_;
-  std::vector<Vec3> xLocal_;
+  // compute(): the set's particles and the fluid beside it (of every rank),
+  // their positions, types, p, rho, U, and which are the set's.
+  std::vector<Vec3> cx_, cU_;
+  std::vector<label> cType_;
+  std::vector<scalar> cP_, cRho_;
   std::vector<unsigned char> isSet_;
   std::unique_ptr<NeighbourSearch> search_;
   NeighbourList list_;

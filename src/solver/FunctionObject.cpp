@@ -1,6 +1,5 @@
 #include "solver/FunctionObject.hpp"
 
-#include "core/error.hpp"
 #include "parallel/Communicator.hpp"
 
 namespace Spume {
@@ -12,14 +11,6 @@ std::filesystem::path FunctionObject::outputDir() const {
   auto dir = case_.path() / "postProcessing" / name_ / startTimeName_;
   if (Communicator::world().master()) std::filesystem::create_directories(dir);
   return dir;
-}
-
-void FunctionObject::serialOnly(const Dictionary& dict, const std::string& type) const {
-  if (!Communicator::world().parallel()) return;
-  throw AgreedError("function object '" + name_ + "' (" + dict.file() + ", line " + std::to_string(dict.line()) +
-                    "): type " + type +
-                    " does not run in parallel yet (spumeRun -parallel); remove it or run without "
-                    "-parallel");
 }
 
 void FunctionObject::openOutput(std::ofstream& out, const std::string& file) const {

@@ -37,9 +37,6 @@ class FunctionObject {
   // closed stream that discards what is written to it.
   void openOutput(std::ofstream& out, const std::string& file) const;
   std::unique_ptr<std::ofstream> openOutput(const std::string& file) const;
-  // For a function object that has no parallel version yet: an error on
-  // every rank of a parallel run, naming its dictionary.
-  void serialOnly(const Dictionary& dict, const std::string& type) const;
   std::string name_;
   Case& case_;
   std::string startTimeName_;

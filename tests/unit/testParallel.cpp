@@ -1,10 +1,13 @@
-// spumeRun -parallel end to end (mpirun, 2 to 4 ranks on this 2-core
-// machine: --oversubscribe): a decomposed wcsph dam break against the serial
-// run (positions after 200 steps, the surge front to T = 3), a restart on
-// another number of ranks, spumeReconstruct, a case in which every particle
-// migrates (each particle owned once at every step), the output ParaView
-// reads (the .pvtp of each set, the .pvd), and the errors: a solver or a
-// function object without a parallel version, a diverging run, a killed rank.
+// spumeRun -parallel end to end (mpirun, 1 to 4 ranks on this 2-core
+// machine: --oversubscribe), each against the serial run: the wcsph dam
+// break (positions after 200 steps, the surge front to T = 3), with adami
+// walls and across periodic faces, mps (to the linear solver's tolerance)
+// and explicitMps; a restart on another number of ranks, spumeReconstruct,
+// a case in which every particle migrates (each owned once at every step),
+// the output ParaView reads (the .pvtp of each set, the .pvd), every
+// function object's output; and the errors: a linear solver or a boundary
+// condition without a parallel version, a diverging run, a killed rank, and
+// SIGUSR1's clean stop.
 #include <gtest/gtest.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -400,6 +403,7 @@ TEST(Parallel, FunctionObjectsWriteWhatASerialRunWrites) {
       "  sensor { type wallPressure; centre (0 0.01 0); normal (1 0 0); width 0.01; }\n"
       "  gauge { type waterGauge; position (0.03 0 0); width 2; }\n"
       "  probe { type probes; fields (p U); probeLocations ((0.03 0.03 0) (0.05 0.06 0)); }\n"
+      "  load { type forces; box ((-1 -1 -1) (0 1 1)); CofR (0 0 0); }\n"
       "}\n";
   std::vector<fs::path> cases;
   for (const std::string name : {"functionsSerial", "functionsParallel"}) {
@@ -435,7 +439,7 @@ TEST(Parallel, FunctionObjectsWriteWhatASerialRunWrites) {
   }
 }
 
-TEST(Parallel, ASolverOrFunctionObjectWithoutAParallelVersionIsRefused) {
+TEST(Parallel, ALinearSolverOrBoundaryWithoutAParallelVersionIsRefused) {
   // mps with a linear solver of one process (cg)
   const fs::path m = generated("parallelMpsDamBreak2D", "mpsCg");
   setEntry(m / "system" / "solution", "    solver", "cg");
@@ -447,14 +451,13 @@ TEST(Parallel, ASolverOrFunctionObjectWithoutAParallelVersionIsRefused) {
   EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
   EXPECT_FALSE(fs::exists(m / "0.01"));
 
-  const fs::path c = generated("parallelDamBreak2D", "forces");
-  // (merged into the controlDict's functions)
-  std::ofstream(c / "system" / "controlDict", std::ios::app)
-      << "functions { load { type forces; box ((0.3 -1 -1) (2 1 1)); CofR (0 0 0); } }\n";
+  // constant/boundaries (inflow, outflow, moving walls)
+  const fs::path c = generated("inflowChannelSph2D", "inflow");
   const auto f = parallel(2, "", c);
   EXPECT_EQ(f.code, 1) << f.out;
-  EXPECT_NE(f.out.find("type forces does not run in parallel yet"), std::string::npos) << f.out;
-  EXPECT_FALSE(fs::exists(c / "postProcessing" / "load"));
+  EXPECT_NE(f.out.find("constant/boundaries: inflow, outflow and moving walls do not run in parallel yet"),
+            std::string::npos)
+      << f.out;
 }
 
 // A run that diverges (the sound speed far too low) stops on every rank with
