@@ -35,6 +35,7 @@
 #include "geometry/Region.hpp"
 #include "geometry/Solid.hpp"
 #include "io/TimeTable.hpp"
+#include "parallel/Communicator.hpp"
 #include "solver/BoundaryCondition.hpp"
 
 namespace Spume {
@@ -89,14 +90,18 @@ class Inflow final : public BoundaryCondition {
             dummyLayersKw.info()};
   }
 
+  bool runsInParallel() const override { return true; }
+
   void initialise(ParticleSet& p) override {
     l0_ = case_.particleSpacing();
     fluid_ = p.typeIndex("fluid");
     wall_ = p.typeIndex("wall");
     dummy_ = p.typeIndex("dummy");
     auto& U = p.addField<Vec3>("U", Vec3::Zero());
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (inBuffer(p, i)) return;  // a restart: the buffer is there
+    const Communicator& comm = Communicator::world();
+    bool found = false;
+    for (std::size_t i = 0; i < p.size() && !found; ++i) found = inBuffer(p, i);
+    if (comm.any(found)) return;  // a restart: the buffer is there (on some rank)
     // A fresh start: the lattice nodes of the buffer.
     const int dim = case_.dimension();
     const Dictionary& particleDict = case_.optionalDict("system/particleDict");
@@ -111,8 +116,12 @@ class Inflow final : public BoundaryCondition {
     if (nodes.empty())
       throw FatalIOError("inflow '" + name_ + "': no lattice node of the inlet plane lies in the crossSection",
                          dict_.subDict("crossSection"));
+    // In parallel the first rank makes the buffer (the ranks' next halo
+    // build sends each particle to its owner).
+    globalId next = static_cast<globalId>(comm.max(static_cast<double>(nextId(p))));
+    const std::size_t made = nodes.size();
+    if (!comm.master()) nodes.clear();
     const std::size_t n0 = p.size();
-    globalId next = nextId(p);
     p.resize(n0 + nodes.size());
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       const std::size_t i = n0 + k;
@@ -122,8 +131,8 @@ class Inflow final : public BoundaryCondition {
       U[i] = speed(case_.time().value()) * dir_;
     }
     auto& log = case_.log();
-    log << "inflow '" << name_ << "': a buffer of " << nodes.size() << " particles, " << layers() << " layers of "
-        << nodes.size() / layers() << ", entering at ";
+    log << "inflow '" << name_ << "': a buffer of " << made << " particles, " << layers() << " layers of "
+        << made / layers() << ", entering at ";
     if (table_)
       log << "the speed of its velocityTable\n";
     else
@@ -155,18 +164,33 @@ class Inflow final : public BoundaryCondition {
       }
       if (d > deepest - 1e-6 * l0_) rear.push_back(static_cast<label>(i));
     }
-    if (rear.empty()) {
+    // In parallel the rear layer is the whole buffer's: a rank holds its
+    // part of it, or none.
+    const Communicator& comm = Communicator::world();
+    if (comm.parallel()) {
+      const scalar mine = deepest;
+      deepest = comm.max(deepest);
+      if (mine < deepest - 1e-6 * l0_) rear.clear();
+    }
+    if (!(deepest > -1e300)) {
       std::ostringstream msg;
       msg << "inflow '" << name_ << "': its buffer is gone at time " << case_.time().value()
           << " (a wall or body left the buffer zone upstream of the inlet plane?)";
+      if (comm.parallel()) throw AgreedError(msg.str());
       throw FatalError(msg.str());
     }
-    // Keep the buffer `layers` deep: a copy of the rear layer l0 behind it.
+    // Keep the buffer `layers` deep: a copy of the rear layer l0 behind it,
+    // with ids after every rank's (each rank's copies after the ranks' before it).
     while (deepest + l0_ <= layers() * l0_ * (1 + 1e-9)) {
       const std::size_t n0 = p.size();
       globalId next = nextId(p);
+      if (comm.parallel()) {
+        next = static_cast<globalId>(comm.max(static_cast<double>(next)));
+        const auto counts = comm.allGather(std::vector<std::int64_t>{static_cast<std::int64_t>(rear.size())});
+        for (int r = 0; r < comm.rank(); ++r) next += counts[static_cast<std::size_t>(r)];
+      }
       p.append(rear);
-      change.changed = true;
+      change.changed = change.changed || !rear.empty();
       deepest += l0_;
       rear.clear();
       for (std::size_t i = n0; i < p.size(); ++i) {

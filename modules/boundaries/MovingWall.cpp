@@ -28,6 +28,7 @@
 
 #include "dictionary/Keyword.hpp"
 #include "geometry/Motion.hpp"
+#include "parallel/Communicator.hpp"
 #include "solver/BoundaryCondition.hpp"
 
 namespace Spume {
@@ -60,6 +61,18 @@ class MovingWall final : public BoundaryCondition {
         U[i] = wall(x[i]);
         ++count;
       }
+    // A parallel run: every rank knows every carried id (a wall particle
+    // may migrate to another rank).
+    if (const Communicator& comm = Communicator::world(); comm.parallel()) {
+      std::vector<globalId> mine;
+      for (std::size_t k = 0; k < carried_.size(); ++k)
+        if (carried_[k]) mine.push_back(static_cast<globalId>(k));
+      for (const globalId k : comm.allGather(mine)) {
+        if (carried_.size() <= static_cast<std::size_t>(k)) carried_.resize(k + 1, 0);
+        carried_[k] = 1;
+      }
+      count = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(count)));
+    }
     if (count == 0)
       throw FatalIOError(
           "movingWall '" + name_ + "': no wall or dummy particle in its solid at time " + std::to_string(t),
@@ -82,8 +95,11 @@ class MovingWall final : public BoundaryCondition {
         U[i] = wall(x[i]);
         c.moved = true;
       }
+    // On every rank: another rank's moving walls may be its ghosts.
+    c.moved = c.moved || Communicator::world().parallel();
     return c;
   }
+  bool runsInParallel() const override { return true; }
 
  private:
   std::unique_ptr<Solid> solid_;

@@ -3,6 +3,7 @@
 //
 //   outlet { type outflow; point (1 0 0); direction (1 0 0); }
 #include "dictionary/Keyword.hpp"
+#include "parallel/Communicator.hpp"
 #include "solver/BoundaryCondition.hpp"
 
 namespace Spume {
@@ -28,14 +29,18 @@ class Outflow final : public BoundaryCondition {
     c.perm.reserve(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
       if (type[i] != fluid_ || (x[i] - point_).dot(n_) <= 0) c.perm.push_back(static_cast<label>(i));
-    if (c.perm.size() == p.size()) return {};
-    const std::size_t left = p.size() - c.perm.size();
+    const std::size_t mine = p.size() - c.perm.size();
+    // Counted over the ranks of a parallel run (each removes its own).
+    const auto left = static_cast<std::size_t>(Communicator::world().sum(static_cast<std::int64_t>(mine)));
+    if (left == 0) return {};
     total_ += left;
     case_.log() << "outflow '" << name_ << "': " << left << " particles left (" << total_ << " in all)\n";
+    if (mine == 0) return {};
     p.reorder(c.perm);
     c.changed = true;
     return c;
   }
+  bool runsInParallel() const override { return true; }
 
  private:
   static inline const Keyword<Vec3> pointKw{Keyword<Vec3>::required("point", "m", "a point of the outlet plane")};

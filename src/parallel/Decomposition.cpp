@@ -263,7 +263,8 @@ void Decomposition::checkOwnership(const ParticleSet& p) {
   std::vector<globalId> sorted = ids;
   std::sort(sorted.begin(), sorted.end());
   std::string problem;
-  if (total_ < 0) total_ = static_cast<std::int64_t>(sorted.size());
+  // (A rank that removed or added particles asks all to count afresh.)
+  if (comm_.any(total_ < 0)) total_ = static_cast<std::int64_t>(sorted.size());
   if (sorted.size() != static_cast<std::size_t>(total_))
     problem =
         std::to_string(sorted.size()) + " particles owned over the ranks, " + std::to_string(total_) + " distributed";

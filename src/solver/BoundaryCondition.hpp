@@ -45,6 +45,10 @@ class BoundaryCondition {
   virtual void initialise(ParticleSet&) {}
   // After the step just taken (case time and deltaT are that step's).
   virtual Change apply(ParticleSet& p) = 0;
+  // True when the condition runs on a decomposed case (spumeRun -parallel):
+  // on every rank with its own particles, initialise and apply called on all
+  // ranks together, what they decide agreed by reductions (Communicator).
+  virtual bool runsInParallel() const { return false; }
 
  protected:
   std::string name_;

@@ -97,11 +97,12 @@ Runner::Runner(const fs::path& caseDir) : case_(caseDir), lock_(case_.path(), "s
     case_.setDecomposition(decomposition_.get());
   }
   boundaries_ = BoundaryCondition::list(case_);
-  if (decomposition_ && !boundaries_.empty())
-    throw AgreedError(
-        "constant/boundaries: inflow, outflow and moving walls do not run in parallel yet "
-        "(spumeRun -parallel): run the case without -parallel");
+  for (const auto& b : boundaries_)
+    if (decomposition_ && !b->runsInParallel())
+      throw AgreedError("constant/boundaries: boundary '" + b->name() +
+                        "' does not run in parallel (spumeRun -parallel): run the case without -parallel");
   for (auto& b : boundaries_) b->initialise(case_.particles());
+  if (decomposition_ && !boundaries_.empty()) decomposition_->invalidate();  // an inflow's new buffer
   solver_->initialise();
   if (const Dictionary* fns = case_.controlDict().findDict("functions")) {
     for (const auto& e : fns->entries()) {

@@ -203,6 +203,74 @@ TEST(Parallel, AdamiWallsAgreeWithTheSerialRun) {
   }
 }
 
+namespace {
+// The largest distance from a particle of `a` to the nearest of `b` of its
+// type (the sets hold the same particles but not the same ids: an inflow
+// numbers its new particles rank by rank).
+scalar largestNearestDistance(const ParticleSet& a, const ParticleSet& b) {
+  EXPECT_EQ(a.size(), b.size());
+  scalar worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    scalar best = std::numeric_limits<scalar>::infinity();
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (b.types()[j] == a.types()[i]) best = std::min(best, (a.positions()[i] - b.positions()[j]).norm());
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+}  // namespace
+
+// constant/boundaries on 2 ranks against serial: a piston (movingWall)
+// pushing fluid along a channel, by id; an inflow filling a channel with an
+// outflow downstream, by position (the inflow's new particles get other ids
+// in parallel), with the outflow's count. The pair terms in double: the
+// runs then agree to rounding (1e-16 m; in single precision the sums'
+// order shows, 1e-9 m after 0.1-0.3 s).
+TEST(Parallel, BoundaryConditionsAgreeWithTheSerialRun) {
+  {
+    const fs::path s = generated("pistonChannelSph2D", "pistonSerial");
+    const fs::path c = generated("pistonChannelSph2D", "piston2");
+    for (const auto& d : {s, c}) {
+      setEntry(d / "system" / "controlDict", "endTime", "0.1");
+      std::ofstream(d / "system" / "schemes", std::ios::app) << "pairPrecision double;\n";
+    }
+    ASSERT_EQ(serial("", s).code, 0);
+    const auto r = parallel(2, "", c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const scalar d = largestSeparation(readTimeDirectory(s / "0.1"), readTimeDirectory(c / "0.1"));
+    std::cout << "piston: largest separation " << d << " m\n";
+    EXPECT_LT(d, 1e-12 * 0.5);
+  }
+  const std::string outlet = "outlet { type outflow; point (0.1 0 0); direction (1 0 0); }\n";
+  const fs::path s = generated("inflowChannelSph2D", "inflowSerial");
+  const fs::path c = generated("inflowChannelSph2D", "inflow2");
+  for (const auto& d : {s, c}) {
+    std::ofstream(d / "constant" / "boundaries", std::ios::app) << outlet;
+    std::ofstream(d / "system" / "schemes", std::ios::app) << "pairPrecision double;\n";
+    setEntry(d / "system" / "controlDict", "endTime", "0.3");
+  }
+  const auto rs = serial("", s);
+  ASSERT_EQ(rs.code, 0) << rs.out;
+  const auto r = parallel(2, "", c, "SPUME_CHECK_DECOMPOSITION=1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const ParticleSet a = readTimeDirectory(s / "0.3"), b = readTimeDirectory(c / "0.3");
+  const scalar d = largestNearestDistance(a, b);
+  std::cout << "inflow and outflow: " << a.size() << " particles, largest distance to the nearest " << d << " m\n";
+  EXPECT_LT(d, 1e-12 * 0.5);
+  // The outflow removed the same particles (its last count line).
+  const auto count = [](const std::string& out) {
+    const auto at = out.rfind("in all)");
+    return at == std::string::npos ? std::string() : out.substr(out.rfind('(', at), at - out.rfind('(', at));
+  };
+  EXPECT_FALSE(count(rs.out).empty()) << rs.out;
+  EXPECT_EQ(count(rs.out), count(r.out));
+  // New particles' ids are unique over the ranks (readTimeDirectory of the
+  // pieces keeps them all; SPUME_CHECK_DECOMPOSITION checked every step).
+  std::vector<globalId> ids = b.ids();
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
+}
+
 // mps: the pressure equation one system over the ranks (hypre). 200 steps
 // on 2 and 3 ranks end where the serial run does to the linear solver's
 // tolerance (the ranks' AMG hierarchies differ, and so do the iterates),
@@ -439,7 +507,7 @@ TEST(Parallel, FunctionObjectsWriteWhatASerialRunWrites) {
   }
 }
 
-TEST(Parallel, ALinearSolverOrBoundaryWithoutAParallelVersionIsRefused) {
+TEST(Parallel, ALinearSolverWithoutAParallelVersionIsRefused) {
   // mps with a linear solver of one process (cg)
   const fs::path m = generated("parallelMpsDamBreak2D", "mpsCg");
   setEntry(m / "system" / "solution", "    solver", "cg");
@@ -450,14 +518,6 @@ TEST(Parallel, ALinearSolverOrBoundaryWithoutAParallelVersionIsRefused) {
   // Said once, by the first rank.
   EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
   EXPECT_FALSE(fs::exists(m / "0.01"));
-
-  // constant/boundaries (inflow, outflow, moving walls)
-  const fs::path c = generated("inflowChannelSph2D", "inflow");
-  const auto f = parallel(2, "", c);
-  EXPECT_EQ(f.code, 1) << f.out;
-  EXPECT_NE(f.out.find("constant/boundaries: inflow, outflow and moving walls do not run in parallel yet"),
-            std::string::npos)
-      << f.out;
 }
 
 // A run that diverges (the sound speed far too low) stops on every rank with
