@@ -179,6 +179,16 @@ class Inflow final : public BoundaryCondition {
       if (comm.parallel()) throw AgreedError(msg.str());
       throw FatalError(msg.str());
     }
+    // The rear layer passed the plane in one step: the step moved the buffer
+    // further than it is deep, and refilling it would take without end.
+    if (!(deepest > 0)) {
+      std::ostringstream msg;
+      msg << "inflow '" << name_ << "': the buffer moved " << std::abs(travel(now, dt)) << " m in the step to time "
+          << case_.time().value() << ", more than its " << layers() << " layers (" << layers() * l0_
+          << " m): the inflow velocity is too large for the time step";
+      if (comm.parallel()) throw AgreedError(msg.str());
+      throw FatalError(msg.str());
+    }
     // Keep the buffer `layers` deep: a copy of the rear layer l0 behind it,
     // with ids after every rank's (each rank's copies after the ranks' before it).
     while (deepest + l0_ <= layers() * l0_ * (1 + 1e-9)) {
