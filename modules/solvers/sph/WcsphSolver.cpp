@@ -381,6 +381,12 @@ void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest
   std::size_t* off = out.offsets.data();
   const label* lj = list_.j.data();
   const std::size_t* loff = list_.offsets.data();
+  // Ghosts (a parallel run's, from index `ghosts` on) are another rank's to
+  // evaluate: a pair of two ghosts stays out of both lists, and a ghost
+  // fluid row keeps only what it gives an owned boundary row (its own
+  // entries are all ghosts in the half list, above its index).
+  const std::size_t ghosts = ownedCount();
+  const auto keep = [ghosts](std::size_t i, std::size_t j) { return i < ghosts || j < ghosts; };
   // The first entry of fluid row i that the row takes (the rows ascend).
   const auto first = [&](std::size_t i) {
     return above
@@ -399,14 +405,14 @@ void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest
       if (!needs[i]) continue;
       for (std::size_t k = loff[i]; k < loff[i + 1]; ++k) {
         const label j = lj[k];
-        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i)) ++mine[j];
+        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i) && keep(i, static_cast<std::size_t>(j))) ++mine[j];
       }
     }
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if (needs[i]) {
-        off[i + 1] = loff[i + 1] - first(i);
+        off[i + 1] = i < ghosts ? loff[i + 1] - first(i) : 0;
       } else {
         std::size_t run = 0;
         for (std::size_t q = 0; q < n; ++q) {
@@ -427,10 +433,11 @@ void WcsphSolver::transposeRows(PairIndex& out, bool above, std::size_t& longest
     label* oj = out.j.data();
     for (std::size_t i = r0; i < r1; ++i) {
       if (!needs[i]) continue;
-      std::copy(lj + first(i), lj + loff[i + 1], oj + off[i]);
+      if (i < ghosts) std::copy(lj + first(i), lj + loff[i + 1], oj + off[i]);
       for (std::size_t k = loff[i]; k < loff[i + 1]; ++k) {
         const label j = lj[k];
-        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i)) oj[off[j] + mine[j]++] = static_cast<label>(i);
+        if (!needs[j] && (!above || static_cast<std::size_t>(j) < i) && keep(i, static_cast<std::size_t>(j)))
+          oj[off[j] + mine[j]++] = static_cast<label>(i);
       }
     }
   }
