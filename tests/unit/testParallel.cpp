@@ -30,10 +30,12 @@ using namespace Spume::test;
 
 namespace {
 
-// Root may run mpirun (CI runs as root); ranks beyond the cores allowed.
+// Root may run mpirun (CI runs as root); ranks beyond the cores allowed;
+// shared-memory messages copied through a buffer (cross-memory attach needs
+// ptrace rights a container may not give).
 const std::string mpiEnv =
     "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-    "OMP_NUM_THREADS=1";
+    "OMPI_MCA_btl_vader_single_copy_mechanism=none OMP_NUM_THREADS=1";
 
 RunResult serial(const std::string& args, const fs::path& c) {
   RunOptions o = RunOptions::limited(300);
