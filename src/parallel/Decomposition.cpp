@@ -18,10 +18,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 // Every field of a particle, in the fields' (name) order, which is the same
 // on every rank: a particle travels as one row of bytes.
-struct Column {
-  char* data;
-  std::size_t bytes;
-};
+using Column = Decomposition::Column;
 
 std::vector<Column> columns(ParticleSet& p) {
   std::vector<Column> c;
@@ -282,13 +279,20 @@ void Decomposition::appendGhosts(ParticleSet& p) {
   refreshGhosts(p);
 }
 
-void Decomposition::refreshGhosts(ParticleSet& p) {
+void Decomposition::refreshGhosts(ParticleSet& p) { refreshColumns(columns(p), p.size()); }
+
+void Decomposition::refreshArray(char* data, std::size_t size, std::size_t bytes) {
+  refreshColumns({{data, bytes}}, size);
+}
+
+// Each rank's send list packed column by column into rows, exchanged, and
+// the rows received written into the ghosts, rank after rank.
+void Decomposition::refreshColumns(const std::vector<Column>& c, std::size_t size) {
   const auto t0 = Clock::now();
-  if (p.size() != owned_ + ghosts_)
-    throw FatalError("Decomposition::refreshGhosts: " + std::to_string(p.size()) + " particles, expected " +
+  if (size != owned_ + ghosts_)
+    throw FatalError("Decomposition: ghosts refreshed in " + std::to_string(size) + " particles, expected " +
                      std::to_string(owned_ + ghosts_));
   const std::size_t ranks = static_cast<std::size_t>(comm_.size());
-  const auto c = columns(p);
   const std::size_t row = rowBytes(c);
   for (std::size_t r = 0; r < ranks; ++r) {
     pack(c, sendList_[r], send_[r]);
@@ -298,32 +302,12 @@ void Decomposition::refreshGhosts(ParticleSet& p) {
   std::size_t at = owned_;
   for (std::size_t r = 0; r < ranks; ++r) {
     if (recv_[r].size() != recvCount_[r] * row)
-      throw FatalError("Decomposition::refreshGhosts: rank " + std::to_string(r) + " sent " +
-                       std::to_string(recv_[r].size()) + " bytes, expected " + std::to_string(recvCount_[r] * row));
+      throw FatalError("Decomposition: rank " + std::to_string(r) + " sent " + std::to_string(recv_[r].size()) +
+                       " bytes of ghosts, expected " + std::to_string(recvCount_[r] * row));
     unpack(c, recv_[r], at);
     at += recvCount_[r];
   }
   ++refreshes_;
-  refreshSeconds_ += since(t0);
-}
-
-void Decomposition::refreshArray(char* data, std::size_t size, std::size_t bytes) {
-  const auto t0 = Clock::now();
-  if (size != owned_ + ghosts_)
-    throw FatalError("Decomposition::refresh: an array of " + std::to_string(size) + " values, expected " +
-                     std::to_string(owned_ + ghosts_));
-  const std::vector<Column> c{{data, bytes}};
-  const std::size_t ranks = static_cast<std::size_t>(comm_.size());
-  for (std::size_t r = 0; r < ranks; ++r) pack(c, sendList_[r], send_[r]);
-  comm_.exchange(send_, recv_);
-  std::size_t at = owned_;
-  for (std::size_t r = 0; r < ranks; ++r) {
-    if (recv_[r].size() != recvCount_[r] * bytes)
-      throw FatalError("Decomposition::refresh: rank " + std::to_string(r) + " sent " +
-                       std::to_string(recv_[r].size()) + " bytes, expected " + std::to_string(recvCount_[r] * bytes));
-    unpack(c, recv_[r], at);
-    at += recvCount_[r];
-  }
   refreshSeconds_ += since(t0);
 }
 

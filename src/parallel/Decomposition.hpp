@@ -89,6 +89,16 @@ class Decomposition {
 
  private:
   void refreshArray(char* data, std::size_t size, std::size_t bytes);
+
+ public:
+  // A field's values as bytes: its data and the size of one value.
+  struct Column {
+    char* data;
+    std::size_t bytes;
+  };
+
+ private:
+  void refreshColumns(const std::vector<Column>& c, std::size_t size);
   void partition(const ParticleSet& p);
   void moveToOwners(ParticleSet& p);
   double imbalance(const ParticleSet& p) const;

@@ -509,16 +509,23 @@ TEST(Parallel, FunctionObjectsWriteWhatASerialRunWrites) {
   }
 }
 
+namespace {
+// `what` in a run's output exactly once: an error every rank has is said by
+// the first rank alone.
+void expectOnce(const std::string& out, const std::string& what) {
+  const auto at = out.find(what);
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_EQ(at, out.rfind(what)) << out;
+}
+}  // namespace
+
 TEST(Parallel, ALinearSolverWithoutAParallelVersionIsRefused) {
   // mps with a linear solver of one process (cg)
   const fs::path m = generated("parallelMpsDamBreak2D", "mpsCg");
   setEntry(m / "system" / "solution", "    solver", "cg");
   const auto r = parallel(2, "", m);
   EXPECT_EQ(r.code, 1) << r.out;
-  const std::string what = "linear solver cg of system/solution does not solve a pressure equation spread";
-  EXPECT_NE(r.out.find(what), std::string::npos) << r.out;
-  // Said once, by the first rank.
-  EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
+  expectOnce(r.out, "linear solver cg of system/solution does not solve a pressure equation spread");
   EXPECT_FALSE(fs::exists(m / "0.01"));
 }
 
@@ -529,31 +536,38 @@ TEST(Parallel, ADivergingRunStopsEveryRankWithOneMessage) {
   setEntry(c / "constant" / "physicalProperties", "maxVelocity", "0.05");
   const auto r = parallel(2, "", c);
   EXPECT_EQ(r.code, 1) << r.out;
-  const std::string what = "over maxDensityVariation";
-  ASSERT_NE(r.out.find(what), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find(what), r.out.rfind(what)) << r.out;
+  expectOnce(r.out, "over maxDensityVariation");
   const auto times = listTimeDirectories(c);
   ASSERT_FALSE(times.empty());
   EXPECT_NO_THROW(readTimeDirectory(c / times.back().name));
 }
 
-// A rank killed mid-run stops the others (mpirun ends the job: no hang), and
-// the last complete time directory reads back.
-TEST(Parallel, AKilledRankStopsTheRunAndLeavesTheWrittenTimesReadable) {
-  const fs::path c = generated("parallelDamBreak2D", "killed");
+namespace {
+// mpirun -np 2 on the case in the background; once its time directory 0.03
+// is written, `signal` (a shell line; $m is mpirun's pid) is sent. The exit
+// code of mpirun is left in <case>/code; the shell's own exit status (124
+// when the time limit ends it: a hang) is returned.
+int runAndSignal(const fs::path& c, const std::string& signal) {
   const std::string run = "mpirun -np 2 --oversubscribe " + bin + "spumeRun -parallel -case " + c.string();
   {
-    std::ofstream script(c / "kill.sh");
+    std::ofstream script(c / "signal.sh");
     script << "cd " << c.string() << "\n"
            << mpiEnv << " SPUME_PLUGIN_PATH=" << pluginDir << " " << run << " > log.out 2>&1 &\n"
            << "m=$!\n"
            << "for i in $(seq 600); do [ -d 0.03 ] && break; sleep 0.1; done\n"
-           << "pkill -9 -n -f 'spumeRun -parallel -case " << c.string() << "'\n"
+           << signal << "\n"
            << "wait $m\necho $? > code\n";
   }
-  const int status = std::system(("timeout -k 5 120 sh " + (c / "kill.sh").string()).c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 124) << "the run hung";
+  const int status = std::system(("timeout -k 5 120 sh " + (c / "signal.sh").string()).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+}  // namespace
+
+// A rank killed mid-run stops the others (mpirun ends the job: no hang), and
+// the last complete time directory reads back.
+TEST(Parallel, AKilledRankStopsTheRunAndLeavesTheWrittenTimesReadable) {
+  const fs::path c = generated("parallelDamBreak2D", "killed");
+  EXPECT_NE(runAndSignal(c, "pkill -9 -n -f 'spumeRun -parallel -case " + c.string() + "'"), 124) << "the run hung";
   const std::string code = slurp(c / "code");
   ASSERT_FALSE(code.empty()) << slurp(c / "log.out");
   EXPECT_NE(std::stoi(code), 0) << slurp(c / "log.out");
@@ -568,19 +582,7 @@ TEST(Parallel, AKilledRankStopsTheRunAndLeavesTheWrittenTimesReadable) {
 TEST(Parallel, SigUsr1ToMpirunWritesThePresentStateAndStops) {
   const fs::path c = generated("parallelDamBreak2D", "usr1");
   setEntry(c / "system" / "controlDict", "endTime", "5");
-  const std::string run = "mpirun -np 2 --oversubscribe " + bin + "spumeRun -parallel -case " + c.string();
-  {
-    std::ofstream script(c / "usr1.sh");
-    script << "cd " << c.string() << "\n"
-           << mpiEnv << " SPUME_PLUGIN_PATH=" << pluginDir << " " << run << " > log.out 2>&1 &\n"
-           << "m=$!\n"
-           << "for i in $(seq 600); do [ -d 0.03 ] && break; sleep 0.1; done\n"
-           << "kill -USR1 $m\n"
-           << "wait $m\necho $? > code\n";
-  }
-  const int status = std::system(("timeout -k 5 120 sh " + (c / "usr1.sh").string()).c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_NE(WEXITSTATUS(status), 124) << "the run hung";
+  EXPECT_NE(runAndSignal(c, "kill -USR1 $m"), 124) << "the run hung";
   const std::string code = slurp(c / "code");
   ASSERT_FALSE(code.empty()) << slurp(c / "log.out");
   EXPECT_EQ(std::stoi(code), 128 + 10) << slurp(c / "log.out");

@@ -124,6 +124,74 @@ void BoomerAmg::configure(HYPRE_Solver amg) const {
   HYPRE_BoomerAMGSetPMaxElmts(amg, maxElements_);
 }
 
+// The IJ matrix of rows [lo, lo + n) over comm from the arrays ncols_,
+// rowIndex_, colIndex_, values_ and the sizes of its diagonal (this rank's
+// columns) and off-diagonal blocks: sized exactly, hypre assembles without
+// its row-by-row auxiliary matrix (a third of the copy's time, though the
+// setup then takes part of it back).
+HYPRE_ParCSRMatrix BoomerAmg::assemble(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_Int n, HYPRE_IJMatrix& ij) {
+  hypreCheck(HYPRE_IJMatrixCreate(comm, lo, lo + n - 1, lo, lo + n - 1, &ij), "IJMatrixCreate");
+  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
+  HYPRE_IJMatrixSetDiagOffdSizes(ij, diagCols_.data(), offdCols_.data());
+  HYPRE_IJMatrixInitialize(ij);
+  hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
+             "IJMatrixSetValues");
+  hypreCheck(HYPRE_IJMatrixAssemble(ij), "IJMatrixAssemble");
+  HYPRE_ParCSRMatrix par = nullptr;
+  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&par));
+  return par;
+}
+
+HYPRE_ParVector BoomerAmg::vector(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_Int n, const double* v, HYPRE_IJVector& out) {
+  hypreCheck(HYPRE_IJVectorCreate(comm, lo, lo + n - 1, &out), "IJVectorCreate");
+  HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(out);
+  HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v);
+  HYPRE_IJVectorAssemble(out);
+  HYPRE_ParVector par = nullptr;
+  HYPRE_IJVectorGetObject(out, reinterpret_cast<void**>(&par));
+  return par;
+}
+
+// PCG over comm with one V-cycle of the kept hierarchy a step; with
+// `rebuild`, a new hierarchy from A first, which keeps ij (set null here:
+// hypre's hierarchy points into it). The iterations taken.
+HYPRE_Int BoomerAmg::pcg(MPI_Comm comm, HYPRE_IJMatrix& ij, HYPRE_ParCSRMatrix A, HYPRE_ParVector b, HYPRE_ParVector x,
+                         bool rebuild) {
+  HYPRE_Solver solver = nullptr;
+  HYPRE_ParCSRPCGCreate(comm, &solver);
+  HYPRE_PCGSetTol(solver, tolerance_);
+  HYPRE_PCGSetAbsoluteTol(solver, 0.0);
+  HYPRE_PCGSetMaxIter(solver, maxIter_);
+  HYPRE_PCGSetTwoNorm(solver, 1);
+  HYPRE_PCGSetPrintLevel(solver, 0);
+  if (rebuild) {
+    freeHierarchy();
+    HYPRE_BoomerAMGCreate(&amg_);
+    configure(amg_);
+    hypreCheck(HYPRE_BoomerAMGSetup(amg_, A, b, x), "BoomerAMGSetup");
+    setupMatrix_ = ij;
+    ij = nullptr;
+    solvesSinceSetup_ = 0;
+  }
+  ++solvesSinceSetup_;
+  // The hierarchy is set up already: PCG's own setup must not redo it.
+  const auto noSetup = [](HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) -> HYPRE_Int { return 0; };
+  HYPRE_PCGSetPrecond(solver, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(+noSetup), amg_);
+  HYPRE_ParCSRPCGSetup(solver, A, b, x);
+  const HYPRE_Int err = HYPRE_ParCSRPCGSolve(solver, A, b, x);
+  // Not converging within maxIter is an error code too: the caller judges it.
+  if (err && !HYPRE_CheckError(err, HYPRE_ERROR_CONV)) hypreCheck(err, "PCGSolve");
+  HYPRE_ClearAllErrors();
+  HYPRE_Int iterations = 0;
+  HYPRE_PCGGetNumIterations(solver, &iterations);
+  HYPRE_ParCSRPCGDestroy(solver);
+  return iterations;
+}
+
+// One process (MPI_COMM_SELF, so that a serial solve is local in any run):
+// every column is in the diagonal block.
 void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverPerformance& perf) {
   const HYPRE_Int n = static_cast<HYPRE_Int>(A.rows());
   // The IJ arrays, from the row-major matrix (compressed or not).
@@ -137,73 +205,24 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
     rowIndex_[static_cast<std::size_t>(i)] = i;
     HYPRE_Int count = 0;
     for (Matrix::InnerIterator it(A, i); it; ++it, ++count) {
-      colIndex_.push_back(static_cast<HYPRE_Int>(it.col()));
+      colIndex_.push_back(static_cast<HYPRE_BigInt>(it.col()));
       values_.push_back(it.value());
     }
     ncols_[static_cast<std::size_t>(i)] = count;
   }
-  HYPRE_IJMatrix ij = nullptr;
-  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij), "IJMatrixCreate");
-  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-  // One process: every column is in the diagonal block. Sizing both blocks
-  // exactly lets hypre assemble without its row-by-row auxiliary matrix (a
-  // third of the copy's time, though the setup then takes part of it back).
+  diagCols_ = ncols_;
   offdCols_.assign(static_cast<std::size_t>(n), 0);
-  HYPRE_IJMatrixSetDiagOffdSizes(ij, ncols_.data(), offdCols_.data());
-  HYPRE_IJMatrixInitialize(ij);
-  hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
-             "IJMatrixSetValues");
-  hypreCheck(HYPRE_IJMatrixAssemble(ij), "IJMatrixAssemble");
-  HYPRE_ParCSRMatrix parA = nullptr;
-  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
-
-  const auto vector = [&](const Vector& v, HYPRE_IJVector& out) {
-    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &out), "IJVectorCreate");
-    HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(out);
-    HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v.data());
-    HYPRE_IJVectorAssemble(out);
-    HYPRE_ParVector par = nullptr;
-    HYPRE_IJVectorGetObject(out, reinterpret_cast<void**>(&par));
-    return par;
-  };
+  HYPRE_IJMatrix ij = nullptr;
+  HYPRE_ParCSRMatrix parA = assemble(MPI_COMM_SELF, 0, n, ij);
   HYPRE_IJVector ijb = nullptr, ijx = nullptr;
-  HYPRE_ParVector parb = vector(b, ijb), parx = vector(x, ijx);
-
+  HYPRE_ParVector parb = vector(MPI_COMM_SELF, 0, n, b.data(), ijb), parx = vector(MPI_COMM_SELF, 0, n, x.data(), ijx);
   // A new hierarchy every setupEvery solves, or for a new size.
   const bool rebuild = !amg_ || distributed_ || n != rows_ || solvesSinceSetup_ >= setupEvery_;
-  HYPRE_Solver pcg = nullptr;
-  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg);
-  HYPRE_PCGSetTol(pcg, tolerance_);
-  HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
-  HYPRE_PCGSetMaxIter(pcg, maxIter_);
-  HYPRE_PCGSetTwoNorm(pcg, 1);
-  HYPRE_PCGSetPrintLevel(pcg, 0);
+  const HYPRE_Int iterations = pcg(MPI_COMM_SELF, ij, parA, parb, parx, rebuild);
   if (rebuild) {
-    freeHierarchy();
-    HYPRE_BoomerAMGCreate(&amg_);
-    configure(amg_);
-    hypreCheck(HYPRE_BoomerAMGSetup(amg_, parA, parb, parx), "BoomerAMGSetup");
-    setupMatrix_ = ij;
-    ij = nullptr;  // kept: the hierarchy refers to it
     rows_ = n;
     distributed_ = false;
-    solvesSinceSetup_ = 0;
   }
-  ++solvesSinceSetup_;
-  // The hierarchy is set up already: PCG's own setup must not redo it.
-  const auto noSetup = [](HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) -> HYPRE_Int { return 0; };
-  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(+noSetup), amg_);
-  HYPRE_ParCSRPCGSetup(pcg, parA, parb, parx);
-  const HYPRE_Int err = HYPRE_ParCSRPCGSolve(pcg, parA, parb, parx);
-  // Not converging within maxIter is an error code too: the caller judges it.
-  if (err && !HYPRE_CheckError(err, HYPRE_ERROR_CONV)) hypreCheck(err, "PCGSolve");
-  HYPRE_ClearAllErrors();
-  HYPRE_Int iterations = 0;
-  HYPRE_PCGGetNumIterations(pcg, &iterations);
-  HYPRE_ParCSRPCGDestroy(pcg);
-
   HYPRE_IJVectorGetValues(ijx, n, rowIndex_.data(), x.data());
   HYPRE_IJVectorDestroy(ijb);
   HYPRE_IJVectorDestroy(ijx);
@@ -213,9 +232,8 @@ void BoomerAmg::solveSystem(const Matrix& A, const Vector& b, Vector& x, SolverP
   perf.converged = perf.finalResidual <= tolerance_;
 }
 
-// The rows of this rank in hypre's IJ form with global columns, the
-// diagonal block (this rank's columns) and the off-diagonal one sized; the
-// same PCG with a BoomerAMG V-cycle as the serial solve, over all ranks.
+// The rows of this rank with global columns over MPI_COMM_WORLD; the same
+// PCG with a BoomerAMG V-cycle as the serial solve, over all ranks.
 void BoomerAmg::solveDistributedSystem(const DistributedMatrix& A, const Vector& b, Vector& x,
                                        SolverPerformance& perf) {
   const HYPRE_Int n = static_cast<HYPRE_Int>(A.rows());
@@ -237,27 +255,11 @@ void BoomerAmg::solveDistributedSystem(const DistributedMatrix& A, const Vector&
     }
   }
   HYPRE_IJMatrix ij = nullptr;
-  hypreCheck(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, lo, hi, lo, hi, &ij), "IJMatrixCreate");
-  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-  HYPRE_IJMatrixSetDiagOffdSizes(ij, diagCols_.data(), offdCols_.data());
-  HYPRE_IJMatrixInitialize(ij);
-  hypreCheck(HYPRE_IJMatrixSetValues(ij, n, ncols_.data(), rowIndex_.data(), colIndex_.data(), values_.data()),
-             "IJMatrixSetValues");
-  hypreCheck(HYPRE_IJMatrixAssemble(ij), "IJMatrixAssemble");
-  HYPRE_ParCSRMatrix parA = nullptr;
-  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&parA));
-  const auto vector = [&](const Vector& v, HYPRE_IJVector& out) {
-    hypreCheck(HYPRE_IJVectorCreate(MPI_COMM_WORLD, lo, hi, &out), "IJVectorCreate");
-    HYPRE_IJVectorSetObjectType(out, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(out);
-    HYPRE_IJVectorSetValues(out, n, rowIndex_.data(), v.data());
-    HYPRE_IJVectorAssemble(out);
-    HYPRE_ParVector par = nullptr;
-    HYPRE_IJVectorGetObject(out, reinterpret_cast<void**>(&par));
-    return par;
-  };
+  HYPRE_ParCSRMatrix parA = assemble(MPI_COMM_WORLD, lo, n, ij);
   HYPRE_IJVector ijb = nullptr, ijx = nullptr, ijr = nullptr;
-  HYPRE_ParVector parb = vector(b, ijb), parx = vector(x, ijx), parr = vector(b, ijr);
+  HYPRE_ParVector parb = vector(MPI_COMM_WORLD, lo, n, b.data(), ijb);
+  HYPRE_ParVector parx = vector(MPI_COMM_WORLD, lo, n, x.data(), ijx);
+  HYPRE_ParVector parr = vector(MPI_COMM_WORLD, lo, n, b.data(), ijr);
   // |b - A x| / |b| over all ranks, with hypre's product.
   const auto residual = [&](double bb) {
     HYPRE_ParVectorCopy(parb, parr);
@@ -288,36 +290,12 @@ void BoomerAmg::solveDistributedSystem(const DistributedMatrix& A, const Vector&
   // A new hierarchy every setupEvery solves, or when some rank's rows changed.
   const bool changed = !amg_ || !distributed_ || n != rows_ || lo != first_;
   const bool rebuild = Communicator::world().any(changed) || solvesSinceSetup_ >= setupEvery_;
-  HYPRE_Solver pcg = nullptr;
-  HYPRE_ParCSRPCGCreate(MPI_COMM_WORLD, &pcg);
-  HYPRE_PCGSetTol(pcg, tolerance_);
-  HYPRE_PCGSetAbsoluteTol(pcg, 0.0);
-  HYPRE_PCGSetMaxIter(pcg, maxIter_);
-  HYPRE_PCGSetTwoNorm(pcg, 1);
-  HYPRE_PCGSetPrintLevel(pcg, 0);
+  const HYPRE_Int iterations = pcg(MPI_COMM_WORLD, ij, parA, parb, parx, rebuild);
   if (rebuild) {
-    freeHierarchy();
-    HYPRE_BoomerAMGCreate(&amg_);
-    configure(amg_);
-    hypreCheck(HYPRE_BoomerAMGSetup(amg_, parA, parb, parx), "BoomerAMGSetup");
-    setupMatrix_ = ij;
-    ij = nullptr;
     rows_ = n;
     first_ = lo;
     distributed_ = true;
-    solvesSinceSetup_ = 0;
   }
-  ++solvesSinceSetup_;
-  const auto noSetup = [](HYPRE_Solver, HYPRE_Matrix, HYPRE_Vector, HYPRE_Vector) -> HYPRE_Int { return 0; };
-  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(+noSetup), amg_);
-  HYPRE_ParCSRPCGSetup(pcg, parA, parb, parx);
-  const HYPRE_Int err = HYPRE_ParCSRPCGSolve(pcg, parA, parb, parx);
-  if (err && !HYPRE_CheckError(err, HYPRE_ERROR_CONV)) hypreCheck(err, "PCGSolve");
-  HYPRE_ClearAllErrors();
-  HYPRE_Int iterations = 0;
-  HYPRE_PCGGetNumIterations(pcg, &iterations);
-  HYPRE_ParCSRPCGDestroy(pcg);
   HYPRE_IJVectorGetValues(ijx, n, rowIndex_.data(), x.data());
   perf.iterations = static_cast<int>(iterations);
   perf.finalResidual = residual(bb);

@@ -23,6 +23,7 @@
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
 
 #include <vector>
 
@@ -49,6 +50,10 @@ class BoomerAmg final : public LinearSolver {
  private:
   void freeHierarchy();
   void configure(HYPRE_Solver amg) const;
+  HYPRE_ParCSRMatrix assemble(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_Int n, HYPRE_IJMatrix& ij);
+  HYPRE_ParVector vector(MPI_Comm comm, HYPRE_BigInt lo, HYPRE_Int n, const double* v, HYPRE_IJVector& out);
+  HYPRE_Int pcg(MPI_Comm comm, HYPRE_IJMatrix& ij, HYPRE_ParCSRMatrix A, HYPRE_ParVector b, HYPRE_ParVector x,
+                bool rebuild);
 
   double strongThreshold_;
   int coarsening_, interpolation_, smoother_, aggressiveLevels_, maxElements_, setupEvery_;
