@@ -149,6 +149,25 @@ TEST(Parallel, DamBreakAgreesWithTheSerialRunOnOneTwoAndFourRanks) {
   }
 }
 
+// In 3D: the coarse wcsph dam break (a/5), 200 steps on 2 and 3 ranks.
+TEST(Parallel, DamBreak3DAgreesWithTheSerialRun) {
+  const fs::path s = generated("sphDamBreak3D", "serial3D");
+  ASSERT_EQ(serial("-steps 200", s).code, 0);
+  const auto end = listTimeDirectories(s).back();
+  const ParticleSet reference = readTimeDirectory(s / end.name);
+  for (const int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const fs::path c = generated("sphDamBreak3D", "ranks3D" + std::to_string(ranks));
+    const auto r = parallel(ranks, "-steps 200", c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto written = listTimeDirectories(c).back();
+    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
+    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
+    std::cout << "3D, " << ranks << " ranks: largest separation " << d / tankLength << " tank lengths\n";
+    EXPECT_LT(d, 1e-9 * tankLength);
+  }
+}
+
 // The surge front to T = 3 (t = 0.162 s) on 2 ranks within 0.5 % of the
 // serial run's, at every T.
 TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {

@@ -219,32 +219,40 @@ void MpsBase::updateNeighbours() {
   interactions_ = 0;
   ctx_.dt = case_.time().deltaT();
   ctx_.time = case_.time().value();
-  if (dd_) {
-    // The particles hold no ghosts between steps. When some particle may
-    // leave the halo's reach within this step (the prediction and the
-    // correction, each about |u|max dt), they migrate and the halo is built
-    // anew; the ghosts then join for the step. (No reordering: a migration
-    // appends the particles that arrive.)
-    ParticleSet& p = case_.particles();
-    PhaseTimer::Scope scope(timer_, "halo");
-    const scalar reserve = 2 * dd_->comm().max(maxFluidSpeed()) * ctx_.dt;
-    if (dd_->rebuildDue(p, reserve)) {
-      dd_->migrate(p);
-      dd_->buildHalo(p);
-    }
-    dd_->appendGhosts(p);
-  }
-  searchAndWeigh();
-  if (!dd_ && case_.time().timeIndex() % reorderInterval_ == 1) {
-    // Sort the particles by cell, keeping the types grouped as the reader
-    // gives them (so a restart sees the same order), for cache locality and
-    // the neighbour search's fast path; then search again in the new order.
+  // Every reorderInterval steps the particles are sorted by cell, keeping
+  // the types grouped as the reader gives them (so a restart sees the same
+  // order), for cache locality and the neighbour search's fast path.
+  const bool reorder = case_.time().timeIndex() % reorderInterval_ == 1;
+  const auto sortByCell = [&] {
     PhaseTimer::Scope scope(timer_, "reorder");
     std::vector<label> perm = search_.cellOrder();
     const auto& type = case_.particles().types();
     std::stable_sort(perm.begin(), perm.end(), [&](label a, label b) { return type[a] < type[b]; });
     case_.particles().reorder(perm);
-    searchAndWeigh();
+  };
+  if (dd_) {
+    // The particles hold no ghosts between steps. When some particle may
+    // leave the halo's reach within this step (the prediction and the
+    // correction, each about |u|max dt), or a sort is due, they migrate (and
+    // are sorted, from a binning of the owned ones) and the halo is built
+    // anew; the ghosts then join for the step.
+    ParticleSet& p = case_.particles();
+    PhaseTimer::Scope scope(timer_, "halo");
+    const scalar reserve = 2 * dd_->comm().max(maxFluidSpeed()) * ctx_.dt;
+    if (reorder || dd_->rebuildDue(p, reserve)) {
+      dd_->migrate(p);
+      if (reorder) {
+        search_.build(p.positions(), list_, std::vector<unsigned char>(p.size(), 0));
+        sortByCell();
+      }
+      dd_->buildHalo(p);
+    }
+    dd_->appendGhosts(p);
+  }
+  searchAndWeigh();
+  if (!dd_ && reorder) {
+    sortByCell();
+    searchAndWeigh();  // in the new order
   }
   nStart_ = case_.particles().field<scalar>("n");
   ctx_.nStart = &nStart_;
