@@ -368,6 +368,27 @@ TEST(Parallel, MpsDamBreakAgreesWithTheSerialRun) {
   }
 }
 
+// mps in 3D (the tutorial's 25.6 k particles): 20 steps on 2 ranks within
+// five times the serial run's own move between tolerance 1e-6 and 1e-8.
+TEST(Parallel, Mps3DAgreesWithTheSerialRun) {
+  std::vector<fs::path> c;
+  for (const std::string name : {"mps3DSerial", "mps3DTight", "mps3D2"})
+    c.push_back(generated("parallelMpsDamBreak3D", name));
+  setEntry(c[1] / "system" / "solution", "    tolerance", "1e-8");
+  ASSERT_EQ(serial("-steps 20", c[0]).code, 0);
+  ASSERT_EQ(serial("-steps 20", c[1]).code, 0);
+  const auto r = parallel(2, "-steps 20", c[2]);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto last = [](const fs::path& d) { return readTimeDirectory(d / listTimeDirectories(d).back().name); };
+  const ParticleSet reference = last(c[0]);
+  const scalar byTolerance = largestSeparation(reference, last(c[1]));
+  const scalar d = largestSeparation(reference, last(c[2]));
+  std::cout << "mps 3D: 2 ranks " << d / tankLength << ", serial 1e-8 against 1e-6 " << byTolerance / tankLength
+            << " tank lengths\n";
+  EXPECT_GT(byTolerance, 0.0);
+  EXPECT_LT(d, 5 * byTolerance);
+}
+
 // explicitMps: every operator local, so 300 steps on 2 and 3 ranks end
 // where the serial run does up to rounding.
 TEST(Parallel, ExplicitMpsAgreesWithTheSerialRun) {
