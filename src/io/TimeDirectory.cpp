@@ -207,10 +207,7 @@ std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::
   } catch (const FatalError& e) {
     problem = e.what();
   }
-  if (const std::string first = comm.firstMessage(problem); !first.empty()) {
-    if (pieces) throw AgreedError(first);
-    throw FatalError(first);
-  }
+  comm.throwFirst(problem);
   // A set is written when some rank has a particle of it (every rank then
   // writes its piece, empty or not).
   std::vector<double> total(rows.size());
@@ -225,14 +222,13 @@ std::vector<std::string> writeTimeDirectory(const fs::path& caseDir, const std::
   // files into it, and the first rank puts it in place once all have: a
   // directory with a time for a name is always complete.
   const auto agree = [&](const std::string& mine) {
-    const std::string first = comm.firstMessage(mine);
-    if (first.empty()) return;
-    if (comm.master()) {
+    try {
+      comm.throwFirst(mine);
+    } catch (const FatalError&) {
       std::error_code ec;
-      fs::remove_all(tmp, ec);
+      if (comm.master()) fs::remove_all(tmp, ec);
+      throw;
     }
-    if (pieces) throw AgreedError(first);
-    throw FatalError(first);
   };
   std::string failed;
   if (comm.master()) {

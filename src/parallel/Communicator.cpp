@@ -21,6 +21,13 @@ void Communicator::abort(int code) const {
   std::_Exit(code);
 }
 
+void Communicator::throwFirst(const std::string& mine) const {
+  const std::string first = firstMessage(mine);
+  if (first.empty()) return;
+  if (parallel()) throw AgreedError(first);
+  throw FatalError(first);
+}
+
 Communicator& Communicator::world() { return *current(); }
 
 void Communicator::useParallel(int* argc, char*** argv) {

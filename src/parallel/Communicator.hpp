@@ -8,7 +8,7 @@
 // Every operation here is collective: each rank calls it, in the same order.
 // A rank that stops on an error of its own while the others wait in a
 // collective would hang the run, so an error that one rank finds (a
-// divergence, a bad particle) is agreed on first (anyFailed, firstMessage)
+// divergence, a bad particle) is agreed on first (any, throwFirst)
 // and thrown by every rank; one that cannot be agreed on aborts them all
 // (abort), as spumeRun does for an error that escapes the time loop.
 #include <cstdint>
@@ -57,6 +57,9 @@ class Communicator {
   virtual void broadcast(std::string&, int /*root*/ = 0) const {}
   // The message of the lowest rank that has one ("" if none has).
   virtual std::string firstMessage(const std::string& mine) const { return mine; }
+  // When some rank has a message, every rank throws the lowest rank's: an
+  // AgreedError in a parallel run, a FatalError in a serial one.
+  void throwFirst(const std::string& mine) const;
   // Personalised exchange: send[r] goes to rank r, recv[r] comes from rank r
   // (both of size() entries; a rank's own entry is copied).
   virtual void exchange(const std::vector<std::vector<char>>& send, std::vector<std::vector<char>>& recv) const {

@@ -24,10 +24,7 @@ CaseLock::CaseLock(const std::filesystem::path& caseDir, const std::string& appl
       problem = e.what();
     }
   }
-  if (const std::string first = comm.firstMessage(problem); !first.empty()) {
-    if (comm.parallel()) throw AgreedError(first);
-    throw FatalError(first);
-  }
+  comm.throwFirst(problem);
 }
 
 void CaseLock::take(const std::filesystem::path& caseDir, const std::string& application) {

@@ -258,10 +258,7 @@ void Runner::applyDomain() {
     }
   }
   const Communicator& comm = Communicator::world();
-  if (const std::string first = comm.firstMessage(outside); !first.empty()) {
-    if (comm.parallel()) throw AgreedError(first);
-    throw FatalError(first);
-  }
+  comm.throwFirst(outside);
   const std::int64_t removed = comm.sum(static_cast<std::int64_t>(p.size() - keep.size()));
   if (removed == 0) return;
   case_.log() << "Removed " << removed << " particles that left the domain\n";
@@ -310,7 +307,7 @@ void Runner::checkState() const {
           << comm.rank() << ") is not finite";
       mine = msg.str();
     }
-    if (const std::string first = comm.firstMessage(mine); !first.empty()) throw AgreedError(first);
+    comm.throwFirst(mine);
     return;
   }
   if (!bad) return;

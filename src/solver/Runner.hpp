@@ -56,7 +56,7 @@ class Runner {
   void applyDomain();
   void applyBoundaries();
   Case case_;
-  CaseLock lock_;  // after case_: the case's directory is checked first
+  CaseLock lock_;                                 // after case_: the case's directory is checked first
   std::unique_ptr<Decomposition> decomposition_;  // a parallel run's (null: serial)
   std::unique_ptr<ParticleSolver> solver_;
   std::vector<std::unique_ptr<FunctionObject>> functions_;

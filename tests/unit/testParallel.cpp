@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -103,6 +104,34 @@ double interpolate(const std::vector<std::array<double, 2>>& rows, double T) {
 
 const scalar tankLength = 0.3429;  // tests/cases/parallelDamBreak2D
 
+// Runs `source` serially and on each number of `ranks` with the same
+// arguments (after `prepare` on each copy), and expects every parallel run
+// to end at the serial run's time, its particles within `tolerance` (m) of
+// the serial ones by id; prints each separation over `length`.
+void expectAgreement(const std::string& source, const std::string& args, std::initializer_list<int> ranks,
+                     scalar tolerance, scalar length, const std::function<void(const fs::path&)>& prepare = {}) {
+  const auto made = [&](const std::string& name) {
+    const fs::path c = generated(source, name);
+    if (prepare) prepare(c);
+    return c;
+  };
+  const fs::path s = made(source + "Serial");
+  ASSERT_EQ(serial(args, s).code, 0);
+  const auto end = listTimeDirectories(s).back();
+  const ParticleSet reference = readTimeDirectory(s / end.name);
+  for (const int n : ranks) {
+    SCOPED_TRACE(source + ", " + std::to_string(n) + " ranks");
+    const fs::path c = made(source + std::to_string(n));
+    const auto r = parallel(n, args, c);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto written = listTimeDirectories(c).back();
+    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
+    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
+    std::cout << source << ", " << n << " ranks (" << args << "): largest separation " << d / length << "\n";
+    EXPECT_LT(d, tolerance);
+  }
+}
+
 }  // namespace
 
 // 200 steps on 1, 2 and 4 ranks end where the serial run does, to 1e-9 of
@@ -151,21 +180,7 @@ TEST(Parallel, DamBreakAgreesWithTheSerialRunOnOneTwoAndFourRanks) {
 
 // In 3D: the coarse wcsph dam break (a/5), 200 steps on 2 and 3 ranks.
 TEST(Parallel, DamBreak3DAgreesWithTheSerialRun) {
-  const fs::path s = generated("sphDamBreak3D", "serial3D");
-  ASSERT_EQ(serial("-steps 200", s).code, 0);
-  const auto end = listTimeDirectories(s).back();
-  const ParticleSet reference = readTimeDirectory(s / end.name);
-  for (const int ranks : {2, 3}) {
-    SCOPED_TRACE(std::to_string(ranks) + " ranks");
-    const fs::path c = generated("sphDamBreak3D", "ranks3D" + std::to_string(ranks));
-    const auto r = parallel(ranks, "-steps 200", c);
-    ASSERT_EQ(r.code, 0) << r.out;
-    const auto written = listTimeDirectories(c).back();
-    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
-    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
-    std::cout << "3D, " << ranks << " ranks: largest separation " << d / tankLength << " tank lengths\n";
-    EXPECT_LT(d, 1e-9 * tankLength);
-  }
+  expectAgreement("sphDamBreak3D", "-steps 200", {2, 3}, 1e-9 * tankLength, tankLength);
 }
 
 // The surge front to T = 3 (t = 0.162 s) on 2 ranks within 0.5 % of the
@@ -198,30 +213,10 @@ TEST(Parallel, DamBreakFrontAgreesWithTheSerialRunToT3) {
 // walls): 200 steps of the dam break on 2 and 3 ranks against serial; and
 // plane Poiseuille flow (adami plates, periodic along x).
 TEST(Parallel, AdamiWallsAgreeWithTheSerialRun) {
-  for (const std::string source : {"parallelDamBreak2D", "poiseuilleSph2D"}) {
-    SCOPED_TRACE(source);
-    const bool damBreak = source == "parallelDamBreak2D";
-    const scalar length = damBreak ? tankLength : 0.02;  // the tank; the plates' gap and period
-    std::vector<fs::path> cases;
-    for (const std::string name : {"Serial", "2", "3"}) {
-      cases.push_back(generated(source, "adami" + name));
-      if (damBreak) setEntry(cases.back() / "system" / "schemes", "boundary", "{ type adami; }");
-    }
-    ASSERT_EQ(serial("-steps 200", cases[0]).code, 0);
-    const auto end = listTimeDirectories(cases[0]).back();
-    const ParticleSet reference = readTimeDirectory(cases[0] / end.name);
-    for (const int ranks : {2, 3}) {
-      SCOPED_TRACE(std::to_string(ranks) + " ranks");
-      const fs::path c = cases[static_cast<std::size_t>(ranks - 1)];
-      const auto r = parallel(ranks, "-steps 200", c);
-      ASSERT_EQ(r.code, 0) << r.out;
-      const auto written = listTimeDirectories(c).back();
-      ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
-      const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
-      std::cout << source << " (adami), " << ranks << " ranks: largest separation " << d / length << "\n";
-      EXPECT_LT(d, 1e-9 * length);
-    }
-  }
+  expectAgreement("parallelDamBreak2D", "-steps 200", {2, 3}, 1e-9 * tankLength, tankLength,
+                  [](const fs::path& c) { setEntry(c / "system" / "schemes", "boundary", "{ type adami; }"); });
+  const scalar gap = 0.02;  // the plates' gap and the period
+  expectAgreement("poiseuilleSph2D", "-steps 200", {2, 3}, 1e-9 * gap, gap);
 }
 
 namespace {
@@ -392,22 +387,7 @@ TEST(Parallel, Mps3DAgreesWithTheSerialRun) {
 // explicitMps: every operator local, so 300 steps on 2 and 3 ranks end
 // where the serial run does up to rounding.
 TEST(Parallel, ExplicitMpsAgreesWithTheSerialRun) {
-  const fs::path s = generated("stabilityExplicitMps2D", "explicitSerial");
-  ASSERT_EQ(serial("-steps 300", s).code, 0);
-  const auto end = listTimeDirectories(s).back();
-  const ParticleSet reference = readTimeDirectory(s / end.name);
-  for (const int ranks : {2, 3}) {
-    SCOPED_TRACE(std::to_string(ranks) + " ranks");
-    const fs::path c = generated("stabilityExplicitMps2D", "explicit" + std::to_string(ranks));
-    const auto r = parallel(ranks, "-steps 300", c);
-    ASSERT_EQ(r.code, 0) << r.out;
-    const auto written = listTimeDirectories(c).back();
-    ASSERT_NEAR(written.time, end.time, 1e-9 * end.time) << written.name;
-    const scalar d = largestSeparation(reference, readTimeDirectory(c / written.name));
-    std::cout << "explicitMps, " << ranks << " ranks: largest separation from the serial run after 300 steps "
-              << d / tankLength << " tank lengths\n";
-    EXPECT_LT(d, 1e-9 * tankLength);
-  }
+  expectAgreement("stabilityExplicitMps2D", "-steps 300", {2, 3}, 1e-9 * tankLength, tankLength);
 }
 
 // 100 steps on 2 ranks, 100 more on 3 from the pieces, against 200 serial

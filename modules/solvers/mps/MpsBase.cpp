@@ -166,16 +166,18 @@ void MpsBase::checkDeltaT() const {
   // In parallel the fastest particle of all ranks; its rank names it.
   const scalar fastestOfAll = dd_ ? dd_->comm().max(umax) : umax;
   if (fastestOfAll * dt <= l0_) return;
-  if (dd_ && umax < fastestOfAll) throw AgreedError(dd_->comm().firstMessage(""));
-  const Vec3& x = p.positions()[fastest];
   std::ostringstream msg;
+  if (umax < fastestOfAll) {
+    Communicator::world().throwFirst("");  // another rank's particle
+    return;
+  }
+  const Vec3& x = p.positions()[fastest];
   msg << "MPS: deltaT " << dt << " exceeds the Courant limit at step " << time.timeIndex() << ", time " << time.value()
       << ": fluid particle " << p.ids()[fastest] << " at (" << x.x() << ' ' << x.y() << ' ' << x.z() << ") moves at "
       << umax << " m/s, u dt / l0 = " << umax * dt / l0_
       << " > 1 (Tokura eq. 2). Use adjustTimeStep yes with maxCourant <= 1, or deltaT <= "
       << time.maxCourant() * l0_ / umax;
-  if (dd_) throw AgreedError(dd_->comm().firstMessage(msg.str()));
-  throw FatalError(msg.str());
+  Communicator::world().throwFirst(msg.str());
 }
 
 void MpsBase::renumbered(const std::vector<label>&) {

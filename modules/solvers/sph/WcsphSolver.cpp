@@ -745,8 +745,7 @@ void WcsphSolver::checkDensity(scalar largest) {
           << 100 * maxDensityVariation_ << "%: the sound speed c0 = " << ctx_.c0
           << " m/s is too low for this flow (raise soundSpeed or maxVelocity), or the time step too large";
     }
-    if (!dd_) throw FatalError(msg.str());
-    throw AgreedError(dd_->comm().firstMessage(msg.str()));
+    Communicator::world().throwFirst(msg.str());
   }
   if (worst > 0.01 && !densityWarned_) {
     densityWarned_ = true;
