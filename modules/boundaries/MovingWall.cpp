@@ -18,7 +18,9 @@
 // Each step moves the particles rigidly from where the motion had them at
 // the step's start to where it has them at its end (exact for any step:
 // a rotation keeps every radius), and sets their velocity to the wall's
-// there, so the solvers' no-slip and continuity terms see the moving wall.
+// there, so the solvers' no-slip and continuity terms see the moving wall,
+// and their angular velocity (field Omega, geometry/NoSlipMirror.hpp), so
+// the no-slip mirror takes a turning wall's velocity at its surface.
 // The particles are found at the start of the run by position (the solid
 // moved back from the start time to time 0), so a restart finds the same
 // ones, and followed by id after that. The solid must hold no other wall at
@@ -28,6 +30,7 @@
 
 #include "dictionary/Keyword.hpp"
 #include "geometry/Motion.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "parallel/Communicator.hpp"
 #include "solver/BoundaryCondition.hpp"
 
@@ -48,6 +51,7 @@ class MovingWall final : public BoundaryCondition {
   void initialise(ParticleSet& p) override {
     const label fluid = p.typeIndex("fluid");
     auto& U = p.addField<Vec3>("U", Vec3::Zero());
+    auto& Omega = p.addField<Vec3>(bodyAngularVelocityField, Vec3::Zero());
     const scalar t = case_.time().value();
     const RigidTransform T = motion_->at(t);
     const Motion::VelocityField wall = motion_->velocityField(t);
@@ -59,6 +63,7 @@ class MovingWall final : public BoundaryCondition {
         if (carried_.size() <= static_cast<std::size_t>(id[i])) carried_.resize(id[i] + 1, 0);
         carried_[id[i]] = 1;
         U[i] = wall(x[i]);
+        Omega[i] = wall.W;
         ++count;
       }
     // A parallel run: every rank knows every carried id (a wall particle
@@ -86,6 +91,7 @@ class MovingWall final : public BoundaryCondition {
     const Motion::VelocityField wall = motion_->velocityField(t);
     auto& x = p.positions();
     auto& U = p.field<Vec3>("U");
+    auto& Omega = p.field<Vec3>(bodyAngularVelocityField);
     const auto& id = p.ids();
     Change c;
     const std::size_t n = p.size();
@@ -93,6 +99,7 @@ class MovingWall final : public BoundaryCondition {
       if (static_cast<std::size_t>(id[i]) < carried_.size() && carried_[id[i]]) {
         x[i] = to(from.inverse(x[i]));
         U[i] = wall(x[i]);
+        Omega[i] = wall.W;
         c.moved = true;
       }
     // On every rank: another rank's moving walls may be its ghosts.

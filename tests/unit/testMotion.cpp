@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "geometry/Motion.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "io/TimeTable.hpp"
 
 using namespace Spume;
@@ -156,3 +157,22 @@ TEST_F(Motions, BrokenTablesAreLocated) {
 }
 
 }  // namespace
+
+// The no-slip mirror of a turning wall (geometry/NoSlipMirror.hpp): fluid that turns with the wall as
+// one rigid body has no shear to continue, so a wall particle lends exactly its own velocity; fluid in
+// a linear shear about the mirror point is continued linearly through it.
+TEST(NoSlipMirror, FluidTurningWithItsWallSeesNoShear) {
+  const Vec3 V(0.1, -0.2, 0.05), W(0.3, -1.0, 2.5), c(0.01, 0.02, -0.03);
+  const auto body = [&](const Vec3& x) -> Vec3 { return V + W.cross(x - c); };
+  const Vec3 xw(0.02, -0.01, 0.005), toCentroid(0.003, 0.002, -0.001);
+  // Fluid in rigid motion: its kernel average is the body's velocity at its centroid.
+  const Vec3 mirrored = mirroredWallVelocity(body(xw), W, toCentroid, body(xw + toCentroid));
+  EXPECT_LT((mirrored - body(xw)).norm(), 1e-15);
+  // Fluid at the body's surface velocity plus a shear s: the wall particle gets the surface's
+  // velocity minus that shear, the linear profile through the mirror point.
+  const Vec3 shear(0.004, 0.001, 0);
+  const Vec3 surface = body(xw + toCentroid / 2);
+  EXPECT_LT((mirroredWallVelocity(body(xw), W, toCentroid, surface + shear) - (surface - shear)).norm(), 1e-15);
+  // A fixed wall: the plain reflection 2 u_w - ubar_f.
+  EXPECT_EQ(mirroredWallVelocity(Vec3::Zero(), Vec3::Zero(), toCentroid, shear), Vec3(-shear));
+}

@@ -54,10 +54,12 @@ TEST_P(TaylorCouette, TangentialVelocityIsTheAnalyticProfile) {
   const scalar l2 = std::sqrt(err2 / ref2);
   std::cout << GetParam() << ": " << n << " fluid particles, tangential velocity L2 error " << 100 * l2
             << " %, largest radial velocity " << radial / (omega * R1) << " omega R1\n";
-  // wcsph (gap / 20) meets the 3 % of the analytic profile. mps (gap / 10, the mirrored no-slip, the
-  // error-compensated source and the standard gradient) does not: 7.6 % here, with the middle of the
-  // gap 10-15 % slow; the bound guards what it reaches.
-  EXPECT_LT(l2, std::string(GetParam()).find("Mps") != std::string::npos ? 0.10 : 0.03) << GetParam();
+  // wcsph (gap / 20) meets the 3 % of the analytic profile (2.3 %). mps (gap / 10, the mirrored
+  // no-slip, the error-compensated source, the standard gradient and the collision model) does not:
+  // 5.1 % here, the profile within 4 % band by band but the closed gap's pressure bursting now and
+  // then (the fastest fluid at 4 times the rotor's speed near 0.22 s); the bound guards what it
+  // reaches. Without the rotor's spin in the mirror (the velocity of a point inside it) mps gives 8.9 %.
+  EXPECT_LT(l2, std::string(GetParam()).find("Mps") != std::string::npos ? 0.065 : 0.03) << GetParam();
   // The rotor's particles have turned rigidly: each at its starting radius, at the rotor's speed.
   std::map<globalId, Vec3> x0;
   for (std::size_t i = 0; i < start.size(); ++i) x0[start.ids()[i]] = start.positions()[i];

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dictionary/Keyword.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "models/PhysicalProperties.hpp"
 #include "particles/CoincidentParticles.hpp"
 #include "registry/selectModel.hpp"
@@ -270,6 +271,7 @@ void MpsBase::explicitStep() {
   const label fluid = ctx_.fluid;
   const std::size_t np = p.size();
   ctx_.Uk = &U;
+  ctx_.Omega = p.hasField(bodyAngularVelocityField) ? &p.field<Vec3>(bodyAngularVelocityField) : nullptr;
   // The forces first: their largest acceleration enters the body-force
   // limit of the next step (stableDeltaT).
   accel_.assign(np, Vec3::Zero());

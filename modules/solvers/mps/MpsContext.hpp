@@ -42,6 +42,9 @@ struct MpsContext {
   const std::vector<scalar>* nStart = nullptr;  // number density at the start of the step
   const std::vector<Vec3>* U = nullptr;         // predicted velocity u*
   const std::vector<Vec3>* Uk = nullptr;        // velocity u^k at the start of the step
+  // Angular velocity of the body each particle belongs to (walls in rigid
+  // motion, geometry/NoSlipMirror.hpp); null when the case has none.
+  const std::vector<Vec3>* Omega = nullptr;
 
   bool inPressureEquation(std::size_t i) const { return (*type)[i] != dummy; }
 };

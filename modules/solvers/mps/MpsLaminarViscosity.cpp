@@ -10,14 +10,17 @@
 //           layers. The fluid then slips: a steady Poiseuille profile 13-75 %
 //           too fast, a Taylor-Couette one 27 % off
 //           (tests/unit/testChannelFlows.cpp, testMovingWalls.cpp);
-//   mirror: 2 u_w - sum_f w_L u_f / sum_f w_L over its fluid neighbours f,
+//   mirror: 2 u_s - sum_f w_L u_f / sum_f w_L over its fluid neighbours f,
 //           the fluid's velocity reflected at the wall (as Adami, Hu & Adams
-//           2012 do for SPH), so that the sum sees the shear continued into
-//           the wall: 1 % and 8-16 % on the same flows. Not the default yet:
+//           2012 do for SPH; u_s the wall's velocity at the mirror point,
+//           geometry/NoSlipMirror.hpp), so that the sum sees the shear
+//           continued into the wall: 1 % and 5 % on the same flows. Not the
+//           default yet:
 //           on the hydrostatic tank (tutorials/mps/hydrostatic2D) its
 //           pressure noise is 7.9 % RMS of rho g H against 6.9 %, next to the
 //           verification's 8 %.
 #include "MpsOptions.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "dictionary/Keyword.hpp"
 
 namespace Spume {
@@ -64,21 +67,25 @@ class MpsLaminarViscosity final : public MpsViscosity {
     const auto& w = *c.wL;
     const auto& type = *c.type;
     const auto& U = *c.Uk;
+    const auto& x = *c.x;
     const label fluid = c.fluid, wall = c.wall;
     mirroredU_.assign(U.begin(), U.end());
     const std::size_t np = type.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i) {
       if (type[i] != wall) continue;
-      Vec3 sum = Vec3::Zero();
+      Vec3 sum = Vec3::Zero(), centroid = Vec3::Zero();
       scalar sumW = 0;
       for (std::size_t q = L.begin(i); q < L.end(i); ++q) {
         const label j = L.j[q];
         if (type[j] != fluid) continue;
         sum += w[q] * U[j];
+        centroid += w[q] * x[j];
         sumW += w[q];
       }
-      if (sumW > 0) mirroredU_[i] = 2 * U[i] - sum / sumW;
+      if (sumW == 0) continue;
+      const Vec3 Omega = c.Omega ? (*c.Omega)[i] : Vec3::Zero();
+      mirroredU_[i] = mirroredWallVelocity(U[i], Omega, centroid / sumW - x[i], sum / sumW);
     }
     return mirroredU_;
   }

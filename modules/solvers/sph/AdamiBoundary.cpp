@@ -4,13 +4,15 @@
 // correction (g - a_w); walls are fixed here, a_w = 0:
 //   p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
 // its density from the inverse equation of state, and for the viscous terms
-// the velocity 2 u_w - sum_f u_f W_wf / sum_f W_wf (no slip). The wall
+// the velocity 2 u_s - sum_f u_f W_wf / sum_f W_wf (no slip; u_s the wall's
+// velocity at the mirror point, geometry/NoSlipMirror.hpp). The wall
 // pressure is kept at or above the background pressure, so walls push the
 // fluid away and never pull it in (clamp not in the paper). In a thin film
 // the extrapolated pressure is zero and only the artificial viscosity against
 // the mirrored velocity keeps fluid out: fine at rest (hydrostatic2D), but in
 // a dam break films cross the floor (WcsphSolver.hpp); dynamic is the default.
 #include "SphOptions.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "SphPairLoop.hpp"
 
 namespace Spume {
@@ -24,7 +26,21 @@ struct AdamiTerm {
   scalar* rho;
   scalar* p;
   Vec3* Uv;
+  const Vec3* Omega;  // null without bodies in rigid motion
   bool wants(std::size_t i) const { return !c.isFluid(i); }
+  // sum_f W_wf (x_f - x_w): the mirror point of a turning wall
+  // (geometry/NoSlipMirror.hpp), zero for the others.
+  template <int D>
+  Vec3 toFluidCentroid(const SphRow& r) const {
+    if (!Omega || Omega[r.i].isZero()) return Vec3::Zero();
+    scalar sx = 0, sy = 0, sz = 0;
+    for (std::size_t q = 0; q < r.n; ++q) {
+      sx -= r.w[q] * r.dx[q];
+      sy -= r.w[q] * r.dy[q];
+      if constexpr (D == 3) sz -= r.w[q] * r.dz[q];
+    }
+    return {sx, sy, sz};
+  }
   bool needsW() const { return true; }
   template <int D>
   void row(const SphRow& r) {
@@ -48,7 +64,8 @@ struct AdamiTerm {
       const scalar pw = (sumP + c.g.dot(Vec3(rx, ry, rz))) / sumW;
       p[w] = pw > c.pb ? pw : c.pb;
       rho[w] = c.density(p[w]);
-      Uv[w] = 2 * Uw - Vec3(ux, uy, uz) / sumW;
+      Uv[w] = mirroredWallVelocity(Uw, Omega ? Omega[w] : Vec3::Zero(), toFluidCentroid<D>(r) / sumW,
+                                   Vec3(ux, uy, uz) / sumW);
     } else {
       p[w] = c.pb;
       rho[w] = c.rho0;
@@ -68,7 +85,7 @@ class AdamiBoundary final : public SphBoundary {
               std::vector<Vec3>& Uv) const override {
     // Boundary rows read fluid densities and pressures only, and write
     // boundary ones: no row reads what another writes.
-    AdamiTerm t{c, c.U->data()->data(), rho.data(), p.data(), Uv.data()};
+    AdamiTerm t{c, c.U->data()->data(), rho.data(), p.data(), Uv.data(), c.Omega ? c.Omega->data() : nullptr};
     forEachRow(c, t);
   }
 };

@@ -88,6 +88,9 @@ struct SphContext {
   const std::vector<Vec3>* Uv = nullptr;
   const std::vector<scalar>* rho = nullptr;
   const std::vector<scalar>* p = nullptr;
+  // Angular velocity of the body each particle belongs to (walls in rigid
+  // motion, geometry/NoSlipMirror.hpp); null when the case has none.
+  const std::vector<Vec3>* Omega = nullptr;
 
   bool isFluid(std::size_t i) const { return (*type)[i] == fluid; }
 

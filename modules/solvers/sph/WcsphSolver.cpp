@@ -10,6 +10,7 @@
 
 #include "SphPressureTerm.hpp"
 #include "dictionary/Keyword.hpp"
+#include "geometry/NoSlipMirror.hpp"
 #include "models/PhysicalProperties.hpp"
 #include "particles/CoincidentParticles.hpp"
 #include "registry/selectModel.hpp"
@@ -582,6 +583,7 @@ void WcsphSolver::bindContext() {
   ctx_.U = &p.field<Vec3>("U");
   ctx_.rho = &p.field<scalar>("rho");
   ctx_.p = &p.field<scalar>("p");
+  ctx_.Omega = p.hasField(bodyAngularVelocityField) ? &p.field<Vec3>(bodyAngularVelocityField) : nullptr;
   ctx_.Uv = own ? &p.field<Vec3>("U") : &Uv_;
 }
 
