@@ -267,6 +267,30 @@ TEST(Stability, EveryMpsSourceAtCourantHalfInviscidIsBoundedOrStops) {
   }
 }
 
+// The velocity-divergence sources need the collision model where the fluid
+// has a free surface (MpsSourceTerm::needsCollision): without it mps warns at
+// the start, naming system/schemes; the number-density source does not.
+TEST(Stability, MpsSourceThatNeedsCollisionWarnsWithoutIt) {
+  for (const char* source : {"numberDensity", "mixed", "higherOrder", "errorCompensated"}) {
+    SCOPED_TRACE(source);
+    const fs::path c = freshCase("stabilityMps2D", std::string("mpsNoCollision_") + source);
+    setEntryInFile(c / "system/schemes", "sourceTerm/type", source);
+    setEntryInFile(c / "system/schemes", "collision/coefficient", "0");
+    ASSERT_EQ(run("spumeGen", c).code, 0);
+    RunOptions o;
+    o.mergeStderr = true;
+    o.timeLimit = 60;
+    const RunResult r = runInCase(bin + "spumeRun -steps 2", c, o);
+    ASSERT_EQ(r.code, 0) << tail(r.out);
+    const bool warned = r.out.find("without the collision model") != std::string::npos;
+    EXPECT_EQ(warned, std::string(source) != "numberDensity") << tail(r.out);
+    if (warned) {
+      EXPECT_NE(r.out.find((c / "system" / "schemes").string()), std::string::npos) << tail(r.out);
+    }
+    fs::remove_all(c);
+  }
+}
+
 // Two fluid particles at the same place in the initial state: MPS cannot
 // part them (no direction, capped weight) and refuses the state, naming both.
 TEST(Stability, MpsCoincidentParticlesStop) {
