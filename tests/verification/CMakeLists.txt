@@ -8,11 +8,12 @@ target_compile_definitions(verifyDamBreak PRIVATE
   SPUME_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # a/20 is short enough for CI (wcsph: under 20 s at one thread); a/40 and
-# a/80 are long (wcsph a/80: several minutes at 2 threads).
+# a/80 are long (wcsph a/80: several minutes at 2 threads). Both methods'
+# wall-probe noise within 10 % of rho g 2a as well (issue 16).
 foreach(method mps wcsph)
   foreach(res 20 40 80)
     set(name ${method}DamBreak2D.aOver${res})
-    add_test(NAME ${name} COMMAND verifyDamBreak ${method} ${res})
+    add_test(NAME ${name} COMMAND verifyDamBreak ${method} ${res} -noiseLimit 0.1)
     set_tests_properties(${name} PROPERTIES
       ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE;SPUME_PLUGIN_PATH=${SPUME_PLUGIN_BUILD_DIR}"
       RUN_SERIAL TRUE TIMEOUT 3600)
@@ -59,9 +60,12 @@ set_tests_properties(mpsHydrostatic2D.amg mpsDamBreak2D.aOver20.amg PROPERTIES
 # mps with the mixed source (Tanaka & Masunaga 2010, velocity divergence plus
 # a weighted number-density error) in place of the tutorials' numberDensity:
 # the tank held for 8 s (about 30 s at one thread) and the dam break past the
-# far-wall impact to T = 8 (t = 0.432 s), under the same criteria.
+# far-wall impact to T = 8 (t = 0.432 s), under the same criteria, without the
+# dam-break tutorial's compressibility (beside a velocity-divergence source the
+# fluid at rest would stand compressed by alpha p / gamma: 45 % here).
 add_test(NAME mpsHydrostatic2D.mixed COMMAND verifyHydrostatic mps -source mixed -endTime 8)
-add_test(NAME mpsDamBreak2D.aOver20.mixed COMMAND verifyDamBreak mps 20 -source mixed -endTime 0.432)
+add_test(NAME mpsDamBreak2D.aOver20.mixed
+         COMMAND verifyDamBreak mps 20 -source mixed -compressibility 0 -endTime 0.432)
 # higherOrder and errorCompensated with gamma 0.01 of the same number-density
 # term (as published, gamma 0, they drift: see their headers); the
 # errorCompensated tank is long (its worst frame, 7.9 %, sits at the limit).
@@ -69,9 +73,9 @@ add_test(NAME mpsHydrostatic2D.higherOrder COMMAND verifyHydrostatic mps -source
 add_test(NAME mpsHydrostatic2D.errorCompensated
          COMMAND verifyHydrostatic mps -source errorCompensated -gamma 0.01 -endTime 8)
 add_test(NAME mpsDamBreak2D.aOver20.higherOrder
-         COMMAND verifyDamBreak mps 20 -source higherOrder -gamma 0.01 -endTime 0.432)
+         COMMAND verifyDamBreak mps 20 -source higherOrder -gamma 0.01 -compressibility 0 -endTime 0.432)
 add_test(NAME mpsDamBreak2D.aOver20.errorCompensated
-         COMMAND verifyDamBreak mps 20 -source errorCompensated -gamma 0.01 -endTime 0.432)
+         COMMAND verifyDamBreak mps 20 -source errorCompensated -gamma 0.01 -compressibility 0 -endTime 0.432)
 set_tests_properties(mpsHydrostatic2D.mixed mpsDamBreak2D.aOver20.mixed mpsHydrostatic2D.higherOrder
   mpsHydrostatic2D.errorCompensated mpsDamBreak2D.aOver20.higherOrder mpsDamBreak2D.aOver20.errorCompensated
   PROPERTIES

@@ -15,7 +15,8 @@
 // dt, time per step, wall time, the errors above and the pressure noise at
 // the wallProbe probe of the tutorial (RMS of p minus its centred moving
 // average over noiseWindow, over rho g 2a: what a wall gauge would see as
-// scatter about the smooth signal).
+// scatter about the smooth signal). With -noiseLimit X that noise must be
+// within X as well (issue 16: below 10 % for mps at a/40 and a/80).
 #include <unistd.h>
 
 #include <algorithm>
@@ -103,7 +104,9 @@ int main(int argc, char** argv) {
       "  -tutorials dir  run the case from this copy of tutorials/ (to try other settings)\n"
       "  -solver name    the pressure equation's linear solver (mps)\n"
       "  -source type    the pressure equation's source term, e.g. mixed (mps)\n"
-      "  -gamma G        the source's number-density error weight (mps: mixed, higherOrder, errorCompensated)\n";
+      "  -gamma G        the source's number-density error weight (mps: mixed, higherOrder, errorCompensated)\n"
+      "  -compressibility A  the pressure equation's compressibility alpha in 1/Pa (mps)\n"
+      "  -noiseLimit X   also require the wall probe's pressure noise within X of rho g 2a (e.g. 0.1)\n";
   if (argc < 3 || argc % 2 == 0) {
     std::cerr << usage;
     return 2;
@@ -114,7 +117,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int resolution = std::stoi(argv[2]);
-  std::string endTime, keep, solver, source, gamma, tutorials = SPUME_SOURCE_DIR "/tutorials";
+  std::string endTime, keep, solver, source, gamma, compressibility, tutorials = SPUME_SOURCE_DIR "/tutorials";
+  double noiseLimit = INFINITY;
   for (int i = 3; i < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "-endTime") {
@@ -129,6 +133,10 @@ int main(int argc, char** argv) {
       source = argv[i + 1];
     } else if (option == "-gamma") {
       gamma = argv[i + 1];
+    } else if (option == "-compressibility") {
+      compressibility = argv[i + 1];
+    } else if (option == "-noiseLimit") {
+      noiseLimit = std::stod(argv[i + 1]);
     } else {
       std::cerr << "verifyDamBreak: unknown option '" << option << "'\n" << usage;
       return 2;
@@ -160,6 +168,7 @@ int main(int argc, char** argv) {
     if (!solver.empty()) Spume::setEntryInFile(c / "system" / "solution", "p/solver", solver);
     if (!source.empty()) Spume::setEntryInFile(c / "system" / "schemes", "sourceTerm/type", source);
     if (!gamma.empty()) Spume::setEntryInFile(c / "system" / "schemes", "sourceTerm/gamma", gamma);
+    if (!compressibility.empty()) Spume::setEntryInFile(c / "system" / "schemes", "compressibility", compressibility);
     const double wall = verification::generateAndRun(c);
 
     const Curve exp = readColumns(SPUME_TEST_DATA_DIR "/martinMoyce1952_a2.25in.csv", ',', 0, 1);
@@ -203,9 +212,13 @@ int main(int argc, char** argv) {
                 100 * unshifted, shift, 100 * best);
     std::printf("  front speed dZ/dT over 1.5 <= T <= 3: %.3f vs experiment %.3f, %.1f%% (limit 10%%)\n", speedSim,
                 speedExp, 100 * speedErr);
-    std::printf("  pressure noise at the wall probe: %.2f%% of rho g 2a (RMS about a %g s moving average)\n",
-                100 * noise, noiseWindow);
-    const bool ok = best <= 0.05 && speedErr <= 0.10 && std::abs(shift) <= 0.3;
+    std::printf("  pressure noise at the wall probe: %.2f%% of rho g 2a (RMS about a %g s moving average)", 100 * noise,
+                noiseWindow);
+    if (std::isfinite(noiseLimit)) std::printf(" (limit %g%%)", 100 * noiseLimit);
+    std::printf("\n");
+    // A missing probe file (nan) fails a noise limit.
+    const bool quiet = !std::isfinite(noiseLimit) || noise <= noiseLimit;
+    const bool ok = best <= 0.05 && speedErr <= 0.10 && std::abs(shift) <= 0.3 && quiet;
     std::printf("%s\n", ok ? "PASS" : "FAIL");
     if (!keep.empty()) {
       fs::create_directories(keep);

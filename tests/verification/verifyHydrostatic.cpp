@@ -20,7 +20,7 @@
 // Exit status 0 when all hold.
 //
 // usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-solver cg|amg|...]
-//                          [-source numberDensity|mixed|...] [-gamma G] [-keep]
+//                          [-source numberDensity|mixed|...] [-gamma G] [-tutorials dir] [-keep]
 #include <unistd.h>
 
 #include <algorithm>
@@ -64,12 +64,13 @@ std::vector<std::vector<double>> readRows(const fs::path& file) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: verifyHydrostatic <mps|wcsph> [-endTime T] [-boundary dynamic|adami] [-solver cg|amg|...] "
-                 "[-source numberDensity|mixed|...] [-gamma G] [-keep]\n";
+                 "[-source numberDensity|mixed|...] [-gamma G] [-tutorials dir] [-keep]\n";
     return 2;
   }
   const std::string method = argv[1];
   const std::string tutorialMethod = method == "wcsph" ? "sph" : method;
   std::string endTime, boundary, solver, source, gamma;
+  fs::path tutorials = SPUME_SOURCE_DIR "/tutorials";
   bool keep = false;
   for (int i = 2; i < argc; ++i) {
     const std::string option = argv[i];
@@ -83,6 +84,8 @@ int main(int argc, char** argv) {
       source = argv[++i];
     else if (option == "-gamma" && i + 1 < argc)
       gamma = argv[++i];
+    else if (option == "-tutorials" && i + 1 < argc)
+      tutorials = argv[++i];
     else if (option == "-keep")
       keep = true;
     else {
@@ -94,7 +97,7 @@ int main(int argc, char** argv) {
     const fs::path work =
         fs::temp_directory_path() / ("spumeVerifyHydrostatic_" + method + "_" + std::to_string(getpid()));
     fs::remove_all(work);
-    fs::copy(SPUME_SOURCE_DIR "/tutorials", work, fs::copy_options::recursive);
+    fs::copy(tutorials, work, fs::copy_options::recursive);
     const fs::path c = work / tutorialMethod / "hydrostatic2D";
     for (const auto& e : fs::directory_iterator(c))
       if (std::isdigit(e.path().filename().string()[0])) fs::remove_all(e.path());

@@ -15,7 +15,18 @@
 //   freeSurface  { type neighbourDistribution; beta 0.97; threshold 0.1;
 //                  betaSplash 0.8; } (n < beta n0 confirmed by a one-sided
 //                  arrangement, ASA) | numberDensity (n < beta n0 alone)
-//   compressibility 0;        alpha [1/Pa] on the diagonal (Ikeda et al. 2001)
+//   compressibility 0;        alpha [1/Pa] on the diagonal (Ikeda et al. 2001),
+//                  alpha = 1 / (rho c^2) for a sound speed c: the pressure
+//                  answers a density error within about c dt of it, not
+//                  over the whole fluid at once. With c about 8 times the
+//                  fastest flow the dam-break wall pressure's noise falls
+//                  from 21-61 % to 6-8 % of rho g 2a (tutorials/mps/
+//                  damBreak2D). The price: at rest the fluid stands
+//                  compressed by alpha p / w, w the source's weight of the
+//                  number-density error (numberDensity: its relaxation; the
+//                  velocity-divergence sources: gamma, so keep alpha 0
+//                  there), and as MPS gives every particle the density rho
+//                  its hydrostatic pressure falls by about as much.
 //   clampNegativePressure yes;
 // system/solution: p { solver iccg; tolerance 1e-8; maxIter 1000; }
 //
@@ -27,8 +38,9 @@
 // overshoots the density correction (period 2, growing) and the plain
 // surface test puts p = 0 inside the disordered liquid (hydrostatic2D:
 // bottom RMS error 47% -> 7%). The
-// velocity-divergence sources (mixed, higherOrder, errorCompensated) diverge
-// in hydrostatic2D, starting at the wall/free-surface corner. A tiny
+// velocity-divergence sources (mixed, higherOrder, errorCompensated) need the
+// collision model wherever the fluid has a free surface (their headers say
+// why; without it the solver warns). A tiny
 // compressibility (1e-9 of the diagonal scale, see below) is always added so
 // that no cluster of unknowns makes the matrix singular.
 //
