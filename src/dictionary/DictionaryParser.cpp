@@ -7,12 +7,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/buildConfig.hpp"
+
 namespace Spume {
 
 namespace {
 
-constexpr const char* unsupportedDirectives[] = {"includeEtc",   "includeEtcIfPresent",
-                                                 "includeFunc",  "includeFuncIfPresent",
+constexpr const char* unsupportedDirectives[] = {"includeFunc",  "includeFuncIfPresent",
                                                  "includeModel", "calc",
                                                  "codeStream",   "eval",
                                                  "if",           "ifeq",
@@ -431,6 +432,13 @@ void DictionaryParser::directive(Dictionary& dict, Tokenizer& tok, const RawToke
                          t.line);
     }
     include(dict, tok, t, fileTok, name != "include", depth);
+  } else if (name == "includeEtc" || name == "includeEtcIfPresent") {
+    const RawToken fileTok = tok.next();
+    if (fileTok.kind != RawToken::Kind::String && fileTok.kind != RawToken::Kind::Word) {
+      throw FatalIOError("expected a file name after '#" + name + "', found '" + describe(fileTok) + "'", tok.file(),
+                         t.line);
+    }
+    includeEtc(dict, tok, t, fileTok, name == "includeEtcIfPresent", depth);
   } else if (name == "remove") {
     std::vector<RawToken> keys;
     RawToken arg = tok.next();
@@ -520,6 +528,44 @@ void DictionaryParser::include(Dictionary& dict, Tokenizer& tok, const RawToken&
     throw FatalIOError("cannot find include file '" + fileToken.text + "' (looked for '" + path.string() + "')",
                        tok.file(), t.line);
   }
+  includeFile(dict, tok, t, path, depth);
+}
+
+namespace {
+
+std::vector<std::filesystem::path> etcDirectories() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* d = std::getenv("SPUME_ETC"); d && *d) dirs.emplace_back(d);
+  if (const char* d = std::getenv("SPUME_DIR"); d && *d) dirs.emplace_back(std::filesystem::path(d) / "etc");
+  dirs.emplace_back(SPUME_ETC_SOURCE_DIR);
+  dirs.emplace_back(SPUME_ETC_INSTALL_DIR);
+  return dirs;
+}
+
+}  // namespace
+
+void DictionaryParser::includeEtc(Dictionary& dict, Tokenizer& tok, const RawToken& t, const RawToken& fileToken,
+                                  bool optional, int depth) {
+  const std::filesystem::path name = fileToken.text;
+  if (name.is_absolute() || name.empty()) {
+    throw FatalIOError("#includeEtc takes a file name relative to Spume's etc directory, not '" + fileToken.text + "'",
+                       tok.file(), t.line);
+  }
+  std::string searched;
+  std::error_code ec;
+  for (const auto& dir : etcDirectories()) {
+    const std::filesystem::path path = (dir / name).lexically_normal();
+    if (std::filesystem::is_regular_file(path, ec)) return includeFile(dict, tok, t, path, depth);
+    searched += (searched.empty() ? "" : ", ") + path.string();
+  }
+  if (optional) return;
+  throw FatalIOError("cannot find '" + fileToken.text + "' in Spume's etc directories (looked for " + searched + ")",
+                     tok.file(), t.line);
+}
+
+void DictionaryParser::includeFile(Dictionary& dict, Tokenizer& tok, const RawToken& t,
+                                   const std::filesystem::path& path, int depth) {
+  std::error_code ec;
   const std::string canon = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec).string();
   if (std::find(includeStack_.begin(), includeStack_.end(), canon) != includeStack_.end()) {
     throw FatalIOError(

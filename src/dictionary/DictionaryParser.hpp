@@ -49,6 +49,11 @@ class DictionaryParser {
   void directive(Dictionary& dict, Tokenizer& tok, const RawToken& t, int depth);
   void include(Dictionary& dict, Tokenizer& tok, const RawToken& t, const RawToken& fileToken, bool optional,
                int depth);
+  // #includeEtc "name": the first of $SPUME_ETC/name, $SPUME_DIR/etc/name, the
+  // source tree's etc/name and the installation's share/spume/etc/name.
+  void includeEtc(Dictionary& dict, Tokenizer& tok, const RawToken& t, const RawToken& fileToken, bool optional,
+                  int depth);
+  void includeFile(Dictionary& dict, Tokenizer& tok, const RawToken& t, const std::filesystem::path& path, int depth);
   void mergeMacroDict(Dictionary& dict, Tokenizer& tok, const RawToken& t);
   std::filesystem::path includePath(const Dictionary& scope, const Tokenizer& tok, const RawToken& fileToken);
   void appendMacro(std::vector<Token>& out, const Entry& e, const std::string& file, int line);

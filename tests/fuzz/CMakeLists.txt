@@ -6,7 +6,7 @@ if(SPUME_SANITIZE)
   file(GLOB SPUME_DICTIONARY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dictionary/*.cpp)
   add_executable(fuzzDictionary fuzzDictionary.cpp ${SPUME_DICTIONARY_SOURCES}
                                 ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
-  target_include_directories(fuzzDictionary PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(fuzzDictionary PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/src)
   set(SPUME_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # libstdc++ <regex> trips a false -Wmaybe-uninitialized under the sanitizers.
   target_compile_options(fuzzDictionary PRIVATE ${SPUME_SANITIZER_FLAGS} -O1 -g -Wno-maybe-uninitialized)

@@ -189,6 +189,24 @@ TEST_F(TempDir, IncludesAreRelativeToTheIncludingFile) {
   EXPECT_EQ(v.get<std::vector<label>>("v"), (std::vector<label>{4, 5, 6}));
 }
 
+// #includeEtc (OpenFOAM's #includeEtc): a file of Spume's etc directories, $SPUME_ETC first, then the
+// source tree's etc/ (the presets it ships) and the installation's; entries after it override its own.
+TEST_F(TempDir, IncludeEtcFindsSpumesEtcFiles) {
+  writeText(dir / "etc/caseDicts/test/preset", "a 1;\nb 2;\n");
+  writeText(dir / "case/system/schemes", "#includeEtc \"caseDicts/test/preset\"\nb 3;\n#includeEtcIfPresent \"absent\"\n");
+  ASSERT_EQ(setenv("SPUME_ETC", (dir / "etc").c_str(), 1), 0);
+  const Dictionary d = Dictionary::fromFile(dir / "case/system/schemes");
+  unsetenv("SPUME_ETC");
+  EXPECT_EQ(d.get<label>("a"), 1);
+  EXPECT_EQ(d.get<label>("b"), 3);
+  EXPECT_EQ(fs::path(d.lookupEntry("a").file()), (dir / "etc/caseDicts/test/preset").lexically_normal());
+  // The presets Spume ships, found without SPUME_ETC.
+  const Dictionary mps = Dictionary::fromString("#includeEtc \"caseDicts/mps/violentFlow\"\n", "schemes");
+  EXPECT_EQ(mps.get<word>("sourceTerm/type"), "numberDensity");
+  EXPECT_EQ(Dictionary::fromString("#includeEtc \"caseDicts/mps/smoothPressure\"\n", "schemes").get<word>("sourceTerm/type"),
+            "mixed");
+}
+
 TEST_F(TempDir, IncludeCycleAndErrorsInsideIncludedFiles) {
   writeText(dir / "a", "x 1;\n#include \"b\"\n");
   writeText(dir / "b", "y 2;\n\n#include \"a\"\n");

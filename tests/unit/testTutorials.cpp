@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "CaseRun.hpp"
+#include "dictionary/Dictionary.hpp"
 
 using namespace Spume::test;
 
@@ -58,5 +59,26 @@ TEST(Tutorials, StudyCasesAreCopiesOfTheTutorials) {
       for (const auto& f : fs::recursive_directory_iterator(root / copy / part))
         EXPECT_TRUE(fs::exists(root / original / fs::relative(f.path(), root / copy)))
             << f.path() << " is not in " << original;
+  }
+}
+
+// The mps tutorials hold the schemes of the presets Spume ships (etc/caseDicts/mps,
+// #includeEtc), written out so that a reader sees them: every entry of the preset, with its
+// value, besides what the tutorial adds (the dam break's compressibility).
+TEST(Tutorials, MpsTutorialsHoldThePresets) {
+  const fs::path root = fs::path(SPUME_SOURCE_DIR);
+  const std::vector<std::pair<std::string, std::string>> uses{{"mps/damBreak2D", "violentFlow"},
+                                                              {"mps/hydrostatic2D", "violentFlow"},
+                                                              {"mps/marinDamBreak2D", "smoothPressure"}};
+  for (const auto& [tutorial, preset] : uses) {
+    const auto t = Spume::Dictionary::fromFile(root / "tutorials" / tutorial / "system" / "schemes");
+    const auto p = Spume::Dictionary::fromFile(root / "etc/caseDicts/mps" / preset);
+    EXPECT_GE(p.keys().size(), 7u) << preset;
+    for (const auto& k : p.keys()) {
+      ASSERT_TRUE(t.found(k)) << tutorial << " lacks " << k << " of " << preset;
+      const std::string want = p.isDict(k) ? p.subDict(k).toString() : p.lookupEntry(k).valueString();
+      const std::string have = t.isDict(k) ? t.subDict(k).toString() : t.lookupEntry(k).valueString();
+      EXPECT_EQ(have, want) << tutorial << ": " << k << " differs from " << preset;
+    }
   }
 }
