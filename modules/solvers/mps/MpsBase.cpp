@@ -126,6 +126,7 @@ void MpsBase::initialise() {
   wall_->assignTypes(p, ctx_);
   dd_ = c.decomposition();
   if (dd_) {
+    ctx_.refreshGhosts = [this](std::vector<Vec3>& v) { dd_->refresh(v); };
     dd_->setWidths(maxRadius(c) * l0_, haloMargin * l0_);
     std::vector<double> weights(p.typeNames().size(), boundaryWeight);
     weights[static_cast<std::size_t>(ctx_.fluid)] = 1;

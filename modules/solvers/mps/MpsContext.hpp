@@ -3,6 +3,7 @@
 // neighbour list with the weights of each operator radius, the lattice
 // constants, the particle types and fields. Plain data, filled by MpsBase.
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "numerics/Kernel.hpp"
@@ -27,6 +28,11 @@ struct MpsContext {
   const Kernel* kernelG = nullptr;
   const Kernel* kernelL = nullptr;
   std::filesystem::path caseDir;  // files a model reads (STL) are relative to it
+  // In a parallel run (spumeRun -parallel): gives each ghost the value its
+  // owner holds, for a per-particle field a model computes from neighbours
+  // that a ghost near the halo's edge lacks. Collective: every rank calls it.
+  // Empty in a serial run.
+  std::function<void(std::vector<Vec3>&)> refreshGhosts;
   // Lattice constants of the initial arrangement (eq. 6 and 7c).
   scalar n0N = 0, n0G = 0, n0L = 0, lambdaL = 0;
   long neighbours0 = 0;  // lattice neighbours within reN

@@ -87,6 +87,8 @@ class MpsLaminarViscosity final : public MpsViscosity {
       const Vec3 Omega = c.Omega ? (*c.Omega)[i] : Vec3::Zero();
       mirroredU_[i] = mirroredWallVelocity(U[i], Omega, centroid / sumW - x[i], sum / sumW);
     }
+    // A ghost wall particle near the halo's edge misses some of its fluid.
+    if (c.refreshGhosts) c.refreshGhosts(mirroredU_);
     return mirroredU_;
   }
 
