@@ -193,7 +193,8 @@ TEST_F(TempDir, IncludesAreRelativeToTheIncludingFile) {
 // source tree's etc/ (the presets it ships) and the installation's; entries after it override its own.
 TEST_F(TempDir, IncludeEtcFindsSpumesEtcFiles) {
   writeText(dir / "etc/caseDicts/test/preset", "a 1;\nb 2;\n");
-  writeText(dir / "case/system/schemes", "#includeEtc \"caseDicts/test/preset\"\nb 3;\n#includeEtcIfPresent \"absent\"\n");
+  writeText(dir / "case/system/schemes",
+            "#includeEtc \"caseDicts/test/preset\"\nb 3;\n#includeEtcIfPresent \"absent\"\n");
   ASSERT_EQ(setenv("SPUME_ETC", (dir / "etc").c_str(), 1), 0);
   const Dictionary d = Dictionary::fromFile(dir / "case/system/schemes");
   unsetenv("SPUME_ETC");
@@ -203,8 +204,9 @@ TEST_F(TempDir, IncludeEtcFindsSpumesEtcFiles) {
   // The presets Spume ships, found without SPUME_ETC.
   const Dictionary mps = Dictionary::fromString("#includeEtc \"caseDicts/mps/violentFlow\"\n", "schemes");
   EXPECT_EQ(mps.get<word>("sourceTerm/type"), "numberDensity");
-  EXPECT_EQ(Dictionary::fromString("#includeEtc \"caseDicts/mps/smoothPressure\"\n", "schemes").get<word>("sourceTerm/type"),
-            "mixed");
+  EXPECT_EQ(
+      Dictionary::fromString("#includeEtc \"caseDicts/mps/smoothPressure\"\n", "schemes").get<word>("sourceTerm/type"),
+      "mixed");
 }
 
 TEST_F(TempDir, IncludeCycleAndErrorsInsideIncludedFiles) {

@@ -20,8 +20,8 @@
 //           pressure noise is 7.9 % RMS of rho g H against 6.9 %, next to the
 //           verification's 8 %.
 #include "MpsOptions.hpp"
-#include "geometry/NoSlipMirror.hpp"
 #include "dictionary/Keyword.hpp"
+#include "geometry/NoSlipMirror.hpp"
 
 namespace Spume {
 

@@ -12,8 +12,8 @@
 // the mirrored velocity keeps fluid out: fine at rest (hydrostatic2D), but in
 // a dam break films cross the floor (WcsphSolver.hpp); dynamic is the default.
 #include "SphOptions.hpp"
-#include "geometry/NoSlipMirror.hpp"
 #include "SphPairLoop.hpp"
+#include "geometry/NoSlipMirror.hpp"
 
 namespace Spume {
 
