@@ -547,7 +547,8 @@ std::vector<std::filesystem::path> etcDirectories() {
 void DictionaryParser::includeEtc(Dictionary& dict, Tokenizer& tok, const RawToken& t, const RawToken& fileToken,
                                   bool optional, int depth) {
   const std::filesystem::path name = fileToken.text;
-  if (name.is_absolute() || name.empty()) {
+  if (name.is_absolute() || name.empty() ||
+      std::find(name.begin(), name.end(), std::filesystem::path("..")) != name.end()) {
     throw FatalIOError("#includeEtc takes a file name relative to Spume's etc directory, not '" + fileToken.text + "'",
                        tok.file(), t.line);
   }

@@ -75,6 +75,7 @@ TEST(DictionaryErrors, Directives) {
   expectError("a 1;\n#frobnicate x\n", "unknown directive '#frobnicate'", 2);
   expectError("\n\n#includeEtc \"caseDicts/noSuchFile\"\n", "cannot find 'caseDicts/noSuchFile' in Spume's etc", 3);
   expectError("#includeEtc \"/abs/file\"\n", "relative to Spume's etc directory", 1);
+  expectError("\n#includeEtc \"../../etc/passwd\"\n", "relative to Spume's etc directory", 2);
   expectError("\n\n#includeFunc probes\n", "'#includeFunc' is not supported", 3);
   expectError("#include \"no/such/file\"\n", "cannot find include file 'no/such/file'", 1);
   expectError("\n#include ;\n", "expected a file name after '#include'", 2);

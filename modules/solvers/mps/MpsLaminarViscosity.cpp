@@ -15,10 +15,11 @@
 //           2012 do for SPH; u_s the wall's velocity at the mirror point,
 //           geometry/NoSlipMirror.hpp), so that the sum sees the shear
 //           continued into the wall: 1 % and 5 % on the same flows. Not the
-//           default yet:
-//           on the hydrostatic tank (tutorials/mps/hydrostatic2D) its
-//           pressure noise is 7.9 % RMS of rho g H against 6.9 %, next to the
-//           verification's 8 %.
+//           default: as the default it fails errorCompensated's dam-break
+//           front speed (10.4 %, limit 10 %) and the higherOrder tank, and
+//           on the hydrostatic tank (tutorials/mps/hydrostatic2D) its worst
+//           frame is 10 % of rho g H against the verification's 8 % (4.7 %
+//           with the dam break's compressibility 4e-6).
 #include "MpsOptions.hpp"
 #include "dictionary/Keyword.hpp"
 #include "geometry/NoSlipMirror.hpp"
