@@ -7,7 +7,7 @@
 //   {
 //       type         inflow;
 //       point        (0 0 0);      // on the inlet plane
-//       direction    (1 0 0);      // of the flow: +-x, +-y or +-z
+//       direction    (1 0 0);      // of the flow (any; normalised)
 //       velocity     0.5;          // m/s; or
 //       velocityTable "constant/inletSpeed.dat";   // rows "t U", linear between
 //       crossSection { type cylinder; point1 (-1 0 0); point2 (1 0 0); radius 0.05; }
@@ -15,9 +15,13 @@
 //       dummyLayers  2;            //   then dummy
 //   }
 //
-// The buffer is the nodes of the scene lattice (particleDict latticeOrigin
-// + (i + 1/2) l0) at depth (0, N l0] upstream of the plane, N = wallLayers +
-// dummyLayers, whose projection onto the plane the crossSection solid holds.
+// The buffer is the nodes of a lattice at depth (0, N l0] upstream of the
+// plane, N = wallLayers + dummyLayers, whose projection onto the plane the
+// crossSection solid holds. Along an axis that is the scene lattice
+// (particleDict latticeOrigin + (i + 1/2) l0), so the fluid enters in line
+// with the fluid spumeGen made; along any other direction it is the inlet's
+// own square lattice, point + (i + 1/2) l0 t1 + (j + 1/2) l0 t2 - (k - 1/2)
+// l0 d (t1, t2 orthonormal in the plane; in 2D t1 = (-d_y, d_x)).
 // Every step each buffer particle moves by the inflow's travel over the step
 // (velocity x deltaT, or the integral of the table's speed); a particle at
 // depth <= 0 becomes fluid (keeping its fields), one at depth (0, wallLayers
@@ -26,6 +30,7 @@
 // N layers deep and the fluid enters on the lattice, one layer per l0 of
 // travel. The buffer is found again by position at every step, so a
 // restart needs no extra state; the buffer zone must hold no other wall.
+#include <Eigen/Geometry>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -52,15 +57,27 @@ class Inflow final : public BoundaryCondition {
         section_(Solid::New(dict.subDict("crossSection"), GeometrySource{c.dimension(), c.path()})) {
     const Vec3 d = directionKw.read(dict);
     const Entry& de = dict.lookupEntry(directionKw.name());
+    if (!(d.norm() > 0) || !d.allFinite())
+      throw FatalIOError("inflow '" + name + "': direction must be a non-zero vector", de);
+    if (c.dimension() == 2 && d.z() != 0)
+      throw FatalIOError("inflow '" + name + "': direction must lie in the x-y plane in 2D", de);
+    dir_ = d / d.norm();
     axis_ = -1;
     for (int k = 0; k < c.dimension(); ++k)
       if (std::abs(d[k]) > 0 && d.norm() == std::abs(d[k])) axis_ = k;
-    if (axis_ < 0)
-      throw FatalIOError("inflow '" + name + "': direction must be along x, y" +
-                             std::string(c.dimension() == 3 ? " or z" : "") +
-                             " (the buffer is built on the scene lattice)",
-                         de);
-    sign_ = d[axis_] > 0 ? 1 : -1;
+    if (axis_ >= 0) {
+      dir_ = Vec3::Zero();
+      dir_[axis_] = d[axis_] > 0 ? 1 : -1;
+    }
+    // The plane's frame for the inlet's own lattice.
+    if (c.dimension() == 2) {
+      t1_ = Vec3(-dir_.y(), dir_.x(), 0);
+    } else {
+      Eigen::Index k = 0;
+      dir_.cwiseAbs().minCoeff(&k);
+      t1_ = dir_.cross(Vec3::Unit(k)).normalized();
+      t2_ = dir_.cross(t1_);
+    }
     const bool constant = dict.found(velocityKw.name()), table = dict.found(velocityTableKw.name());
     if (constant == table)
       throw FatalIOError("inflow '" + name + "': give either velocity (m/s) or velocityTable (a file of 't U' rows)",
@@ -77,8 +94,6 @@ class Inflow final : public BoundaryCondition {
                                  " (the buffer cannot move back out)",
                              e);
     }
-    dir_ = Vec3::Zero();
-    dir_[axis_] = sign_;
   }
   static std::vector<KeywordInfo> keywords() {
     return {pointKw.info(),
@@ -103,16 +118,7 @@ class Inflow final : public BoundaryCondition {
     for (std::size_t i = 0; i < p.size() && !found; ++i) found = inBuffer(p, i);
     if (comm.any(found)) return;  // a restart: the buffer is there (on some rank)
     // A fresh start: the lattice nodes of the buffer.
-    const int dim = case_.dimension();
-    const Dictionary& particleDict = case_.optionalDict("system/particleDict");
-    const Vec3 origin = Region::latticeOrigin(particleDict, dim);
-    particleDict.markAllUsed();  // spumeGen's: its regions are not the run's to report
-    BoundBox b = section_->bounds();
-    b.min[axis_] = std::min(point_[axis_], point_[axis_] - sign_ * layers() * l0_);
-    b.max[axis_] = std::max(point_[axis_], point_[axis_] - sign_ * layers() * l0_);
-    std::vector<Vec3> nodes;
-    for (const Vec3& x : latticeNodes(b.min, b.max, origin, l0_, dim))
-      if (depth(x) > 0 && depth(x) <= layers() * l0_ * (1 + 1e-9) && inSection(x)) nodes.push_back(x);
+    std::vector<Vec3> nodes = axis_ >= 0 ? sceneLatticeBuffer() : inletLatticeBuffer();
     if (nodes.empty())
       throw FatalIOError("inflow '" + name_ + "': no lattice node of the inlet plane lies in the crossSection",
                          dict_.subDict("crossSection"));
@@ -216,7 +222,7 @@ class Inflow final : public BoundaryCondition {
  private:
   static inline const Keyword<Vec3> pointKw{Keyword<Vec3>::required("point", "m", "a point of the inlet plane")};
   static inline const Keyword<Vec3> directionKw{
-      Keyword<Vec3>::required("direction", "-", "direction of the inflow, along an axis: (1 0 0), (0 -1 0), ...")};
+      Keyword<Vec3>::required("direction", "-", "direction of the inflow (normalised; in 2D in the x-y plane)")};
   static inline const Keyword<scalar> velocityKw{
       Keyword<scalar>::computed("velocity", "(or velocityTable)", "m/s", "speed of the inflow", Range::positive())};
   static inline const Keyword<word> velocityTableKw{
@@ -232,11 +238,51 @@ class Inflow final : public BoundaryCondition {
 
   long layers() const { return wallLayers_ + dummyLayers_; }
   // Upstream distance from the inlet plane.
-  scalar depth(const Vec3& x) const { return sign_ * (point_[axis_] - x[axis_]); }
+  scalar depth(const Vec3& x) const {
+    return axis_ >= 0 ? dir_[axis_] * (point_[axis_] - x[axis_]) : (point_ - x).dot(dir_);
+  }
+  // Whether x's projection onto the plane lies in the cross-section.
   bool inSection(const Vec3& x) const {
     Vec3 y = x;
-    y[axis_] = point_[axis_];
+    if (axis_ >= 0)
+      y[axis_] = point_[axis_];
+    else
+      y += depth(x) * dir_;
     return section_->signedDistance(y) < 0;
+  }
+  // The buffer's nodes at a fresh start: the scene lattice's (an axis) ...
+  std::vector<Vec3> sceneLatticeBuffer() const {
+    const int dim = case_.dimension();
+    const Dictionary& particleDict = case_.optionalDict("system/particleDict");
+    const Vec3 origin = Region::latticeOrigin(particleDict, dim);
+    particleDict.markAllUsed();  // spumeGen's: its regions are not the run's to report
+    BoundBox b = section_->bounds();
+    const scalar back = point_[axis_] - dir_[axis_] * layers() * l0_;
+    b.min[axis_] = std::min(point_[axis_], back);
+    b.max[axis_] = std::max(point_[axis_], back);
+    std::vector<Vec3> nodes;
+    for (const Vec3& x : latticeNodes(b.min, b.max, origin, l0_, dim))
+      if (depth(x) > 0 && depth(x) <= layers() * l0_ * (1 + 1e-9) && inSection(x)) nodes.push_back(x);
+    return nodes;
+  }
+  // ... or the inlet's own (any other direction), as far from `point` as
+  // the cross-section's bounds reach.
+  std::vector<Vec3> inletLatticeBuffer() const {
+    const BoundBox b = section_->bounds();
+    const scalar reach = (b.max - b.min).norm() + (point_ - 0.5 * (b.min + b.max)).norm();
+    const long m = static_cast<long>(std::ceil(reach / l0_)) + 1;
+    const bool is3D = case_.dimension() == 3;
+    const long jFirst = is3D ? -m : 0, jEnd = is3D ? m : 1;
+    std::vector<Vec3> nodes;
+    for (long k = 1; k <= layers(); ++k)
+      for (long j = jFirst; j < jEnd; ++j)
+        for (long i = -m; i < m; ++i) {
+          const scalar a = (static_cast<scalar>(i) + 0.5) * l0_;
+          const scalar b2 = is3D ? (static_cast<scalar>(j) + 0.5) * l0_ : 0;
+          const Vec3 x = point_ + a * t1_ + b2 * t2_ - (static_cast<scalar>(k) - 0.5) * l0_ * dir_;
+          if (inSection(x)) nodes.push_back(x);
+        }
+    return nodes;
   }
   bool inBuffer(const ParticleSet& p, std::size_t i) const {
     if (p.types()[i] == fluid_) return false;
@@ -250,13 +296,14 @@ class Inflow final : public BoundaryCondition {
     return m;
   }
 
-  Vec3 point_, dir_;
-  scalar speed_;                    // constant velocity, or
-  std::optional<TimeTable> table_;  // velocityTable
+  Vec3 point_, dir_;                            // dir_: unit
+  Vec3 t1_ = Vec3::Zero(), t2_ = Vec3::Zero();  // the plane's frame (t2_: 3D)
+  scalar speed_;                                // constant velocity, or
+  std::optional<TimeTable> table_;              // velocityTable
   long wallLayers_, dummyLayers_;
   std::unique_ptr<Solid> section_;
-  int axis_ = 0;
-  scalar sign_ = 1, l0_ = 0;
+  int axis_ = -1;  // the axis of dir_, or -1
+  scalar l0_ = 0;
   label fluid_ = 0, wall_ = 1, dummy_ = 2;
 };
 

@@ -137,6 +137,39 @@ TEST_P(Inflow, ARestartFindsTheBufferAgain) {
   }
 }
 
+// An inlet along a direction that is not an axis (45 degrees, a segment 0.1 m long across it, no
+// walls): the buffer is the inlet's own lattice, and the fluid enters layer by layer along the
+// direction, at its speed, within the segment's width.
+TEST_P(Inflow, AnObliqueInletFillsAlongItsDirection) {
+  const fs::path dir = copyCase(GetParam(), "oblique", "spumeBoundaries");
+  std::ofstream(dir / "system" / "particleDict")
+      << "l0 0.01;\nregions { marker { type box; min (0.6 -0.4 0); max (0.64 -0.36 0); particleType wall; } }\n";
+  std::ofstream(dir / "constant" / "boundaries")
+      << "inlet { type inflow; point (0 0 0); direction (1 1 0); velocity 0.5;\n"
+      << "        crossSection { type cylinder; point1 (0 0 0); radius 0.05; } }\n";
+  generateAndRun(dir);
+  const ParticleSet end = readTimeDirectory(dir / "0.4");
+  const Counts c = count(end);
+  EXPECT_EQ(c.fluid, 20 * perLayer) << GetParam();
+  const scalar s = std::sqrt(0.5);
+  const Vec3 along(s, s, 0), across(-s, s, 0);
+  const auto& u = end.field<Vec3>("U");
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    if (end.typeNames()[end.types()[i]] != "fluid") continue;
+    const Vec3& x = end.positions()[i];
+    EXPECT_GT(x.dot(along), -0.5 * l0) << i;
+    EXPECT_LT(x.dot(along), U * T + 2 * l0) << i;
+    EXPECT_LT(std::abs(x.dot(across)), 0.05 + l0) << i;
+    mean += u[i] / static_cast<scalar>(c.fluid);
+  }
+  EXPECT_NEAR(mean.dot(along), U, 0.05 * U) << GetParam();
+  EXPECT_NEAR(mean.dot(across), 0, 0.02 * U) << GetParam();
+  std::vector<globalId> ids = end.ids();
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end()) << "two particles share an id";
+}
+
 INSTANTIATE_TEST_SUITE_P(BothMethods, Inflow, ::testing::Values("inflowChannelMps2D", "inflowChannelSph2D"));
 
 TEST(Outflow, RemovesTheFluidThatCrossesItsPlane) {
@@ -171,9 +204,13 @@ TEST(Inflow, BadInputIsLocated) {
     return runInCase(bin + "spumeRun", dir);
   };
   const std::string box = "crossSection { type box; min (-1 0 0); max (1 0.1 0); }";
-  auto r = runWith("type inflow; point (0 0 0); velocity 0.5;\ndirection (1 1 0);\n" + box);
+  auto r = runWith("type inflow; point (0 0 0); velocity 0.5;\ndirection (0 0 0);\n" + box);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("direction must be along x, y"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("direction must be a non-zero vector"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("constant/boundaries, line 4"), std::string::npos) << r.err;
+  r = runWith("type inflow; point (0 0 0); velocity 0.5;\ndirection (1 0 1);\n" + box);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("direction must lie in the x-y plane in 2D"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("constant/boundaries, line 4"), std::string::npos) << r.err;
   r = runWith(
       "type inflow; point (0 0 0); direction (1 0 0); velocity 0.5;\n"
