@@ -14,7 +14,8 @@ const Keyword<word> sourceKw{"sourceTerm/type", "numberDensity", "-",
 const Keyword<word> surfaceKw{"freeSurface/type", "neighbourDistribution", "-",
                               "the Dirichlet particles p = 0: numberDensity (beta 0.97) | neighbourDistribution (ASA)"};
 const Keyword<scalar> compressibilityKw{"compressibility", 0, "1/Pa",
-                                        "artificial compressibility alpha on the PPE diagonal", Range::nonNegative()};
+                                        "artificial compressibility alpha = 1/(rho c^2) on the PPE diagonal",
+                                        Range::nonNegative()};
 const Keyword<bool> clampKw{"clampNegativePressure", true, "-", "set negative pressures to zero after the solve"};
 }  // namespace
 
