@@ -100,8 +100,8 @@ TEST(StlTank, MpsPressureAlongASlantedDistanceFunctionWall) {
   const scalar e = slantedWallError(dir, "fluid", 1);
   std::cout << "mps, distanceFunction wall: the fluid's pressure along the slanted STL wall within " << 100 * e
             << " % of rho g H\n";
-  // 7-18 % low here (the distance-function wall's noise, README): far from the 3 %; the
-  // bound guards what it reaches.
+  // 6-13 % low in every band here (the wall-weight tables are those of a wall along the lattice,
+  // README): far from the 3 %; the bound guards what it reaches.
   EXPECT_LT(e, 0.25);
 }
 
