@@ -70,6 +70,7 @@ class MpsLaminarViscosity final : public MpsViscosity {
     const auto& U = *c.Uk;
     const auto& x = *c.x;
     const label fluid = c.fluid, wall = c.wall;
+    const bool turning = c.Omega != nullptr;  // only a turning wall needs the fluid's centroid
     mirroredU_.assign(U.begin(), U.end());
     const std::size_t np = type.size();
 #pragma omp parallel for schedule(static)
@@ -81,12 +82,13 @@ class MpsLaminarViscosity final : public MpsViscosity {
         const label j = L.j[q];
         if (type[j] != fluid) continue;
         sum += w[q] * U[j];
-        centroid += w[q] * x[j];
+        if (turning) centroid += w[q] * x[j];
         sumW += w[q];
       }
       if (sumW == 0) continue;
-      const Vec3 Omega = c.Omega ? (*c.Omega)[i] : Vec3::Zero();
-      mirroredU_[i] = mirroredWallVelocity(U[i], Omega, centroid / sumW - x[i], sum / sumW);
+      const Vec3 Omega = turning ? (*c.Omega)[i] : Vec3::Zero();
+      mirroredU_[i] =
+          mirroredWallVelocity(U[i], Omega, turning ? Vec3(centroid / sumW - x[i]) : Vec3::Zero(), sum / sumW);
     }
     // A ghost wall particle near the halo's edge misses some of its fluid.
     if (c.refreshGhosts) c.refreshGhosts(mirroredU_);
